@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.20)
+project(tmdfe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TmdfeDependencies)
+
+add_library(tmdfe_warnings INTERFACE)
+target_compile_options(tmdfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_features(tmdfe_warnings INTERFACE cxx_std_20)
+
+add_subdirectory(common)
+add_subdirectory(mesh)
+add_subdirectory(fem)
+add_subdirectory(solver)
+add_subdirectory(study)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# The two set-up commands of the README. Both install missing Debian packages first.
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+CASE  ?= cases/pump_on_frame.yaml
+OUT   ?= results/pump_on_frame
+
+.PHONY: run test deps configure build clean bench
+
+deps:
+	@./scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@./$(BUILD)/app/tmdfe run $(CASE) -o $(OUT)
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@./$(BUILD)/bench/modal_bench
+
+clean:
+	rm -rf $(BUILD) $(BUILD).configure.log

@@ -1,0 +1,20 @@
+#include "common/error.h"
+
+namespace tmdfe {
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+InputError::InputError(const SourceLocation& where, const std::string& key_path,
+                       const std::string& what)
+    : std::runtime_error(where.str() + ": " + key_path + ": " + what) {}
+
+void assertion_failed(const char* expr, const std::source_location& where) {
+  throw InternalError(std::string("internal error: assertion '") + expr + "' failed at " +
+                      where.file_name() + ":" + std::to_string(where.line()) + " in " +
+                      where.function_name());
+}
+
+}  // namespace tmdfe

@@ -1,0 +1,126 @@
+#pragma once
+/// \file The case file (format v1) as plain, validated structs in SI units. Produced by
+/// study::read_case; every name reference in here has been checked to exist.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/error.h"
+#include "common/types.h"
+
+namespace tmdfe::study {
+
+struct MaterialDef {
+  SourceLocation where;
+  double E = 0, nu = 0, rho = 0;
+};
+
+enum class SectionShape { rectangle, circle, tube, rect_hollow, i_section, general };
+
+/// Dimensions used depend on the shape: rectangle b h; circle d; tube d t; rect_hollow b h t;
+/// i_section b h tw tf; general A Iy Iz J (+ optional Asy Asz, 0 = no shear deformation).
+struct SectionDef {
+  SourceLocation where;
+  SectionShape shape = SectionShape::rectangle;
+  double b = 0, h = 0, d = 0, t = 0, tw = 0, tf = 0;
+  double A = 0, Iy = 0, Iz = 0, J = 0, Asy = 0, Asz = 0;
+};
+
+/// A point reference as written in the case: "A" (a node), "pump" (a body's reference node,
+/// at its centre of gravity) or "pump.m1" (a body attachment point). Resolved by build_model;
+/// read_case has already checked it names something that exists.
+struct PointRef {
+  SourceLocation where;
+  std::string name;
+};
+
+struct NodeDef {
+  SourceLocation where;
+  Vec3 x = Vec3::Zero();
+};
+
+struct MemberDef {
+  SourceLocation where;
+  std::string name;  ///< optional label ("" → "members[i]")
+  PointRef from, to;
+  std::string section, material;
+  int elements = 1;                    ///< subdivision, ≥ 1
+  Vec3 up = Vec3(0, 0, 1);             ///< section z (height) direction; not parallel to member
+  bool up_given = false;
+};
+
+/// DOF mask ux uy uz rx ry rz.
+using DofMask = std::array<bool, 6>;
+
+struct SupportDef {
+  SourceLocation where;
+  std::vector<PointRef> nodes;  ///< node names, or node-set names (expanded by build_model)
+  DofMask fix{};                ///< "all" → all true; or a list like [ux, uy, rz]
+};
+
+struct BodyDef {
+  SourceLocation where;
+  double mass = 0;
+  Vec3 cg = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();  ///< about the CG, global axes; symmetric positive semi-definite
+  std::vector<std::pair<std::string, Vec3>> points;  ///< attachment points, in given order
+};
+
+struct PointMassDef {
+  SourceLocation where;
+  PointRef node;
+  double mass = 0;
+  Mat3 inertia = Mat3::Zero();
+  Vec3 offset = Vec3::Zero();  ///< CG − node position
+};
+
+struct MountDef {
+  SourceLocation where;
+  PointRef a;
+  std::optional<PointRef> b;  ///< empty → to ground
+  Vec6 k = Vec6::Zero();      ///< kx ky kz (N/m) krx kry krz (N·m/rad), local frame
+  Vec6 c = Vec6::Zero();      ///< viscous dampings, same layout (N·s/m, N·m·s/rad)
+  Mat3 frame = Mat3::Identity();  ///< rows = local x, y, z in global axes (orthonormal)
+  std::optional<Vec3> location;   ///< spring point; default: point a
+};
+
+enum class AnalysisType { modal };
+
+struct ModalAnalysisDef {
+  int modes = 10;                 ///< lowest n (when no band)
+  std::optional<std::array<double, 2>> band_hz;  ///< all modes in [f1, f2] Hz
+  std::optional<double> shift_hz;  ///< optional shift (Hz) for the lowest-n search
+  bool allow_rigid_modes = false;  ///< true for free or partly free structures
+};
+
+struct AnalysisDef {
+  SourceLocation where;
+  AnalysisType type = AnalysisType::modal;
+  std::string name;  ///< unique; default "modal", "modal_2", ... (used for output names)
+  ModalAnalysisDef modal;
+};
+
+struct Case {
+  std::string file;  ///< path as given
+  std::string title;
+  std::map<std::string, MaterialDef> materials;
+  std::map<std::string, SectionDef> sections;
+  std::vector<std::pair<std::string, NodeDef>> nodes;  ///< in file order
+  std::vector<MemberDef> members;
+  std::map<std::string, std::vector<PointRef>> node_sets;
+  std::vector<SupportDef> supports;
+  std::vector<std::pair<std::string, BodyDef>> bodies;  ///< in file order
+  std::vector<PointMassDef> point_masses;
+  std::vector<MountDef> mounts;
+  std::vector<AnalysisDef> analyses;
+};
+
+/// Reads and validates a case file. Throws InputError ("file:line:col: key.path: ...") on
+/// the first problem: YAML syntax, unknown key, wrong type, missing key, out-of-range value,
+/// reference to an unknown name.
+Case read_case(const std::string& path);
+
+}  // namespace tmdfe::study

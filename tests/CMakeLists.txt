@@ -1,0 +1,18 @@
+include(GoogleTest)
+# tmdfe_add_test(<name> <source...> LIBS <targets...>): one GoogleTest executable, each TEST
+# registered with CTest on its own.
+function(tmdfe_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tmdfe_warnings)
+  target_compile_definitions(${name} PRIVATE
+    TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TMDFE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(fem)
+add_subdirectory(solver)
+add_subdirectory(study)
+add_subdirectory(model)
+add_subdirectory(app)
