@@ -1,1 +1,111 @@
-int main() { return 0; }
+// tmdfe command-line interface: thin layer over study/. Exit codes: 0 ok, 1 bad input,
+// 2 numerical failure, 3 internal error.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "common/error.h"
+#include "study/build_model.h"
+#include "study/case.h"
+#include "study/run_case.h"
+#include "study/write_results.h"
+
+namespace {
+
+using namespace tmdfe;
+
+void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
+
+void print_summary(const study::Case& c, const study::BuiltModel& m, const study::System& s,
+                   const study::RunResults& r) {
+  std::printf("%s\n", c.title.empty() ? c.file.c_str() : c.title.c_str());
+  std::printf("  model: %d nodes, %zu beam elements, %zu springs, %zu masses, %zu rigid links\n",
+              m.model.mesh.n_nodes(), m.model.beams.size(), m.model.springs.size(),
+              m.model.masses.size(), m.model.links.size());
+  std::printf("  %d free DOF of %d; total mass %.6g kg at (%.4g, %.4g, %.4g) m\n",
+              s.constraints.n_reduced(), s.constraints.n_full(), s.mass.mass,
+              s.mass.centre.x(), s.mass.centre.y(), s.mass.centre.z());
+  for (const auto& run : r.modal) {
+    std::printf("  %s: %d modes (Sturm check %d = %d)\n", run.name.c_str(),
+                static_cast<int>(run.result.eigenvalues.size()), run.result.sturm_count,
+                run.result.sturm_expected);
+    std::printf("    mode  frequency_hz   eff.mass x/y/z fraction      residual\n");
+    for (Index i = 0; i < run.result.eigenvalues.size(); ++i) {
+      auto frac = [&](int d) {
+        return s.mass.free_mass(d) > 0 ? run.effective_mass(i, d) / s.mass.free_mass(d) : 0.0;
+      };
+      std::printf("    %4d  %12.5f   %5.3f %5.3f %5.3f   %9.2e\n", static_cast<int>(i + 1),
+                  run.result.frequencies_hz(i), frac(0), frac(1), frac(2),
+                  run.result.relative_residuals(i));
+    }
+  }
+}
+
+int run_guarded(const std::function<void()>& body) {
+  try {
+    body();
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << std::endl;
+    return 1;
+  } catch (const NumericalError& e) {
+    std::cerr << "numerical failure: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << std::endl;
+    return 3;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tmdfe: finite-element structural dynamics and vibration-absorber design"};
+  app.set_version_flag("--version", std::string("tmdfe ") + TMDFE_VERSION);
+  app.require_subcommand(1);
+
+  std::string case_path, out_dir;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "Run every analysis of a case file and write results");
+  run->add_option("CASE", case_path, "case file (YAML, format v1: docs/case-format.md)")
+      ->required();
+  run->add_option("-o,--output", out_dir, "output folder (default: results/<case name>)");
+  run->add_flag("-q,--quiet", quiet, "no progress messages");
+
+  std::string check_path;
+  auto* check = app.add_subcommand("check", "Validate a case file and its model, solve nothing");
+  check->add_option("CASE", check_path, "case file")->required();
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*check) {
+    return run_guarded([&] {
+      const study::Case c = study::read_case(check_path);
+      const study::BuiltModel m = study::build_model(c);
+      const study::System s = study::build_system(c, m);
+      std::printf("%s: ok (%d nodes, %d free DOF, %zu analyses)\n", check_path.c_str(),
+                  m.model.mesh.n_nodes(), s.constraints.n_reduced(), c.analyses.size());
+    });
+  }
+  return run_guarded([&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    const study::Case c = study::read_case(case_path);
+    if (out_dir.empty()) out_dir = "results/" + std::filesystem::path(case_path).stem().string();
+    study::Log log;
+    if (!quiet) log = log_line;
+    const study::BuiltModel m = study::build_model(c);
+    const study::System s = study::build_system(c, m);
+    const study::RunResults r = study::run_analyses(c, m, s, log);
+    const auto files = study::write_results(c, m, s, r, out_dir);
+    print_summary(c, m, s, r);
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("  results (%.2f s) in %s/: ", secs, out_dir.c_str());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      std::printf("%s%s", i ? ", " : "", files[i].filename().c_str());
+    }
+    std::printf("\n");
+  });
+}

@@ -1,1 +1,103 @@
-// placeholder
+#include "fem/constraints.h"
+
+#include <stdexcept>
+
+#include "fem/mass_element.h"
+
+namespace tmdfe::fem {
+
+Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
+  const Index n_nodes = model.mesh.n_nodes();
+  std::vector<Index> master_of(n_nodes, -1);
+  for (const RigidLink& l : model.links) {
+    if (master_of[l.slave] >= 0 && master_of[l.slave] != l.master) {
+      throw std::invalid_argument("node " + model.mesh.node_label(l.slave) +
+                                  " is tied rigidly to two different masters");
+    }
+    master_of[l.slave] = l.master;
+  }
+  for (const RigidLink& l : model.links) {
+    if (master_of[l.master] >= 0) {
+      throw std::invalid_argument("rigid link master " + model.mesh.node_label(l.master) +
+                                  " is itself tied to another node");
+    }
+  }
+
+  std::vector<char> used(n_nodes, 0);
+  for (const Beam& e : model.beams) used[e.n1] = used[e.n2] = 1;
+  for (const PointMass& p : model.masses) used[p.node] = 1;
+  for (const Spring& s : model.springs) {
+    used[s.n1] = 1;
+    if (s.n2 >= 0) used[s.n2] = 1;
+  }
+  for (const RigidLink& l : model.links) used[l.master] = used[l.slave] = 1;
+
+  std::vector<char> fixed(n_full_, 0);
+  for (const FixedDof& f : model.fixed) {
+    if (master_of[f.node] >= 0) {
+      throw std::invalid_argument("node " + model.mesh.node_label(f.node) +
+                                  " is rigidly tied to node " +
+                                  model.mesh.node_label(master_of[f.node]) +
+                                  "; support the body's reference node instead");
+    }
+    fixed[dof_index(f.node, f.component)] = 1;
+  }
+
+  // Number the independent DOFs: every DOF of a used, unslaved node that is not fixed.
+  std::vector<Index> reduced_of(n_full_, -1);
+  for (Index n = 0; n < n_nodes; ++n) {
+    if (!used[n] || master_of[n] >= 0) continue;
+    for (int c = 0; c < kDofsPerNode; ++c) {
+      const Index g = dof_index(n, c);
+      if (fixed[g]) continue;
+      reduced_of[g] = static_cast<Index>(master_dof_.size());
+      master_dof_.push_back(g);
+    }
+  }
+
+  std::vector<Triplet> t;
+  t.reserve(n_full_ + 9 * model.links.size());
+  for (Index n = 0; n < n_nodes; ++n) {
+    if (!used[n]) continue;
+    const Index m = master_of[n];
+    if (m < 0) {
+      for (int c = 0; c < kDofsPerNode; ++c) {
+        const Index g = dof_index(n, c);
+        if (reduced_of[g] >= 0) t.emplace_back(g, reduced_of[g], 1.0);
+      }
+      continue;
+    }
+    // u_s = u_m − skew(r) θ_m,  θ_s = θ_m,  r = x_s − x_m
+    const Mat3 S = skew(model.mesh.x(n) - model.mesh.x(m));
+    for (int i = 0; i < 3; ++i) {
+      const Index gu = dof_index(n, i), gr = dof_index(n, 3 + i);
+      const Index mu = reduced_of[dof_index(m, i)], mr = reduced_of[dof_index(m, 3 + i)];
+      if (mu >= 0) t.emplace_back(gu, mu, 1.0);
+      if (mr >= 0) t.emplace_back(gr, mr, 1.0);
+      for (int j = 0; j < 3; ++j) {
+        const Index mj = reduced_of[dof_index(m, 3 + j)];
+        if (mj >= 0 && S(i, j) != 0.0) t.emplace_back(gu, mj, -S(i, j));
+      }
+    }
+  }
+  T_.resize(n_full_, n_reduced());
+  T_.setFromTriplets(t.begin(), t.end());
+}
+
+SparseMatrix Constraints::reduce(const SparseMatrix& A) const {
+  SparseMatrix AT = A * T_;
+  SparseMatrix r = SparseMatrix(T_.transpose()) * AT;
+  return r;
+}
+
+Matrix Constraints::reduce_rhs(const Matrix& F) const { return T_.transpose() * F; }
+
+Matrix Constraints::expand(const Matrix& u_r) const { return T_ * u_r; }
+
+Matrix Constraints::restrict(const Matrix& u) const {
+  Matrix r(n_reduced(), u.cols());
+  for (Index i = 0; i < n_reduced(); ++i) r.row(i) = u.row(master_dof_[i]);
+  return r;
+}
+
+}  // namespace tmdfe::fem

@@ -1,1 +1,176 @@
-// placeholder
+#include "study/write_results.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_output.h"
+#include "mesh/vtu_writer.h"
+
+namespace tmdfe::study {
+
+namespace {
+
+using nlohmann::json;
+const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+json vec_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+json modal_json(const ModalRun& run, const System& s) {
+  const solver::ModalResult& r = run.result;
+  json modes = json::array();
+  for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+    json eff = json::object(), gamma = json::object(), frac = json::object();
+    for (int d = 0; d < 6; ++d) {
+      gamma[kDirections[d]] = run.participation(i, d);
+      eff[kDirections[d]] = run.effective_mass(i, d);
+      const double ref = s.mass.free_mass(d);
+      frac[kDirections[d]] = ref > 0 ? run.effective_mass(i, d) / ref : 0.0;
+    }
+    modes.push_back({{"index", i + 1},
+                     {"frequency_hz", r.frequencies_hz(i)},
+                     {"eigenvalue", r.eigenvalues(i)},
+                     {"relative_residual", r.relative_residuals(i)},
+                     {"participation_factor", gamma},
+                     {"effective_mass", eff},
+                     {"effective_mass_fraction", frac}});
+  }
+  json sums = json::object(), sum_frac = json::object();
+  for (int d = 0; d < 6; ++d) {
+    const double total = run.effective_mass.rows() ? run.effective_mass.col(d).sum() : 0.0;
+    sums[kDirections[d]] = total;
+    sum_frac[kDirections[d]] = s.mass.free_mass(d) > 0 ? total / s.mass.free_mass(d) : 0.0;
+  }
+  return {{"type", "modal"},
+          {"n_modes", r.eigenvalues.size()},
+          {"modes", modes},
+          {"effective_mass_sum", sums},
+          {"effective_mass_sum_fraction", sum_frac},
+          {"sturm_check",
+           {{"shift", r.sturm_shift},
+            {"eigenvalues_below_shift", r.sturm_count},
+            {"computed_below_shift", r.sturm_expected},
+            {"passed", r.sturm_count == r.sturm_expected}}},
+          {"solver",
+           {{"method", "Spectra shift-invert Lanczos on CHOLMOD factor of K - sigma*M"},
+            {"shift", r.shift_used},
+            {"iterations", r.n_iterations},
+            {"factorizations", r.n_factorizations},
+            {"seconds", run.seconds}}}};
+}
+
+void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "mode,frequency_hz,eigenvalue,relative_residual";
+  for (const char* d : kDirections) out << ",effective_mass_" << d;
+  out << '\n';
+  const auto& r = run.result;
+  for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+    out << i + 1 << ',' << r.frequencies_hz(i) << ',' << r.eigenvalues(i) << ','
+        << r.relative_residuals(i);
+    for (int d = 0; d < 6; ++d) out << ',' << run.effective_mass(i, d);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+/// Geometry for ParaView: beams and rigid links as lines, springs as lines (or a vertex
+/// for springs to ground), masses as vertices. cell_data "kind": 0 beam, 1 rigid link,
+/// 2 spring, 3 mass.
+mesh::VtuData model_geometry(const fem::Model& model) {
+  mesh::VtuData v;
+  v.points = model.mesh.coordinates();
+  mesh::VtuArray kind{"kind", 1, {}};
+  auto add = [&](mesh::VtkCell t, std::vector<Index> nodes, double k) {
+    v.cells.push_back({t, std::move(nodes)});
+    kind.values.push_back(k);
+  };
+  for (const auto& b : model.beams) add(mesh::VtkCell::line, {b.n1, b.n2}, 0);
+  for (const auto& l : model.links) add(mesh::VtkCell::line, {l.master, l.slave}, 1);
+  for (const auto& s : model.springs) {
+    if (s.n2 >= 0) add(mesh::VtkCell::line, {s.n1, s.n2}, 2);
+    else add(mesh::VtkCell::vertex, {s.n1}, 2);
+  }
+  for (const auto& p : model.masses) add(mesh::VtkCell::vertex, {p.node}, 3);
+  v.cell_data.push_back(std::move(kind));
+  return v;
+}
+
+void write_modes_vtu(const std::filesystem::path& path, const fem::Model& model,
+                     const ModalRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  const Index n = model.mesh.n_nodes();
+  for (Index i = 0; i < run.modes_full.cols(); ++i) {
+    char label[64];
+    std::snprintf(label, sizeof label, "mode %02d (%.4g Hz)", static_cast<int>(i + 1),
+                  run.result.frequencies_hz(i));
+    mesh::VtuArray u{std::string(label) + " displacement", 3, {}};
+    mesh::VtuArray th{std::string(label) + " rotation", 3, {}};
+    u.values.reserve(3 * n);
+    th.values.reserve(3 * n);
+    for (Index k = 0; k < n; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        u.values.push_back(run.modes_full(fem::dof_index(k, c), i));
+        th.values.push_back(run.modes_full(fem::dof_index(k, 3 + c), i));
+      }
+    }
+    v.point_data.push_back(std::move(u));
+    v.point_data.push_back(std::move(th));
+  }
+  mesh::write_vtu(path, v);
+}
+
+}  // namespace
+
+std::string modes_csv_name(const std::string& analysis_name) {
+  return analysis_name == "modal" ? "modes.csv" : analysis_name + "_modes.csv";
+}
+
+std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
+                                                 const System& s, const RunResults& r,
+                                                 const std::filesystem::path& dir) {
+  AtomicOutput out(dir);
+  std::vector<std::string> names;
+  json j;
+  j["tmdfe_version"] = TMDFE_VERSION;
+  j["case"] = c.file;
+  j["title"] = c.title;
+  j["units"] = "SI (m, kg, s, N, rad)";
+  j["model"] = {{"nodes", m.model.mesh.n_nodes()},
+                {"beam_elements", m.model.beams.size()},
+                {"springs", m.model.springs.size()},
+                {"point_masses", m.model.masses.size()},
+                {"rigid_links", m.model.links.size()},
+                {"dofs", s.constraints.n_full()},
+                {"free_dofs", s.constraints.n_reduced()},
+                {"stiffness_nonzeros", s.K.nonZeros()},
+                {"total_mass", s.mass.mass},
+                {"centre_of_mass", vec_json(s.mass.centre)},
+                {"assembly_seconds", s.seconds}};
+  json list = json::array();
+  for (const ModalRun& run : r.modal) {
+    j[run.name] = modal_json(run, s);
+    const std::string csv = modes_csv_name(run.name);
+    const std::string vtu = run.name + ".vtu";
+    j[run.name]["files"] = {{"modes_csv", csv}, {"mode_shapes_vtu", vtu}};
+    list.push_back({{"name", run.name}, {"type", "modal"}});
+    write_modes_csv(out.path(csv), run);
+    write_modes_vtu(out.path(vtu), m.model, run);
+    names.push_back(csv);
+    names.push_back(vtu);
+  }
+  j["analyses"] = list;
+  {
+    std::ofstream f(out.path("results.json"));
+    f << j.dump(2) << '\n';
+    if (!f) throw std::runtime_error("error writing results.json");
+  }
+  names.push_back("results.json");
+  out.commit();
+  std::vector<std::filesystem::path> paths;
+  for (const auto& n : names) paths.push_back(dir / n);
+  return paths;
+}
+
+}  // namespace tmdfe::study

@@ -1,0 +1,73 @@
+#pragma once
+/// \file The finite-element model: mesh plus element lists, rigid links and supports.
+/// Plain data; fem::assemble and fem::Constraints turn it into matrices. 6 DOF per node
+/// (ux uy uz rx ry rz); global DOF of (node, c) is 6·node + c.
+#include <string>
+#include <vector>
+
+#include "common/types.h"
+#include "fem/material.h"
+#include "fem/section.h"
+#include "mesh/mesh.h"
+
+namespace tmdfe::fem {
+
+inline constexpr int kDofsPerNode = 6;
+inline Index dof_index(Index node, int component) { return kDofsPerNode * node + component; }
+/// "ux", "uy", "uz", "rx", "ry", "rz".
+const char* dof_name(int component);
+
+struct Beam {
+  Index n1 = -1, n2 = -1;
+  Vec3 up = Vec3::UnitZ();
+  SectionProperties section;
+  Material material;
+  Index group = 0;  ///< the case-file member it came from
+};
+
+/// Rigid mass at a node, CG offset from it (a rigid body's own mass sits on its reference
+/// node at the CG with zero offset).
+struct PointMass {
+  Index node = -1;
+  double mass = 0.0;
+  Mat3 inertia = Mat3::Zero();  ///< about the mass's CG, global axes
+  Vec3 offset = Vec3::Zero();   ///< x_cg − x_node
+};
+
+/// Bushing between n1 and n2 (n2 = -1: to ground) at `location`, in local frame `frame`.
+struct Spring {
+  Index n1 = -1, n2 = -1;
+  Vec3 location = Vec3::Zero();
+  Mat3 frame = Mat3::Identity();  ///< rows = local axes in global coordinates
+  Vec6 k = Vec6::Zero();
+  Vec6 c = Vec6::Zero();
+};
+
+/// Slave node rigidly tied to a master node: u_s = u_m + θ_m × (x_s − x_m), θ_s = θ_m.
+struct RigidLink {
+  Index master = -1, slave = -1;
+};
+
+struct FixedDof {
+  Index node = -1;
+  int component = 0;
+};
+
+struct Model {
+  mesh::Mesh mesh;
+  std::vector<Beam> beams;
+  std::vector<PointMass> masses;
+  std::vector<Spring> springs;
+  std::vector<RigidLink> links;
+  std::vector<FixedDof> fixed;
+
+  Index n_dofs() const { return kDofsPerNode * mesh.n_nodes(); }
+  /// "node B, uz" for a global DOF.
+  std::string dof_label(Index dof) const;
+};
+
+/// Rigid-body motions of the whole model, n_dofs × 6: unit translations along x, y, z and
+/// unit rotations about x, y, z through `point`.
+Matrix rigid_body_modes(const mesh::Mesh& mesh, const Vec3& point);
+
+}  // namespace tmdfe::fem

@@ -1,0 +1,34 @@
+#pragma once
+/// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
+#include <string>
+#include <vector>
+
+#include "study/case.h"
+#include "study/read_case_names.h"
+#include "study/read_case_yaml.h"
+
+namespace tmdfe::study::detail {
+
+/// What the readers share: the case being filled and the names defined so far.
+struct CaseReader {
+  Case& c;
+  NameTable names;
+  std::vector<std::string> material_names, section_names;  ///< in file order
+};
+
+void read_materials(const Field& f, CaseReader& r);
+void read_sections(const Field& f, CaseReader& r);
+void read_nodes(const Field& f, CaseReader& r);
+void read_bodies(const Field& f, CaseReader& r);
+void read_node_sets(const Field& f, CaseReader& r);
+void read_members(const Field& f, CaseReader& r);
+void read_supports(const Field& f, CaseReader& r);
+void read_point_masses(const Field& f, CaseReader& r);
+void read_mounts(const Field& f, CaseReader& r);
+void read_analyses(const Field& f, CaseReader& r);
+
+/// [Ixx, Iyy, Izz] or a symmetric 3×3 tensor; positive semi-definite, principal moments
+/// satisfying the triangle inequality (kg·m²).
+Mat3 read_inertia(const Field& f);
+
+}  // namespace tmdfe::study::detail
