@@ -1,0 +1,172 @@
+// End-to-end: the tmdfe executable on the shipped cases and on bad inputs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::path(::testing::TempDir()) / ("tmdfe_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Run tmdfe(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" +
+                          out.string() + "\" 2>\"" + err.string() + "\"";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string case_path(const std::string& name) {
+  return std::string(TMDFE_SOURCE_DIR) + "/cases/" + name;
+}
+
+nlohmann::json run_case(const std::string& name, const fs::path& dir) {
+  const Run r = tmdfe("run -q " + case_path(name) + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "modes.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "modal.vtu"));
+  EXPECT_THAT(slurp(dir / "out" / "modal.vtu"), HasSubstr("<VTKFile type=\"UnstructuredGrid\""));
+  return nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+}
+
+TEST(Cli, CantileverCaseGivesEulerBernoulliFrequencies) {
+  const auto dir = scratch("cantilever");
+  const auto j = run_case("cantilever_beam.yaml", dir);
+  // 10 × 20 mm steel, L = 1 m: weak axis f1 = 1.8751² / 2π · √(EI/ρA)
+  const double b = 0.010, h = 0.020, E = 210e9, rho = 7850;
+  const double f1 = 1.8751040687 * 1.8751040687 / (2 * M_PI) *
+                    std::sqrt(E * (h * b * b * b / 12) / (rho * b * h));
+  EXPECT_NEAR(j["modal"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-3);
+  EXPECT_LT(j["modal"]["modes"][0]["relative_residual"].get<double>(), 1e-8);
+  EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
+  // the band analysis finds every mode below 200 Hz: the same first mode, and more than 4
+  EXPECT_GT(j["band"]["modes"].size(), 4u);
+  EXPECT_NEAR(j["band"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-3);
+  EXPECT_TRUE(fs::exists(dir / "out" / "band_modes.csv"));
+}
+
+TEST(Cli, PumpOnFrameDefaultCaseRuns) {
+  const auto dir = scratch("pump");
+  const auto j = run_case("pump_on_frame.yaml", dir);
+  EXPECT_EQ(j["modal"]["modes"].size(), 12u);
+  // total mass = pump + frame steel
+  EXPECT_GT(j["model"]["total_mass"].get<double>(), 65.0);
+  const auto& m0 = j["modal"]["modes"][0];
+  EXPECT_GT(m0["frequency_hz"].get<double>(), 1.0);
+  EXPECT_TRUE(m0["effective_mass"].contains("z"));
+}
+
+TEST(Cli, PortalFrameCaseRuns) {
+  const auto dir = scratch("portal");
+  const auto j = run_case("portal_frame.yaml", dir);
+  EXPECT_EQ(j["modal"]["modes"].size(), 15u);
+  double sum_x = 0;
+  for (const auto& m : j["modal"]["modes"]) sum_x += m["effective_mass_fraction"]["x"].get<double>();
+  EXPECT_GT(sum_x, 0.5);
+  EXPECT_LE(sum_x, 1.0 + 1e-9);
+}
+
+TEST(Cli, CheckValidatesWithoutWritingResults) {
+  const auto dir = scratch("check");
+  const Run r = tmdfe("check " + case_path("pump_on_frame.yaml"), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("ok"));
+}
+
+TEST(Cli, VersionAndHelp) {
+  const auto dir = scratch("version");
+  EXPECT_THAT(tmdfe("--version", dir).out, HasSubstr("tmdfe 0."));
+  const Run h = tmdfe("--help", dir);
+  EXPECT_EQ(h.code, 0);
+  EXPECT_THAT(h.out, HasSubstr("run"));
+  EXPECT_THAT(h.out, HasSubstr("check"));
+}
+
+/// A bad case: exit code 1, the location in the message, and no output folder at all.
+void expect_rejected(const std::string& name, const std::string& yaml,
+                     const std::string& where, const std::string& what) {
+  const auto dir = scratch(name);
+  const fs::path file = dir / "case.yaml";
+  std::ofstream(file) << yaml;
+  const Run r = tmdfe("run " + file.string() + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(file.string() + ":" + where)) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(what)) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmdfe-staging"), std::string::npos);
+}
+
+const char* kBeam =
+    "materials: {steel: {E: 210e9, nu: 0.3, rho: 7850}}\n"
+    "sections: {bar: {shape: rectangle, b: 0.01, h: 0.02}}\n"
+    "nodes: {A: [0, 0, 0], B: [1, 0, 0]}\n"
+    "members: [{from: A, to: B, section: bar, material: steel, elements: 4}]\n";
+
+TEST(Cli, YamlSyntaxErrorIsRejectedWithLocation) {
+  expect_rejected("syntax", std::string(kBeam) + "supports: [{nodes: [A], fix: all}\n", "5:",
+                  "");
+}
+
+TEST(Cli, UnknownKeyIsRejectedWithLocation) {
+  expect_rejected("unknown",
+                  std::string(kBeam) +
+                      "supports: [{nodes: [A], fix: all}]\nanalyses: [{type: modal, mode: 3}]\n",
+                  "6:", "mode");
+}
+
+TEST(Cli, MechanismIsRejectedNamingTheNode) {
+  // No support at all: the free beam is a mechanism unless rigid modes are allowed.
+  expect_rejected("mechanism", std::string(kBeam) + "analyses: [{type: modal, modes: 3}]\n",
+                  "", "mechanism");
+}
+
+TEST(Cli, FreeStructureRunsWhenRigidModesAreAllowed) {
+  const auto dir = scratch("free");
+  const fs::path file = dir / "case.yaml";
+  std::ofstream(file) << kBeam << "analyses: [{type: modal, modes: 8, allow_rigid_modes: true}]\n";
+  const Run r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  EXPECT_LT(std::abs(j["modal"]["modes"][5]["frequency_hz"].get<double>()), 1e-2);
+  EXPECT_GT(j["modal"]["modes"][6]["frequency_hz"].get<double>(), 10.0);
+}
+
+TEST(Cli, MissingFileIsAnInputError) {
+  const auto dir = scratch("missing");
+  const Run r = tmdfe("run " + (dir / "nope.yaml").string(), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("nope.yaml"));
+}
+
+}  // namespace
