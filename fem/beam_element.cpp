@@ -57,14 +57,18 @@ void bending_mass(double rhoA, double rhoI, double L, double phi, double b[4][4]
   const double r12 = (1.0 / 10.0 - p / 2.0) * L;
   const double r22 = (2.0 / 15.0 + p / 6.0 + p2 / 3.0) * L * L;
   const double r24 = (-1.0 / 30.0 - p / 6.0 + p2 / 6.0) * L * L;
-  const double t[4][4] = {{t11, t12, t13, t14},
-                          {t12, t22, -t14, t24},
-                          {t13, -t14, t11, -t12},
-                          {t14, t24, -t12, t22}};
-  const double r[4][4] = {{r11, r12, -r11, r12},
-                          {r12, r22, -r12, r24},
-                          {-r11, -r12, r11, -r12},
-                          {r12, r24, -r12, r22}};
+  const double t[4][4] = {
+      {t11, t12, t13, t14},
+      {t12, t22, -t14, t24},
+      {t13, -t14, t11, -t12},
+      {t14, t24, -t12, t22},
+  };
+  const double r[4][4] = {
+      {r11, r12, -r11, r12},
+      {r12, r22, -r12, r24},
+      {-r11, -r12, r11, -r12},
+      {r12, r24, -r12, r22},
+  };
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) b[i][j] = ct * t[i][j] + cr * r[i][j];
   }

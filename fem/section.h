@@ -16,7 +16,7 @@ struct SectionProperties {
 };
 
 /// Solid rectangle b (along y) × h (along z). Cowper (1966): κ = 10(1+ν)/(12+11ν);
-/// torsion J by Roark's series approximation (error < 0.1 % for any aspect ratio).
+/// torsion J by Roark's series approximation (within 0.5 % of the exact series).
 SectionProperties rectangle_section(double b, double h, double nu);
 /// Solid circle of diameter d. Cowper: κ = 6(1+ν)/(7+6ν); J = π d⁴/32.
 SectionProperties circle_section(double d, double nu);

@@ -2,15 +2,14 @@
 // integration, and dense cantilever frequencies against Euler–Bernoulli and Timoshenko theory.
 #include "fem/beam_element.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace tmdfe::fem {
 namespace {
@@ -229,10 +228,8 @@ PlaneShapes plane_shapes(double xi, double L, double phi) {
          L * mu * (xi * xi * xi - (2 + phi / 2) * xi * xi + (1 + phi / 2) * xi),
          mu * (-2 * xi * xi * xi + 3 * xi * xi + phi * xi),
          L * mu * (xi * xi * xi - (1 - phi / 2) * xi * xi - phi / 2 * xi)};
-  f.dN = {mu * (6 * xi * xi - 6 * xi - phi) / L,
-          mu * (3 * xi * xi - (4 + phi) * xi + 1 + phi / 2),
-          mu * (-6 * xi * xi + 6 * xi + phi) / L,
-          mu * (3 * xi * xi - (2 - phi) * xi - phi / 2)};
+  f.dN = {mu * (6 * xi * xi - 6 * xi - phi) / L, mu * (3 * xi * xi - (4 + phi) * xi + 1 + phi / 2),
+          mu * (-6 * xi * xi + 6 * xi + phi) / L, mu * (3 * xi * xi - (2 - phi) * xi - phi / 2)};
   f.P = {6 * mu / L * (xi * xi - xi), mu * (3 * xi * xi - (4 + phi) * xi + 1 + phi),
          -6 * mu / L * (xi * xi - xi), mu * (3 * xi * xi - (2 - phi) * xi)};
   f.dP = {6 * mu / (L * L) * (2 * xi - 1), mu * (6 * xi - 4 - phi) / L,
@@ -242,7 +239,7 @@ PlaneShapes plane_shapes(double xi, double L, double phi) {
 
 TEST(BeamElement, MatchesShapeFunctionIntegration) {
   const SectionProperties s = rectangle_section(0.06, 0.1, 0.3);
-  const double L = 0.3, E = kSteel.E, G = kSteel.G(), rho = kSteel.rho;
+  const double L = 0.2, E = kSteel.E, G = kSteel.G(), rho = kSteel.rho;
   const double phi_y = 12 * E * s.Iz / (G * s.Asy * L * L);
   const double phi_z = 12 * E * s.Iy / (G * s.Asz * L * L);
   ASSERT_GT(phi_z, 0.5);  // the Φ terms are exercised
@@ -310,10 +307,15 @@ enum class Group { axial, torsion, bend_y, bend_z };  // bend_y: deflection v (u
 
 Group dof_group(int local) {
   switch (local) {
-    case 0: return Group::axial;
-    case 3: return Group::torsion;
-    case 1: case 5: return Group::bend_y;
-    default: return Group::bend_z;  // 2, 4
+    case 0:
+      return Group::axial;
+    case 3:
+      return Group::torsion;
+    case 1:
+    case 5:
+      return Group::bend_y;
+    default:
+      return Group::bend_z;  // 2, 4
   }
 }
 
@@ -367,8 +369,7 @@ PlaneFrequencies cantilever_frequencies(int n, double L, const SectionProperties
   return out;
 }
 
-constexpr std::array<double, 4> kBetaL = {1.8751040687, 4.6940911330, 7.8547574382,
-                                          10.995540735};
+constexpr std::array<double, 4> kBetaL = {1.8751040687, 4.6940911330, 7.8547574382, 10.995540735};
 
 TEST(BeamElement, SlenderCantileverMatchesEulerBernoulli) {
   // Steel 10 (y) × 20 (z) mm, L = 1 m, 20 elements. Euler–Bernoulli theory has neither shear
@@ -414,11 +415,11 @@ struct TimoshenkoBeam {
     const double ch = std::cosh(al * L), sh = std::sinh(al * L);
     const double co = std::cos(be * L), si = std::sin(be * L);
     Eigen::Matrix4d D;
-    D << 1, 0, 1, 0,                                   //
-        0, qa / al, 0, -qb / be,                       //
-        qa * ch, qa * sh, qb * co, qb * si,            //
-        sh / al, ch / al, si / be, -co / be;           // (w' − ψ)(L) / (−σ)
-    return D.determinant() / (ch * ch);  // scaled against the cosh growth
+    D << 1, 0, 1, 0,                          //
+        0, qa / al, 0, -qb / be,              //
+        qa * ch, qa * sh, qb * co, qb * si,   //
+        sh / al, ch / al, si / be, -co / be;  // (w' − ψ)(L) / (−σ)
+    return D.determinant() / (ch * ch);       // scaled against the cosh growth
   }
   /// The first n roots in (0, min(ω_max, ω_c)), by sign changes on a fine grid + bisection.
   std::vector<double> roots(int n, double omega_max) const {
@@ -432,7 +433,12 @@ struct TimoshenkoBeam {
         double a = lo, b = hi, fa = flo;
         for (int it = 0; it < 200 && b - a > 1e-14 * b; ++it) {
           const double m = 0.5 * (a + b), fm = det(m);
-          if ((fa < 0) == (fm < 0)) a = m, fa = fm; else b = m;
+          if ((fa < 0) == (fm < 0)) {
+            a = m;
+            fa = fm;
+          } else {
+            b = m;
+          }
         }
         out.push_back(0.5 * (a + b));
       }
@@ -471,10 +477,19 @@ TEST(BeamElement, ThickCantileverMatchesTimoshenkoTheory) {
                 i + 1, f.y[i] / ry[i] - 1, f.z[i] / rz[i] - 1, rz[i] / eb_z);
     EXPECT_NEAR(f.y[i] / ry[i], 1.0, 1e-2) << "x-y plane mode " << i + 1;
     EXPECT_NEAR(f.z[i] / rz[i], 1.0, 1e-2) << "x-z plane mode " << i + 1;
+    // Conforming Rayleigh–Ritz (consistent mass, exact-stiffness shape functions): the
+    // element frequencies bound the exact ones from above.
+    EXPECT_GT(f.y[i], ry[i] * (1 - 1e-10));
+    EXPECT_GT(f.z[i], rz[i] * (1 - 1e-10));
   }
   // The reference differs from Euler–Bernoulli by far more than the tolerance.
   const double eb3 = kBetaL[2] * kBetaL[2] * std::sqrt(E * s.Iy / (rho * s.A));
   EXPECT_LT(rz[2] / eb3, 0.9);
+  // And the element converges to it: doubling the mesh cuts the mode-4 error at least 3×.
+  const PlaneFrequencies f40 = cantilever_frequencies(40, L, s, s, false);
+  ASSERT_GE(f40.z.size(), 4u);
+  std::printf("Timoshenko mode 4, plane z, 40 elements: err %+.2e\n", f40.z[3] / rz[3] - 1);
+  EXPECT_LT(f40.z[3] / rz[3] - 1, (f.z[3] / rz[3] - 1) / 3);
 }
 
 }  // namespace

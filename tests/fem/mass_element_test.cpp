@@ -1,9 +1,9 @@
 // Point mass with offset CG: kinetic energy, parallel axes, definiteness, sign convention.
 #include "fem/mass_element.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace tmdfe::fem {
 namespace {

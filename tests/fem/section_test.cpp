@@ -1,10 +1,10 @@
 // Section library against hand-computed values and closed-form limits.
 #include "fem/section.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace tmdfe::fem {
 namespace {

@@ -1,9 +1,9 @@
 // Bushing element: rigid-body modes, hand cases, rotated frames, ground spring.
 #include "fem/spring_element.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "fem/mass_element.h"
 
@@ -96,7 +96,7 @@ TEST(SpringElement, RotatedFrameActsAlongLocalAxes) {
   const Mat3 kr = Q.transpose() * k.tail<3>().asDiagonal() * Q;
   EXPECT_LT((K.block<3, 3>(0, 0) - kt).norm(), 1e-9 * k.maxCoeff());
   EXPECT_LT((K.block<3, 3>(3, 3) - kr).norm(), 1e-9 * k.maxCoeff());
-  EXPECT_LT(K.block<3, 3>(0, 3).norm(), 1e-9 * k.maxCoeff());
+  EXPECT_LT((K.block<3, 3>(0, 3)).norm(), 1e-9 * k.maxCoeff());
 }
 
 TEST(SpringElement, StrainEnergyOfRelativeMotionAtPoint) {
@@ -111,8 +111,8 @@ TEST(SpringElement, StrainEnergyOfRelativeMotionAtPoint) {
     const Vec3 u2 = random_vec(gen), t2 = random_vec(gen);
     const Vec3 du = R * ((u2 + t2.cross(P - x2)) - (u1 + t1.cross(P - x1)));
     const Vec3 dt = R * (t2 - t1);
-    const double U_exact = 0.5 * (du.cwiseProduct(du).dot(k.head<3>()) +
-                                  dt.cwiseProduct(dt).dot(k.tail<3>()));
+    const double U_exact =
+        0.5 * (du.cwiseProduct(du).dot(k.head<3>()) + dt.cwiseProduct(dt).dot(k.tail<3>()));
     Eigen::Matrix<double, 12, 1> q;
     q << u1, t1, u2, t2;
     EXPECT_NEAR(0.5 * q.dot(K * q), U_exact, 1e-10 * U_exact);
