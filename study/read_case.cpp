@@ -46,8 +46,10 @@ YAML::Node load_document(const std::string& path) {
     throw InputError(where.str() + ": YAML syntax error: " + e.msg);
   }
   if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
-    throw InputError(path + ":1:1: the case file is empty; expected a mapping with the "
-                     "top-level keys " + std::string(kTopKeys));
+    throw InputError(path +
+                     ":1:1: the case file is empty; expected a mapping with the "
+                     "top-level keys " +
+                     std::string(kTopKeys));
   }
   if (docs.size() > 1) {
     const YAML::Mark m = docs[1].Mark();
@@ -66,8 +68,7 @@ Case read_case(const std::string& path) {
   // Field keeps a pointer to the file name: c.file must not move while fields live.
   const Field root = Field::root(c.file, doc);
   if (!root.is_map()) {
-    root.fail("the top level is " +
-              (root.is_list() ? std::string("a list") : "'" + root.shown() + "'") +
+    root.fail("the top level is " + (root.is_list() ? "a list" : root.shown()) +
               "; expected a mapping with the top-level keys " + kTopKeys);
   }
   const MapField top(root, "a mapping");
@@ -77,7 +78,7 @@ Case read_case(const std::string& path) {
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
   }
-  if (auto f = top.find("title")) c.title = detail::text(*f, "a line of text");
+  if (auto f = top.find("title"); f && !f->is_null()) c.title = detail::text(*f, "a line of text");
 
   detail::CaseReader r{c, {}, {}, {}};
   const auto read = [&](const char* key, void (*reader)(const Field&, detail::CaseReader&)) {

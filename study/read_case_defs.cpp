@@ -1,10 +1,9 @@
 /// \file Readers for the definitions: materials, sections, nodes, bodies (with inertia),
 /// analyses.
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <set>
-
-#include <Eigen/Eigenvalues>
 
 #include "study/read_case_parts.h"
 
@@ -65,8 +64,10 @@ void read_section(const MapField& m, SectionDef& s) {
   } else {
     const std::vector<std::string> shapes = {"rectangle",   "circle",    "tube",
                                              "rect_hollow", "i_section", "general"};
-    shape_f.fail("'" + shape + "'; expected one of: rectangle, circle, tube, rect_hollow, "
-                 "i_section, general." + did_you_mean(shape, shapes));
+    shape_f.fail("'" + shape +
+                 "'; expected one of: rectangle, circle, tube, rect_hollow, "
+                 "i_section, general." +
+                 did_you_mean(shape, shapes));
   }
 }
 
@@ -130,10 +131,10 @@ Mat3 read_inertia(const Field& f) {
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
       if (std::abs(I(i, j) - I(j, i)) > 1e-9 * scale) {
-        f.fail("not symmetric: row " + std::to_string(i + 1) + " column " +
-               std::to_string(j + 1) + " is " + fmt(I(i, j)) + " but row " +
-               std::to_string(j + 1) + " column " + std::to_string(i + 1) + " is " +
-               fmt(I(j, i)) + "; expected a symmetric inertia tensor");
+        f.fail("not symmetric: row " + std::to_string(i + 1) + " column " + std::to_string(j + 1) +
+               " is " + fmt(I(i, j)) + " but row " + std::to_string(j + 1) + " column " +
+               std::to_string(i + 1) + " is " + fmt(I(j, i)) +
+               "; expected a symmetric inertia tensor");
       }
     }
   }
@@ -143,11 +144,13 @@ Mat3 read_inertia(const Field& f) {
   const Vec3 l = eig.eigenvalues();
   const std::string moments = fmt(l(0)) + ", " + fmt(l(1)) + ", " + fmt(l(2)) + " kg*m^2";
   if (l(0) < -1e-9 * scale) {
-    f.fail("principal moments " + moments + "; expected a positive semi-definite inertia "
+    f.fail("principal moments " + moments +
+           "; expected a positive semi-definite inertia "
            "(all principal moments >= 0)");
   }
   if (l(2) > (l(0) + l(1)) * (1 + 1e-3)) {
-    f.fail("principal moments " + moments + "; expected each to be at most the sum of the "
+    f.fail("principal moments " + moments +
+           "; expected each to be at most the sum of the "
            "other two (triangle inequality of a physical body)");
   }
   return I;
@@ -202,7 +205,8 @@ void read_analyses(const Field& f, CaseReader& r) {
         nf->fail("'" + a.name + "'; expected a name of letters, digits, '_' and '-'");
       }
       if (!used.insert(a.name).second) {
-        nf->fail("'" + a.name + "' is already the name of an earlier analysis; expected "
+        nf->fail("'" + a.name +
+                 "' is already the name of an earlier analysis; expected "
                  "unique analysis names");
       }
     } else {
@@ -216,8 +220,9 @@ void read_analyses(const Field& f, CaseReader& r) {
     }
     if (auto bf = m.find("band_hz")) {
       if (modes) {
-        bf->fail("given together with modes; expected either modes (the lowest n) or "
-                 "band_hz (all modes in [f1, f2]), not both");
+        bf->fail(
+            "given together with modes; expected either modes (the lowest n) or "
+            "band_hz (all modes in [f1, f2]), not both");
       }
       const std::vector<double> b = numbers(*bf, {2}, "a band [f1, f2]", "Hz");
       const std::vector<Field> bi = bf->items("");
@@ -227,8 +232,9 @@ void read_analyses(const Field& f, CaseReader& r) {
     }
     if (auto sf = m.find("shift_hz")) {
       if (d.band_hz) {
-        sf->fail("given together with band_hz; a shift applies to the lowest-n search "
-                 "(modes) only");
+        sf->fail(
+            "given together with band_hz; a shift applies to the lowest-n search "
+            "(modes) only");
       }
       d.shift_hz = non_negative(*sf, "shift_hz", "Hz");
     }

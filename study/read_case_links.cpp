@@ -1,7 +1,9 @@
 /// \file Readers for what refers to points: node sets, members, supports, point masses,
 /// mounts.
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "study/read_case_parts.h"
 
@@ -37,17 +39,12 @@ Vec3 direction(const Field& f, std::string_view what) {
 }
 
 /// Stiffness or damping values: 3 (translational; rotational ones are 0) or 6, all >= 0.
-Vec6 six_values(const Field& f, std::string_view symbol, std::string_view units) {
-  const std::vector<double> v =
-      numbers(f, {3, 6}, "[" + std::string(symbol) + "x, " + std::string(symbol) + "y, " +
-                             std::string(symbol) + "z] or [.., " + std::string(symbol) +
-                             "rx, " + std::string(symbol) + "ry, " + std::string(symbol) +
-                             "rz]",
-              units);
-  const std::vector<Field> items = f.items("");
+Vec6 six_values(const Field& f, const char* what, const char* units) {
+  const std::vector<double> v = numbers(f, {3, 6}, what, units);
+  const std::vector<Field> items = f.items(what);
   Vec6 out = Vec6::Zero();
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!(v[i] >= 0)) items[i].fail_expected(">= 0 (" + std::string(units) + ")");
+    if (!(v[i] >= 0)) items[i].fail_expected(std::string(">= 0 (") + units + ")");
     out(static_cast<Eigen::Index>(i)) = v[i];
   }
   return out;
@@ -60,7 +57,7 @@ Mat3 read_frame(const Field& f) {
   const Vec3 x = direction(xf, "the local x axis [x, y, z]").normalized();
   const Vec3 z = direction(zf, "the local z axis [x, y, z]").normalized();
   if (std::abs(x.dot(z)) > kOrthogonal) {
-    const double deg = std::acos(std::clamp(x.dot(z), -1.0, 1.0)) * 180 / M_PI;
+    const double deg = std::acos(std::clamp(x.dot(z), -1.0, 1.0)) * 180 / std::numbers::pi;
     zf.fail(fmt(vec3(zf, "", "")) + " is at " + fmt(deg) + " degrees to frame.x " +
             fmt(vec3(xf, "", "")) + "; expected a local z axis orthogonal to x");
   }
@@ -141,8 +138,8 @@ void read_members(const Field& f, CaseReader& r) {
       d.up = direction(*uf, "the up direction [x, y, z]");
       d.up_given = true;
       if (d.up.normalized().cross(e).norm() < kParallel) {
-        uf->fail(fmt(d.up) + " is parallel to the member ('" + d.from.name + "' -> '" +
-                 d.to.name + "', direction " + fmt(e) +
+        uf->fail(fmt(d.up) + " is parallel to the member ('" + d.from.name + "' -> '" + d.to.name +
+                 "', direction " + fmt(e) +
                  "); expected an up direction not parallel to the member");
       }
     } else {
@@ -172,7 +169,7 @@ void read_supports(const Field& f, CaseReader& r) {
     const Field ff = m.require("fix");
     const std::string rule = "all, or a list of ux, uy, uz, rx, ry, rz";
     if (ff.is_scalar()) {
-      if (ff.node().Scalar() != "all") ff.fail("'" + ff.shown() + "'; expected " + rule);
+      if (ff.node().Scalar() != "all") ff.fail_expected(rule);
       d.fix.fill(true);
     } else {
       const std::vector<Field> dofs = ff.items(rule);
@@ -182,8 +179,7 @@ void read_supports(const Field& f, CaseReader& r) {
         const std::string s = text(dof, "a DOF name (ux, uy, uz, rx, ry, rz)");
         const auto it = std::find(known.begin(), known.end(), s);
         if (it == known.end()) {
-          dof.fail("'" + s + "'; expected one of ux, uy, uz, rx, ry, rz." +
-                   did_you_mean(s, known));
+          dof.fail("'" + s + "'; expected one of ux, uy, uz, rx, ry, rz." + did_you_mean(s, known));
         }
         bool& fixed = d.fix[static_cast<std::size_t>(it - known.begin())];
         if (fixed) dof.fail("'" + s + "' is listed twice; expected each DOF once");
@@ -229,24 +225,29 @@ void read_mounts(const Field& f, CaseReader& r) {
     }
     if (!ground[0] && !ground[1]) {
       if (p[0].name == p[1].name) {
-        ends[1].fail("'" + p[1].name + "' is also the mount's first point; expected two "
+        ends[1].fail("'" + p[1].name +
+                     "' is also the mount's first point; expected two "
                      "different points (or ground)");
       }
       if (!info[0]->body.empty() && info[0]->body == info[1]->body) {
         ends[1].fail("'" + p[1].name + "' and '" + p[0].name + "' are both on body '" +
-                     info[0]->body + "', which is rigid; expected points of two different "
+                     info[0]->body +
+                     "', which is rigid; expected points of two different "
                      "bodies or of a body and the structure");
       }
     }
     d.a = ground[0] ? p[1] : p[0];
     if (!ground[0] && !ground[1]) d.b = p[1];
     const Field kf = m.require("k");
-    d.k = six_values(kf, "k", "N/m, N*m/rad");
+    d.k = six_values(kf, "[kx, ky, kz] or [kx, ky, kz, krx, kry, krz]", "N/m, N*m/rad");
     if (!(d.k.maxCoeff() > 0)) {
-      kf.fail("all zero; expected at least one stiffness > 0 (a mount without stiffness "
-              "connects nothing)");
+      kf.fail(
+          "all zero; expected at least one stiffness > 0 (a mount without stiffness "
+          "connects nothing)");
     }
-    if (auto cf = m.find("c")) d.c = six_values(*cf, "c", "N*s/m, N*m*s/rad");
+    if (auto cf = m.find("c")) {
+      d.c = six_values(*cf, "[cx, cy, cz] or [cx, cy, cz, crx, cry, crz]", "N*s/m, N*m*s/rad");
+    }
     if (auto ff = m.find("frame")) d.frame = read_frame(*ff);
     if (auto lf = m.find("location")) d.location = vec3(*lf, "the spring location [x, y, z]", "m");
     r.c.mounts.push_back(d);

@@ -8,19 +8,26 @@ namespace {
 
 std::string kind_name(NameKind k) {
   switch (k) {
-    case NameKind::node: return "node";
-    case NameKind::body: return "body";
-    case NameKind::body_point: return "body point";
-    case NameKind::node_set: return "node set";
+    case NameKind::node:
+      return "node";
+    case NameKind::body:
+      return "body";
+    case NameKind::body_point:
+      return "body point";
+    case NameKind::node_set:
+      return "node set";
   }
   return "name";
 }
 
 std::string expected_kinds(RefUse use) {
   switch (use) {
-    case RefUse::support: return "node, body, body point or node set";
-    case RefUse::mount: return "node, body, body point or 'ground'";
-    default: return "node, body or body point";
+    case RefUse::support:
+      return "node, body, body point or node set";
+    case RefUse::mount:
+      return "node, body, body point or 'ground'";
+    default:
+      return "node, body or body point";
   }
 }
 
@@ -42,17 +49,16 @@ void NameTable::add(const std::string& name, const NameInfo& info) {
     const NameInfo& here = info_later ? info : old;
     const NameInfo& there = info_later ? old : info;
     fail_at(here.where, here.path,
-            "'" + name + "' is already the name of a " + kind_name(there.kind) + " (" +
-                there.path + " at line " + std::to_string(there.where.line) +
+            "'" + name + "' is already the name of a " + kind_name(there.kind) + " (" + there.path +
+                " at line " + std::to_string(there.where.line) +
                 "); node, body and node set names must all be different");
   }
   table_.emplace(name, info);
   order_.push_back(name);
 }
 
-void NameTable::add_body_point(const std::string& body, const std::string& point,
-                               const Vec3& x, const SourceLocation& where,
-                               const std::string& path) {
+void NameTable::add_body_point(const std::string& body, const std::string& point, const Vec3& x,
+                               const SourceLocation& where, const std::string& path) {
   const std::string name = body + "." + point;
   table_.emplace(name, NameInfo{NameKind::body_point, x, body, where, path});
   order_.push_back(name);
@@ -71,8 +77,7 @@ std::vector<std::string> NameTable::names_of(std::initializer_list<NameKind> kin
   return out;
 }
 
-const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref,
-                                   bool* ground) const {
+const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bool* ground) const {
   const std::string name = text(f, "a " + expected_kinds(use) + " name");
   ref.where = f.where();
   ref.name = name;
@@ -95,8 +100,8 @@ const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref,
     }
     const NameInfo* b = find(body);
     if (!b || b->kind != NameKind::body) {
-      const std::string what = b ? " is a " + kind_name(b->kind) + ", not a body"
-                                 : " is not a known body";
+      const std::string what =
+          b ? " is a " + kind_name(b->kind) + ", not a body" : " is not a known body";
       f.fail("'" + name + "': '" + body + "'" + what +
              known_list(body, names_of({NameKind::body}), "known bodies",
                         "the case defines no bodies"));

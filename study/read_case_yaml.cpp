@@ -36,6 +36,14 @@ char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' +
 
 bool is_quoted(const Field& f) { return f.is_scalar() && f.node().Tag() == "!"; }
 
+/// A finite number written as YAML plain scalar text ("+1.5e3", ".5"; not ".inf", "0x10").
+bool parse_number(std::string_view s, double& v) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(v);
+}
+
 }  // namespace
 
 Field::Field(const std::string& file, YAML::Node node, std::string path, SourceLocation where)
@@ -51,7 +59,9 @@ std::string Field::shown() const {
   if (is_null()) return "no value";
   if (is_list()) return "a list of " + std::to_string(node_.size());
   if (is_map()) return "a mapping";
-  return node_.Scalar();
+  double v = 0;
+  if (node_.Tag() != "!" && parse_number(node_.Scalar(), v)) return node_.Scalar();
+  return std::string("'").append(node_.Scalar()).append("'");
 }
 
 std::vector<Field> Field::items(std::string_view what) const {
@@ -86,8 +96,8 @@ Field Field::child(const std::string& key, const YAML::Node& key_node,
 MapField::MapField(const Field& f, std::string_view what, bool null_is_empty) : field_(f) {
   if (null_is_empty && f.is_null()) return;
   if (!f.is_map()) f.fail_expected(std::string(what));
-  for (auto it = f.node().begin(); it != f.node().end(); ++it) {
-    const YAML::Node& k = it->first;
+  for (const auto& kv : f.node()) {
+    const YAML::Node k = kv.first;
     const SourceLocation kw = location(f.file(), k.Mark());
     const Field key_field(f.file(), k, f.path(), kw.line ? kw : f.where());
     if (!k.IsScalar()) key_field.fail("a key that is " + key_field.shown() + "; expected a name");
@@ -95,11 +105,10 @@ MapField::MapField(const Field& f, std::string_view what, bool null_is_empty) : 
     for (const Entry& e : entries_) {
       if (e.key == key) {
         Field(f.file(), k, path_of(key), key_field.where())
-            .fail("duplicate key (first given at line " + std::to_string(e.key_where.line) +
-                  ")");
+            .fail("duplicate key (first given at line " + std::to_string(e.key_where.line) + ")");
       }
     }
-    entries_.push_back({key, key_field.where(), f.child(key, k, it->second)});
+    entries_.push_back({key, key_field.where(), f.child(key, k, kv.second)});
   }
 }
 
@@ -108,8 +117,7 @@ void MapField::allow_only(std::initializer_list<std::string_view> keys) const {
     if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) continue;
     std::vector<std::string> allowed(keys.begin(), keys.end());
     Field(field_.file(), YAML::Node(), path_of(e.key), e.key_where)
-        .fail("unknown key; allowed keys: " + join(allowed) + "." +
-              did_you_mean(e.key, allowed));
+        .fail("unknown key; allowed keys: " + join(allowed) + "." + did_you_mean(e.key, allowed));
   }
 }
 
@@ -122,8 +130,7 @@ std::optional<Field> MapField::find(std::string_view key) const {
 
 Field MapField::require(std::string_view key) const {
   if (auto f = find(key)) return *f;
-  Field(field_.file(), YAML::Node(), path_of(key), field_.where())
-      .fail("required key is missing");
+  Field(field_.file(), YAML::Node(), path_of(key), field_.where()).fail("required key is missing");
 }
 
 Field MapField::key(const Entry& e) const {
@@ -138,14 +145,9 @@ double number(const Field& f, std::string_view unit) {
   const std::string expected =
       "a number" + (unit.empty() ? std::string() : " (" + std::string(unit) + ")");
   if (!f.is_scalar()) f.fail_expected(expected);
-  if (is_quoted(f)) f.fail("'" + f.shown() + "' is quoted text; expected " + expected);
-  std::string_view s = f.node().Scalar();
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (is_quoted(f)) f.fail(f.shown() + " is quoted text; expected " + expected);
   double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || !std::isfinite(v)) {
-    f.fail("'" + f.shown() + "'; expected " + expected);
-  }
+  if (!parse_number(f.node().Scalar(), v)) f.fail_expected(expected);
   return v;
 }
 
@@ -163,13 +165,13 @@ double non_negative(const Field& f, std::string_view symbol, std::string_view un
 
 int integer(const Field& f) {
   if (!f.is_scalar()) f.fail_expected("an integer");
-  if (is_quoted(f)) f.fail("'" + f.shown() + "' is quoted text; expected an integer");
+  if (is_quoted(f)) f.fail(f.shown() + " is quoted text; expected an integer");
   std::string_view s = f.node().Scalar();
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || s.empty()) {
-    f.fail("'" + f.shown() + "'; expected an integer");
+    f.fail_expected("an integer");
   }
   return v;
 }
@@ -208,8 +210,8 @@ Vec3 vec3(const Field& f, std::string_view what, std::string_view unit) {
 bool is_valid_name(std::string_view s) {
   if (s.empty()) return false;
   return std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
 }
 
@@ -220,8 +222,10 @@ void check_name(const Field& f, const std::string& name, std::string_view what) 
            "its point)");
   }
   if (name == "ground") {
-    f.fail("'ground' is reserved (it means the fixed ground in mounts.between); choose "
-           "another " + std::string(what) + " name");
+    f.fail(
+        "'ground' is reserved (it means the fixed ground in mounts.between); choose "
+        "another " +
+        std::string(what) + " name");
   }
 }
 
@@ -232,7 +236,9 @@ std::string fmt(double v) {
 }
 
 std::string fmt(const Vec3& v) {
-  return "[" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + "]";
+  std::string out = "[";
+  out.append(fmt(v.x())).append(", ").append(fmt(v.y())).append(", ").append(fmt(v.z()));
+  return out.append("]");
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -254,15 +260,35 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string did_you_mean(std::string_view wanted, const std::vector<std::string>& candidates) {
-  // A near miss: at most 1 edit for short words, 2 for words of 5 or more characters.
-  const std::size_t limit = wanted.size() >= 5 ? 2 : 1;
+  // A near miss is closer than every other candidate ("m3" among m1, m2 suggests nothing):
+  // at most 2 edits for words of 5 or more characters, 1 for 3 or 4, only a change of case
+  // for shorter ones; failing that, the one candidate that extends the word ("band" →
+  // "band_hz") or that the word extends.
+  const std::size_t limit = wanted.size() >= 5 ? 2 : wanted.size() >= 3 ? 1 : 0;
   const std::string* best = nullptr;
   std::size_t best_d = limit + 1;
+  bool unique = false;
   for (const std::string& c : candidates) {
+    if (c == wanted) continue;
     const std::size_t d = edit_distance(wanted, c);
-    if (d < best_d && c != wanted) best = &c, best_d = d;
+    if (d < best_d) {
+      best = &c, best_d = d, unique = true;
+    } else if (d == best_d) {
+      unique = false;
+    }
   }
-  return best ? " Did you mean '" + *best + "'?" : "";
+  if (!best && wanted.size() >= 3) {
+    const auto starts = [](std::string_view s, std::string_view prefix) {
+      return s.size() > prefix.size() && edit_distance(s.substr(0, prefix.size()), prefix) == 0;
+    };
+    for (const std::string& c : candidates) {
+      if (starts(c, wanted) || (c.size() >= 3 && starts(wanted, c))) {
+        unique = best == nullptr;
+        best = &c;
+      }
+    }
+  }
+  return best && unique ? " Did you mean '" + *best + "'?" : "";
 }
 
 std::string known_list(std::string_view wanted, const std::vector<std::string>& candidates,
@@ -271,7 +297,8 @@ std::string known_list(std::string_view wanted, const std::vector<std::string>& 
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
   std::vector<std::size_t> dist(candidates.size());
-  for (std::size_t i = 0; i < candidates.size(); ++i) dist[i] = edit_distance(wanted, candidates[i]);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    dist[i] = edit_distance(wanted, candidates[i]);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
   constexpr std::size_t kShown = 10;

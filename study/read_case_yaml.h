@@ -2,14 +2,14 @@
 /// \file Checked access to a yaml-cpp document for study::read_case: every value carries its
 /// key path ("members[2].section") and 1-based file position, and every reader throws
 /// InputError("file:line:col: key.path: value; expected rule. hint") on a bad value.
+#include <yaml-cpp/yaml.h>
+
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "common/error.h"
 #include "common/types.h"
@@ -45,8 +45,7 @@ class Field {
   [[noreturn]] void fail_expected(const std::string& rule) const;
 
   /// A field for `value` under `key` (position of the value, or of the key when empty).
-  Field child(const std::string& key, const YAML::Node& key_node,
-              const YAML::Node& value) const;
+  Field child(const std::string& key, const YAML::Node& key_node, const YAML::Node& value) const;
 
  private:
   const std::string* file_;

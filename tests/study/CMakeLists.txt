@@ -1,1 +1,2 @@
-
+tmdfe_add_test(study_read_case_tests read_case_test.cpp read_case_errors_test.cpp
+  LIBS tmdfe::study)
