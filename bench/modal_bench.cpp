@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
 
   std::printf("modal_bench: 3D frame %d x %d x %d nodes, %zu beam elements\n", nx, ny, nz,
               m.beams.size());
-  std::printf("  DOF (free)            %d\n", K.rows());
+  std::printf("  DOF (free)            %ld\n", static_cast<long>(K.rows()));
   std::printf("  non-zeros of K        %ld\n", static_cast<long>(K.nonZeros()));
   std::printf("  factor non-zeros      %.0f (fill %.1f x nnz(triu K))\n", chol.factor_nnz(),
               chol.factor_nnz() / ((K.nonZeros() + K.rows()) / 2.0));

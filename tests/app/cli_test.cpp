@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Run {
+struct CmdResult {
   int code = -1;
   std::string out, err;
 };
@@ -34,12 +34,12 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-Run tmdfe(const std::string& args, const fs::path& dir) {
+CmdResult tmdfe(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" +
                           out.string() + "\" 2>\"" + err.string() + "\"";
   const int status = std::system(cmd.c_str());
-  Run r;
+  CmdResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
@@ -51,7 +51,7 @@ std::string case_path(const std::string& name) {
 }
 
 nlohmann::json run_case(const std::string& name, const fs::path& dir) {
-  const Run r = tmdfe("run -q " + case_path(name) + " -o " + (dir / "out").string(), dir);
+  const CmdResult r = tmdfe("run -q " + case_path(name) + " -o " + (dir / "out").string(), dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "modes.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "modal.vtu"));
@@ -98,7 +98,7 @@ TEST(Cli, PortalFrameCaseRuns) {
 
 TEST(Cli, CheckValidatesWithoutWritingResults) {
   const auto dir = scratch("check");
-  const Run r = tmdfe("check " + case_path("pump_on_frame.yaml"), dir);
+  const CmdResult r = tmdfe("check " + case_path("pump_on_frame.yaml"), dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("ok"));
 }
@@ -106,7 +106,7 @@ TEST(Cli, CheckValidatesWithoutWritingResults) {
 TEST(Cli, VersionAndHelp) {
   const auto dir = scratch("version");
   EXPECT_THAT(tmdfe("--version", dir).out, HasSubstr("tmdfe 0."));
-  const Run h = tmdfe("--help", dir);
+  const CmdResult h = tmdfe("--help", dir);
   EXPECT_EQ(h.code, 0);
   EXPECT_THAT(h.out, HasSubstr("run"));
   EXPECT_THAT(h.out, HasSubstr("check"));
@@ -118,7 +118,7 @@ void expect_rejected(const std::string& name, const std::string& yaml,
   const auto dir = scratch(name);
   const fs::path file = dir / "case.yaml";
   std::ofstream(file) << yaml;
-  const Run r = tmdfe("run " + file.string() + " -o " + (dir / "out").string(), dir);
+  const CmdResult r = tmdfe("run " + file.string() + " -o " + (dir / "out").string(), dir);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr(file.string() + ":" + where)) << r.err;
   EXPECT_THAT(r.err, HasSubstr(what)) << r.err;
@@ -134,8 +134,9 @@ const char* kBeam =
     "members: [{from: A, to: B, section: bar, material: steel, elements: 4}]\n";
 
 TEST(Cli, YamlSyntaxErrorIsRejectedWithLocation) {
-  expect_rejected("syntax", std::string(kBeam) + "supports: [{nodes: [A], fix: all}\n", "5:",
-                  "");
+  // yaml-cpp notices the unclosed flow sequence at the end of the file (line 6, column 1)
+  expect_rejected("syntax", std::string(kBeam) + "supports: [{nodes: [A], fix: all}\n", "6:1:",
+                  "YAML syntax error");
 }
 
 TEST(Cli, UnknownKeyIsRejectedWithLocation) {
@@ -155,7 +156,7 @@ TEST(Cli, FreeStructureRunsWhenRigidModesAreAllowed) {
   const auto dir = scratch("free");
   const fs::path file = dir / "case.yaml";
   std::ofstream(file) << kBeam << "analyses: [{type: modal, modes: 8, allow_rigid_modes: true}]\n";
-  const Run r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
+  const CmdResult r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   EXPECT_LT(std::abs(j["modal"]["modes"][5]["frequency_hz"].get<double>()), 1e-2);
@@ -164,7 +165,7 @@ TEST(Cli, FreeStructureRunsWhenRigidModesAreAllowed) {
 
 TEST(Cli, MissingFileIsAnInputError) {
   const auto dir = scratch("missing");
-  const Run r = tmdfe("run " + (dir / "nope.yaml").string(), dir);
+  const CmdResult r = tmdfe("run " + (dir / "nope.yaml").string(), dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.err, HasSubstr("nope.yaml"));
 }

@@ -24,7 +24,9 @@ solver::ModalResult modes(const Reduced& r, int n, bool expect_success = true) {
   solver::ModalOptions o;
   o.n_modes = n;
   auto res = solver::solve_modes(r.K, r.M, o);
-  if (expect_success) EXPECT_EQ(res.status, solver::ModalStatus::success) << res.message;
+  if (expect_success) {
+    EXPECT_EQ(res.status, solver::ModalStatus::success) << res.message;
+  }
   return res;
 }
 
