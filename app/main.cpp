@@ -16,6 +16,8 @@ namespace {
 
 using namespace tmdfe;
 
+void print_harmonic(const study::HarmonicRun& h);
+
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
 
 void print_summary(const study::Case& c, const study::BuiltModel& m, const study::System& s,
@@ -40,6 +42,19 @@ void print_summary(const study::Case& c, const study::BuiltModel& m, const study
                   run.result.frequencies_hz(i), frac(0), frac(1), frac(2),
                   run.result.relative_residuals(i));
     }
+  }
+  for (const auto& h : r.harmonic) print_harmonic(h);
+}
+
+void print_harmonic(const study::HarmonicRun& h) {
+  std::printf("  %s: %zu frequencies, %s method (%s)\n", h.name.c_str(), h.frequencies_hz.size(),
+              h.method.c_str(), h.method_reason.c_str());
+  std::printf("    output                          peak        at Hz      band RMS\n");
+  for (const auto& ch : h.channels) {
+    const std::string label = ch.point + " " + study::direction_name(ch.direction);
+    std::printf("    %-28s %11.4e  %9.3f  ", label.c_str(), ch.peak, ch.peak_hz);
+    if (ch.rms_band >= 0) std::printf("%11.4e", ch.rms_band);
+    std::printf("\n");
   }
 }
 

@@ -23,6 +23,9 @@ struct Beam {
   SectionProperties section;
   Material material;
   Index group = 0;  ///< the case-file member it came from
+  double loss_factor = 0;     ///< hysteretic η: adds η·Kₑ to K_h
+  double rayleigh_alpha = 0;  ///< element Rayleigh damping: adds α·Mₑ + β·Kₑ to C
+  double rayleigh_beta = 0;
 };
 
 /// Rigid mass at a node, CG offset from it (a rigid body's own mass sits on its reference
@@ -41,6 +44,15 @@ struct Spring {
   Mat3 frame = Mat3::Identity();  ///< rows = local axes in global coordinates
   Vec6 k = Vec6::Zero();
   Vec6 c = Vec6::Zero();
+  double loss_factor = 0;  ///< hysteretic η: adds η·K_spring to K_h
+};
+
+/// A rotor spinning about `axis` (unit) inside the rigid mass on `node`: gyroscopic moment
+/// −Ω·J_p·(a × θ̇), i.e. G = −J_p·skew(a) on the node's rotations, per unit spin Ω (rad/s).
+struct Rotor {
+  Index node = -1;
+  double polar_inertia = 0.0;
+  Vec3 axis = Vec3::UnitZ();
 };
 
 /// Slave node rigidly tied to a master node: u_s = u_m + θ_m × (x_s − x_m), θ_s = θ_m.
@@ -60,6 +72,7 @@ struct Model {
   std::vector<Spring> springs;
   std::vector<RigidLink> links;
   std::vector<FixedDof> fixed;
+  std::vector<Rotor> rotors;
 
   Index n_dofs() const { return kDofsPerNode * mesh.n_nodes(); }
   /// "node B, uz" for a global DOF.

@@ -1,1 +1,394 @@
-// placeholder
+#include "solver/modal_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "common/error.h"
+#include "solver/cholmod_shift_invert_op.h"
+#include "solver/modal_lanczos.h"
+
+namespace tmdfe::solver {
+
+namespace {
+
+using detail::ModeSet;
+using detail::RunStats;
+
+// λ_ref = median of K_ii/M_ii (over DOFs with both positive) is the scale of the upper
+// spectrum; the median, unlike tr(K)/tr(M), ignores a few penalty or rigid-link stiffnesses.
+// Round-off puts the "zero" eigenvalues of a free structure at ~ε·λ_ref·O(10..100), so
+// kScale·λ_ref is well clear of that noise yet, even for a fine beam or plate mesh
+// (λ₁/λ_ref ~ 1e-10), below the first elastic eigenvalue. Used for the automatic first shift
+// σ₀ = −kScale·λ_ref (made 100× larger while K − σ₀M fails LLᵀ) and the absolute margin of
+// the Sturm check.
+constexpr double kScale = 1e-12;
+// δ of the Sturm check σ_c = λ_n(1 + δ) + kScale·λ_ref: far above Lanczos' eigenvalue error
+// (≈ 1e-10·|λ − σ| at the default tolerance), far below physically distinct mode spacings.
+constexpr double kSturmRel = 1e-6;
+// Shift-invert Lanczos has absolute rounding error ε‖(K−σM)⁻¹M‖ = ε/(λ₁ − σ), so mode n keeps
+// relative accuracy only ~ε·(λ_n − σ)/(λ₁ − σ). Above kMaxSpread (with λ₁ ≈ 0 at the scale of
+// σ₀: rigid modes) the shift is moved down to give kTargetSpread. Measured on a free beam:
+// residuals 1e-5 at σ₀, 1e-12 after.
+constexpr double kMaxSpread = 1e4;
+constexpr double kTargetSpread = 1e3;
+// A mode is numerically rigid when ‖Kφ‖ < kRigid·λ_ref‖Mφ‖: its residual is then measured
+// against that force scale (measured: ‖Kφ‖/(λ_ref‖Mφ‖) ≈ 2e-11 for the members of a 12-fold
+// zero cluster of a free truss, whose own ‖Kφ‖ is no meaningful scale).
+constexpr double kRigid = 1e-8;
+constexpr int kMaxRuns = 8;          // Lanczos runs (first + deflated) per shift
+constexpr int kMaxShiftRetries = 3;  // automatic σ₀ not positive definite: ×100 each time
+
+double reference_eigenvalue(const SparseMatrix& K, const SparseMatrix& M) {
+  const Vector k = K.diagonal(), m = M.diagonal();
+  std::vector<double> ratio;
+  ratio.reserve(static_cast<size_t>(k.size()));
+  for (Index i = 0; i < k.size(); ++i) {
+    if (k[i] > 0.0 && m[i] > 0.0) ratio.push_back(k[i] / m[i]);
+  }
+  if (ratio.empty()) return 1.0;
+  const auto mid = ratio.begin() + static_cast<std::ptrdiff_t>(ratio.size() / 2);
+  std::nth_element(ratio.begin(), mid, ratio.end());
+  return *mid;
+}
+
+ModalResult factorization_failed(ModalResult res, FactorStatus status, Index dof, double sigma) {
+  std::ostringstream msg;
+  res.status = ModalStatus::factorization_failed;
+  res.failed_dof = dof;
+  msg << "CHOLMOD: K - sigma*M (sigma = " << sigma << " rad^2/s^2) ";
+  if (status == FactorStatus::out_of_memory) {
+    msg << "could not be factorised: out of memory";
+  } else {
+    msg << (status == FactorStatus::singular ? "is singular" : "is not positive definite");
+    if (dof >= 0) msg << " at DOF " << dof;
+    msg << ": a DOF with neither stiffness nor mass, or a mechanism (a motion with no "
+           "stiffness and no mass); check supports and rigid links";
+  }
+  res.message = msg.str();
+  return res;
+}
+
+/// An operator factorised at sigma. An automatic σ moves further below zero while K − σM is not
+/// positive definite; a user σ inside the spectrum switches to (indefinite) LDLᵀ.
+std::unique_ptr<CholmodShiftInvertOp> make_operator(const SparseMatrix& K, const SparseMatrix& M,
+                                                    const SparseMatrix& pattern, double& sigma,
+                                                    bool automatic, int& n_factorizations) {
+  auto op = std::make_unique<CholmodShiftInvertOp>(K, M, FactorKind::supernodal_llt, &pattern);
+  op->set_shift(sigma);
+  for (int r = 0;
+       automatic && r < kMaxShiftRetries && op->status() == FactorStatus::not_positive_definite;
+       ++r) {
+    sigma *= 100.0;
+    op->set_shift(sigma);
+  }
+  if (!automatic && op->status() == FactorStatus::not_positive_definite) {
+    n_factorizations += op->n_factorizations();
+    op = std::make_unique<CholmodShiftInvertOp>(K, M, FactorKind::simplicial_ldlt, &pattern);
+    op->set_shift(sigma);
+  }
+  return op;
+}
+
+/// After a first run at the automatic σ₀: if rigid modes (λ₁ − σ₀ within 100|σ₀|) make the
+/// ν-spread (λ_n − σ)/(λ₁ − σ) exceed kMaxSpread, refactorise at the σ₁ < λ₁ whose spread is
+/// kTargetSpread, σ₁ = (S·λ₁ − λ_n)/(S − 1), and clear `found`. Returns true if it did.
+bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found, Index n_want) {
+  if (found.size() < 2) return false;
+  found.sort();
+  const double l1 = found.lambda[0];
+  const double ln = found.lambda[std::min(n_want, found.size()) - 1];
+  if (!(l1 - sigma < 100.0 * std::abs(sigma)) || !(ln - sigma > kMaxSpread * (l1 - sigma))) {
+    return false;
+  }
+  double s1 = (kTargetSpread * l1 - ln) / (kTargetSpread - 1.0);
+  op.set_shift(s1);
+  if (!op.ok()) {  // λ₁ estimate too high: fall back on λ₁ = 0
+    s1 = -ln / (kTargetSpread - 1.0);
+    op.set_shift(s1);
+  }
+  if (!op.ok()) {
+    op.set_shift(sigma);
+    return false;
+  }
+  sigma = s1;
+  found = ModeSet{};
+  return true;
+}
+
+/// Fills eigenvalues, mass- and sign-normalised modes, frequencies and residuals; downgrades a
+/// success to not_converged if a residual is far above its rounding level.
+void finish(ModalResult& res, const ModeSet& modes, const SparseMatrix& K, const SparseMatrix& M,
+            double lambda_ref) {
+  const Index n = K.rows(), count = modes.size();
+  const SparseMatrix k_abs = K.cwiseAbs(), m_abs = M.cwiseAbs();
+  res.eigenvalues.resize(count);
+  res.modes.resize(n, count);
+  res.frequencies_hz.resize(count);
+  res.relative_residuals.resize(count);
+  Index worst = -1;
+  for (Index j = 0; j < count; ++j) {
+    const double lambda = modes.lambda[j];
+    Vector phi = modes.phi.col(j) / std::sqrt(modes.phi.col(j).dot(M * modes.phi.col(j)));
+    Index imax = 0;
+    phi.cwiseAbs().maxCoeff(&imax);
+    if (phi[imax] < 0.0) phi = -phi;
+    const Vector k_phi = K * phi;
+    const Vector m_phi = M * phi;
+    // ‖Kφ − λMφ‖ / max(‖Kφ‖, |λ|‖Mφ‖); a numerically rigid mode (‖Kφ‖ < kRigid·λ_ref‖Mφ‖)
+    // is measured against the elastic force scale λ_ref‖Mφ‖ instead of its own ≈ 0 norm.
+    double denom = std::max(k_phi.norm(), std::abs(lambda) * m_phi.norm());
+    if (k_phi.norm() < kRigid * lambda_ref * m_phi.norm()) denom = lambda_ref * m_phi.norm();
+    const double r = denom > 0.0 ? (k_phi - lambda * m_phi).norm() / denom : 0.0;
+    // Rounding level of that residual: ε(‖|K||φ|‖ + |λ|‖|M||φ|‖)/denom.
+    const Vector phi_abs = phi.cwiseAbs();
+    const double floor = std::numeric_limits<double>::epsilon() *
+                         ((k_abs * phi_abs).norm() + std::abs(lambda) * (m_abs * phi_abs).norm()) /
+                         denom;
+    if (r > 1e-6 + 1e3 * floor && (worst < 0 || r > res.relative_residuals[worst])) worst = j;
+    res.eigenvalues[j] = lambda;
+    res.modes.col(j) = phi;
+    res.frequencies_hz[j] =
+        std::copysign(std::sqrt(std::abs(lambda)), lambda) / (2.0 * std::numbers::pi);
+    res.relative_residuals[j] = r;
+  }
+  if (worst >= 0 && res.status == ModalStatus::success) {
+    std::ostringstream msg;
+    msg << "mode " << worst << " has relative residual " << res.relative_residuals[worst]
+        << ", far above its rounding level";
+    res.status = ModalStatus::not_converged;
+    res.message = msg.str();
+  }
+}
+
+std::string missing_message(const RunStats& stats, Index need, Index count, Index computed) {
+  std::ostringstream msg;
+  if (!stats.all_converged) msg << "Lanczos did not converge; ";
+  msg << need << " mode(s) still missing after " << stats.n_runs << " Lanczos runs (Sturm count "
+      << count << ", computed " << computed << ")";
+  if (!stats.error.empty()) msg << "; Spectra: " << stats.error;
+  return msg.str();
+}
+
+ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& pattern,
+                         const ModalOptions& opts, double lambda_ref) {
+  ModalResult res;
+  const Index n = K.rows();
+  const Index n_req = std::min<Index>(opts.n_modes, n - 1);
+  const bool automatic = !std::isfinite(opts.shift);
+  double sigma = automatic ? -kScale * lambda_ref : opts.shift;
+  int n_fact = 0;  // factorisations outside `op`
+  auto op = make_operator(K, M, pattern, sigma, automatic, n_fact);
+  if (!op->ok()) {
+    res.n_factorizations = n_fact + op->n_factorizations();
+    return factorization_failed(res, op->status(), op->failed_column(), sigma);
+  }
+
+  CholmodSolver ldlt(FactorKind::simplicial_ldlt);
+  ldlt.analyze_pattern(pattern);
+  ModeSet found;
+  RunStats stats;
+  detail::run_lanczos(*op, M, n_req, opts, found, stats);
+  if (automatic && refine_shift(*op, sigma, found, n_req)) {
+    stats.n_runs = 0;
+    detail::run_lanczos(*op, M, n_req, opts, found, stats);
+  }
+  res.shift_used = sigma;
+  while (true) {
+    found.sort();
+    Index need = n_req - found.size();
+    if (need <= 0) {
+      // Sturm check just above λ_n: every eigenvalue below σ_c must have been computed. A
+      // repeated λ_n cut by n shows up as count > n; the missing members are then computed
+      // (they lie in [λ_n, σ_c)) and the check compares against all computed modes.
+      const double lambda_n = found.lambda[n_req - 1];
+      double sigma_c = lambda_n + kSturmRel * std::abs(lambda_n) + kScale * lambda_ref;
+      const double step = kSturmRel * std::abs(sigma_c) + kScale * lambda_ref;
+      const Index count = detail::sturm_nudged(ldlt, K, M, sigma_c, step, n_fact);
+      if (count < 0) {
+        // Singular at four shifts: K and M share a null vector, a mechanism that rounding let
+        // pass the LLᵀ of the shift.
+        res.n_factorizations = n_fact + op->n_factorizations();
+        return factorization_failed(res, ldlt.status(), ldlt.failed_column(), sigma_c);
+      }
+      res.sturm_count = count;
+      res.sturm_expected = found.count_below(sigma_c);
+      res.sturm_shift = sigma_c;
+      need = count - res.sturm_expected;
+      if (need == 0) break;
+      if (need < 0) {
+        std::ostringstream msg;
+        msg << "computed " << res.sturm_expected << " modes below " << sigma_c
+            << " rad^2/s^2 but the Sturm count is " << count;
+        res.status = ModalStatus::missed_modes;
+        res.message = msg.str();
+        break;
+      }
+    }
+    if (stats.n_runs >= kMaxRuns) {
+      res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
+      res.message = missing_message(stats, need, res.sturm_count, res.sturm_expected);
+      break;
+    }
+    detail::run_lanczos(*op, M, need + std::max<Index>(2, need / 2), opts, found, stats);
+  }
+  res.n_iterations = stats.n_iterations;
+  res.n_factorizations = n_fact + op->n_factorizations();
+  const ModeSet lowest = found.head(n_req);
+  finish(res, lowest, K, M, lambda_ref);
+  if (opts.n_modes > n_req) {
+    res.message += (res.message.empty() ? "" : "; ") + std::string("n_modes capped at n - 1 = ") +
+                   std::to_string(n_req);
+  }
+  return res;
+}
+
+ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& pattern,
+                       const ModalOptions& opts, double lambda_ref) {
+  ModalResult res;
+  const Index n = K.rows();
+  const double two_pi = 2.0 * std::numbers::pi;
+  const bool has_lo = opts.band_hz_min > 0.0;
+  double lambda_hi = std::pow(two_pi * opts.band_hz_max, 2);
+  double lambda_lo = has_lo ? std::pow(two_pi * opts.band_hz_min, 2) : -HUGE_VAL;
+  int n_fact = 0;
+
+  // Sturm counts at the band edges: [λ_lo, λ_hi) holds N(λ_hi) − N(λ_lo) modes. An edge on an
+  // eigenvalue (K − σM singular) is moved outwards by δ.
+  CholmodSolver ldlt(FactorKind::simplicial_ldlt);
+  ldlt.analyze_pattern(pattern);
+  const Index n_hi = detail::sturm_nudged(ldlt, K, M, lambda_hi,
+                                          kSturmRel * lambda_hi + kScale * lambda_ref, n_fact);
+  if (n_hi < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_hi);
+  const Index n_lo =
+      has_lo ? detail::sturm_nudged(ldlt, K, M, lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
+  if (n_lo < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_lo);
+  const Index count = n_hi - n_lo;
+  res.sturm_count = count;
+  res.sturm_shift = lambda_hi;
+  res.n_factorizations = n_fact;
+  if (count == 0) {
+    res.sturm_expected = 0;
+    finish(res, ModeSet{}, K, M, lambda_ref);
+    return res;
+  }
+  if (count > n - 1) {
+    res.status = ModalStatus::missed_modes;
+    res.message = "the band holds all " + std::to_string(n) + " modes; Lanczos needs fewer";
+    return res;
+  }
+
+  // Nothing below the band: its modes are the lowest ones, found about the automatic negative
+  // shift with the fast LLᵀ. Otherwise shift to the band centre (indefinite, LDLᵀ): the band
+  // modes are then exactly the `count` nearest σ.
+  const bool lowest = n_lo == 0;
+  double sigma = lowest ? -kScale * lambda_ref : 0.5 * (lambda_lo + lambda_hi);
+  std::unique_ptr<CholmodShiftInvertOp> op;
+  if (lowest) {
+    op = make_operator(K, M, pattern, sigma, true, n_fact);
+  } else {
+    op = std::make_unique<CholmodShiftInvertOp>(K, M, FactorKind::simplicial_ldlt, &pattern);
+    op->set_shift(sigma);
+    for (int r = 1; r < 3 && op->status() == FactorStatus::singular; ++r) {
+      op->set_shift(sigma + r * 1e-3 * (lambda_hi - lambda_lo));
+    }
+    sigma = op->shift();
+  }
+  if (!op->ok()) {
+    res.n_factorizations = n_fact + op->n_factorizations();
+    return factorization_failed(res, op->status(), op->failed_column(), sigma);
+  }
+
+  ModeSet found;
+  RunStats stats;
+  const Index nev = count + std::max<Index>(3, count / 5);
+  detail::run_lanczos(*op, M, nev, opts, found, stats);
+  if (lowest && refine_shift(*op, sigma, found, count)) {
+    stats.n_runs = 0;
+    detail::run_lanczos(*op, M, nev, opts, found, stats);
+  }
+  res.shift_used = sigma;
+  ModeSet band;
+  while (true) {
+    band = found.in_range(lambda_lo, lambda_hi);
+    res.sturm_expected = band.size();
+    const Index need = count - band.size();
+    if (need == 0) break;
+    if (need < 0) {
+      std::ostringstream msg;
+      msg << "computed " << band.size() << " modes in the band but the Sturm count is " << count
+          << ": an eigenvalue lies within the solver tolerance of a band edge";
+      res.status = ModalStatus::missed_modes;
+      res.message = msg.str();
+      break;
+    }
+    if (stats.n_runs >= kMaxRuns) {
+      res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
+      res.message = missing_message(stats, need, count, band.size());
+      break;
+    }
+    detail::run_lanczos(*op, M, need + std::max<Index>(3, need / 2), opts, found, stats);
+  }
+  band.sort();
+  res.n_iterations = stats.n_iterations;
+  res.n_factorizations = n_fact + op->n_factorizations();
+  finish(res, band, K, M, lambda_ref);
+  return res;
+}
+
+}  // namespace
+
+ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& opts) {
+  TMDFE_ASSERT(K.rows() == K.cols() && M.rows() == K.rows() && M.cols() == K.cols());
+  TMDFE_ASSERT(K.rows() >= 2);
+  const bool band = opts.band_hz_max > 0.0;
+  TMDFE_ASSERT(band ? opts.band_hz_min <= opts.band_hz_max : opts.n_modes >= 1);
+
+  // A DOF with zero diagonal in both K and M has (K, M positive semi-definite) an all-zero row
+  // in both: K − σM is singular for every σ. Name it before any factorisation.
+  const Vector k_diag = K.diagonal();
+  const Vector m_diag = M.diagonal();
+  Index first = -1, n_dead = 0;
+  for (Index i = 0; i < K.rows(); ++i) {
+    if (k_diag[i] == 0.0 && m_diag[i] == 0.0) {
+      if (first < 0) first = i;
+      ++n_dead;
+    }
+  }
+  if (first >= 0) {
+    ModalResult res;
+    res.status = ModalStatus::factorization_failed;
+    res.failed_dof = first;
+    std::ostringstream msg;
+    msg << "DOF " << first << " has neither stiffness nor mass (zero rows in K and M)";
+    if (n_dead > 1) msg << ", and so do " << n_dead - 1 << " more DOF(s)";
+    msg << ": K - sigma*M is singular for every sigma (a mechanism); check supports and rigid "
+           "links";
+    res.message = msg.str();
+    return res;
+  }
+
+  const double lambda_ref = reference_eigenvalue(K, M);
+  const SparseMatrix pattern = K + M;  // union pattern, analysed once per factor kind
+  return band ? solve_band(K, M, pattern, opts, lambda_ref)
+              : solve_lowest(K, M, pattern, opts, lambda_ref);
+}
+
+Index sturm_count(const SparseMatrix& K, const SparseMatrix& M, double sigma) {
+  TMDFE_ASSERT(K.rows() == K.cols() && M.rows() == K.rows() && M.cols() == K.cols());
+  CholmodSolver ldlt(FactorKind::simplicial_ldlt);
+  ldlt.analyze_pattern(SparseMatrix(K + M));
+  if (ldlt.factorize(K, sigma, &M) != FactorStatus::success) return -1;
+  return ldlt.n_negative_pivots();
+}
+
+Matrix participation_factors(const Matrix& modes, const SparseMatrix& M, const Matrix& R) {
+  TMDFE_ASSERT(modes.rows() == M.rows() && R.rows() == M.rows());
+  return modes.transpose() * (M * R);
+}
+
+}  // namespace tmdfe::solver

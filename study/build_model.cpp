@@ -45,6 +45,7 @@ BuiltModel build_model(const Case& c) {
   for (const auto& [name, body] : c.bodies) {
     const Index ref = add_node(body.cg, name, body.where, "bodies." + name);
     model.masses.push_back({ref, body.mass, body.inertia, Vec3::Zero()});
+    if (body.rotor) model.rotors.push_back({ref, body.rotor->polar_inertia, body.rotor->axis});
     for (const auto& [pname, x] : body.points) {
       const Index p = add_node(x, name + "." + pname, body.where,
                                "bodies." + name + ".points." + pname);
@@ -54,10 +55,9 @@ BuiltModel build_model(const Case& c) {
 
   for (std::size_t i = 0; i < c.members.size(); ++i) {
     const MemberDef& m = c.members[i];
-    const fem::Material& mat = [&] {
-      const MaterialDef& d = c.materials.at(m.material);
-      return fem::Material{d.E, d.nu, d.rho};
-    }();
+    const MaterialDef& mdef = c.materials.at(m.material);
+    const fem::Material mat{mdef.E, mdef.nu, mdef.rho};
+    const RayleighDef ray = m.rayleigh.value_or(RayleighDef{});
     const fem::SectionProperties sec = section_properties(c.sections.at(m.section), mat.nu);
     const Index a = resolve_node(out, m.from), b = resolve_node(out, m.to);
     const Vec3 xa = mesh.x(a), xb = mesh.x(b);
@@ -71,7 +71,8 @@ BuiltModel build_model(const Case& c) {
         next = add_node(xa + s * (xb - xa), label + "/" + std::to_string(k), m.where,
                         "members[" + std::to_string(i) + "]");
       }
-      model.beams.push_back({prev, next, m.up, sec, mat, static_cast<Index>(i)});
+      model.beams.push_back({prev, next, m.up, sec, mat, static_cast<Index>(i),
+                             mdef.loss_factor, ray.alpha, ray.beta});
       prev = next;
     }
     out.member_elements.emplace_back(first, static_cast<Index>(model.beams.size()));
@@ -90,6 +91,7 @@ BuiltModel build_model(const Case& c) {
     s.frame = d.frame;
     s.k = d.k;
     s.c = d.c;
+    s.loss_factor = d.loss_factor;
     model.springs.push_back(s);
   }
 

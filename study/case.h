@@ -16,6 +16,12 @@ namespace tmdfe::study {
 struct MaterialDef {
   SourceLocation where;
   double E = 0, nu = 0, rho = 0;
+  double loss_factor = 0;  ///< structural (hysteretic) loss factor η ≥ 0 of beams of this material
+};
+
+/// Rayleigh damping C = α M + β K (α in 1/s, β in s), globally or per member.
+struct RayleighDef {
+  double alpha = 0, beta = 0;
 };
 
 enum class SectionShape { rectangle, circle, tube, rect_hollow, i_section, general };
@@ -50,6 +56,7 @@ struct MemberDef {
   int elements = 1;                    ///< subdivision, ≥ 1
   Vec3 up = Vec3(0, 0, 1);             ///< section z (height) direction; not parallel to member
   bool up_given = false;
+  std::optional<RayleighDef> rayleigh;  ///< per-member Rayleigh damping (adds to the global one)
 };
 
 /// DOF mask ux uy uz rx ry rz.
@@ -67,6 +74,13 @@ struct BodyDef {
   Vec3 cg = Vec3::Zero();
   Mat3 inertia = Mat3::Zero();  ///< about the CG, global axes; symmetric positive semi-definite
   std::vector<std::pair<std::string, Vec3>> points;  ///< attachment points, in given order
+  /// Optional spinning rotor inside the body (gyroscopic coupling; off unless an analysis
+  /// sets a spin speed): polar inertia (kg·m²) about the unit spin axis through the CG.
+  struct Rotor {
+    double polar_inertia = 0;
+    Vec3 axis = Vec3::UnitZ();
+  };
+  std::optional<Rotor> rotor;
 };
 
 struct PointMassDef {
@@ -85,9 +99,55 @@ struct MountDef {
   Vec6 c = Vec6::Zero();      ///< viscous dampings, same layout (N·s/m, N·m·s/rad)
   Mat3 frame = Mat3::Identity();  ///< rows = local x, y, z in global axes (orthonormal)
   std::optional<Vec3> location;   ///< spring point; default: point a
+  double loss_factor = 0;         ///< hysteretic loss factor η ≥ 0 of the mount
 };
 
-enum class AnalysisType { modal };
+/// One harmonic load, applied at a point (node, body or body point). All phasors are
+/// Re{F e^{iωt}} with phase in degrees.
+struct LoadDef {
+  SourceLocation where;
+  enum class Kind { force, unbalance, spectrum } kind = Kind::force;
+  PointRef at;
+  // force: force (N) and moment (N·m) amplitudes per global component, with phases.
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  Vec3 force_phase_deg = Vec3::Zero(), moment_phase_deg = Vec3::Zero();
+  // unbalance: rotating force m·e·Ω² in the plane normal to `axis`, Ω = the excitation
+  // frequency (synchronous); `phase_deg` of the force's first in-plane component.
+  double mass_eccentricity = 0;  ///< m·e (kg·m)
+  Vec3 axis = Vec3::UnitZ();
+  double phase_deg = 0;
+  // spectrum: a table of frequency (Hz) vs complex force components, e.g. from force
+  // identification. Columns: f, Fx_re, Fx_im, Fy_re, Fy_im, Fz_re, Fz_im (moments optional).
+  std::string file;  ///< CSV path, resolved relative to the case file's folder
+  std::vector<double> table_hz;
+  std::vector<std::array<Complex, 6>> table_values;  ///< per row: Fx Fy Fz Mx My Mz
+};
+
+/// A response output of a harmonic analysis: a point's motion in global directions.
+struct OutputDef {
+  SourceLocation where;
+  PointRef at;
+  std::vector<int> directions;  ///< 0..5 = x y z rx ry rz
+  enum class Quantity { displacement, velocity, acceleration } quantity = Quantity::displacement;
+};
+
+struct HarmonicAnalysisDef {
+  std::vector<std::string> loads;  ///< names of load sets (Case::loads), summed
+  double f_min_hz = 0, f_max_hz = 0;
+  int points = 200;
+  bool log_spacing = false;
+  int resonance_points = 0;          ///< extra points clustered at each resonance in the band
+  std::vector<double> extra_hz;      ///< frequencies always included (e.g. the running speed)
+  enum class Method { automatic, direct, modal } method = Method::automatic;
+  int modes = 0;                     ///< modes kept by the modal method (0 = automatic)
+  double modal_damping = 0;          ///< modal damping ratio ζ added to every kept mode (modal only)
+  std::optional<double> spin_hz;     ///< rotor speed; absent = no gyroscopic coupling
+  std::vector<OutputDef> outputs;
+  std::optional<std::array<double, 2>> rms_band_hz;  ///< band for RMS values of each output
+  std::vector<double> ods_hz;        ///< frequencies for operating-deflection-shape .vtu
+};
+
+enum class AnalysisType { modal, harmonic };
 
 struct ModalAnalysisDef {
   int modes = 10;                 ///< lowest n (when no band)
@@ -99,8 +159,9 @@ struct ModalAnalysisDef {
 struct AnalysisDef {
   SourceLocation where;
   AnalysisType type = AnalysisType::modal;
-  std::string name;  ///< unique; default "modal", "modal_2", ... (used for output names)
+  std::string name;  ///< unique; default "<type>", "<type>_2", ... (used for output names)
   ModalAnalysisDef modal;
+  HarmonicAnalysisDef harmonic;
 };
 
 struct Case {
@@ -115,6 +176,8 @@ struct Case {
   std::vector<std::pair<std::string, BodyDef>> bodies;  ///< in file order
   std::vector<PointMassDef> point_masses;
   std::vector<MountDef> mounts;
+  RayleighDef rayleigh;  ///< global Rayleigh damping (`damping: {rayleigh: {...}}`)
+  std::map<std::string, std::vector<LoadDef>> loads;  ///< named load sets
   std::vector<AnalysisDef> analyses;
 };
 

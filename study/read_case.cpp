@@ -18,7 +18,7 @@ using detail::MapField;
 
 constexpr const char* kTopKeys =
     "format, title, materials, sections, nodes, bodies, node_sets, members, supports, "
-    "point_masses, mounts, analyses";
+    "point_masses, mounts, damping, loads, analyses";
 
 std::string load_text(const std::string& path) {
   std::error_code ec;
@@ -73,14 +73,15 @@ Case read_case(const std::string& path) {
   }
   const MapField top(root, "a mapping");
   top.allow_only({"format", "title", "materials", "sections", "nodes", "bodies", "node_sets",
-                  "members", "supports", "point_masses", "mounts", "analyses"});
+                  "members", "supports", "point_masses", "mounts", "damping", "loads",
+                  "analyses"});
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
   }
   if (auto f = top.find("title"); f && !f->is_null()) c.title = detail::text(*f, "a line of text");
 
-  detail::CaseReader r{c, {}, {}, {}};
+  detail::CaseReader r{c, {}, {}, {}, {}};
   const auto read = [&](const char* key, void (*reader)(const Field&, detail::CaseReader&)) {
     if (auto f = top.find(key)) reader(*f, r);
   };
@@ -98,6 +99,8 @@ Case read_case(const std::string& path) {
   read("supports", detail::read_supports);
   read("point_masses", detail::read_point_masses);
   read("mounts", detail::read_mounts);
+  read("damping", detail::read_damping);
+  read("loads", detail::read_loads);
   detail::read_analyses(top.require("analyses"), r);
   return c;
 }

@@ -1,9 +1,8 @@
-/// \file Readers for the definitions: materials, sections, nodes, bodies (with inertia),
-/// analyses.
+/// \file Readers for the definitions: materials, sections, nodes, bodies (with inertia and
+/// rotor), damping.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "study/read_case_parts.h"
 
@@ -77,8 +76,8 @@ void read_materials(const Field& f, CaseReader& r) {
   const MapField all(f, "a mapping of material names to {E, nu, rho}", true);
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "material");
-    const MapField m(e.value, "a material {E: Pa, nu: -, rho: kg/m^3}");
-    m.allow_only({"E", "nu", "rho"});
+    const MapField m(e.value, "a material {E: Pa, nu: -, rho: kg/m^3, loss_factor: -}");
+    m.allow_only({"E", "nu", "rho", "loss_factor"});
     MaterialDef d;
     d.where = e.key_where;
     d.E = positive(m.require("E"), "E", "Pa");
@@ -86,6 +85,7 @@ void read_materials(const Field& f, CaseReader& r) {
     d.nu = number(nu, "");
     if (!(d.nu > -1 && d.nu < 0.5)) nu.fail_expected("-1 < nu < 0.5");
     d.rho = positive(m.require("rho"), "rho", "kg/m^3");
+    if (auto lf = m.find("loss_factor")) d.loss_factor = non_negative(*lf, "loss_factor", "");
     r.c.materials.emplace(e.key, d);
     r.material_names.push_back(e.key);
   }
@@ -160,8 +160,8 @@ void read_bodies(const Field& f, CaseReader& r) {
   const MapField all(f, "a mapping of body names to {mass, cg, inertia, points}", true);
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "body");
-    const MapField m(e.value, "a body {mass, cg, inertia, points}");
-    m.allow_only({"mass", "cg", "inertia", "points"});
+    const MapField m(e.value, "a body {mass, cg, inertia, points, rotor}");
+    m.allow_only({"mass", "cg", "inertia", "points", "rotor"});
     BodyDef b;
     b.where = e.key_where;
     b.mass = positive(m.require("mass"), "mass", "kg");
@@ -177,78 +177,31 @@ void read_bodies(const Field& f, CaseReader& r) {
         b.points.emplace_back(p.key, x);
       }
     }
+    if (auto rf = m.find("rotor")) {
+      const MapField rotor(*rf, "a rotor {polar_inertia: kg*m^2, axis: [x, y, z]}");
+      rotor.allow_only({"polar_inertia", "axis"});
+      BodyDef::Rotor d;
+      d.polar_inertia = positive(rotor.require("polar_inertia"), "polar_inertia", "kg*m^2");
+      d.axis = direction(rotor.require("axis"), "the spin axis [x, y, z]").normalized();
+      b.rotor = d;
+    }
     r.c.bodies.emplace_back(e.key, b);
   }
 }
 
-void read_analyses(const Field& f, CaseReader& r) {
-  const std::vector<Field> items = f.items("a list of analyses, e.g. [{type: modal, modes: 10}]");
-  if (items.empty()) f.fail("an empty list; expected at least one analysis");
-  std::set<std::string> used;
-  std::vector<std::size_t> unnamed;
-  for (const Field& item : items) {
-    const MapField m(item, "an analysis {type: modal, ...}");
-    AnalysisDef a;
-    a.where = item.where();
-    // modal is the only type so far: its keys are checked before the type is read.
-    m.allow_only({"type", "name", "modes", "band_hz", "shift_hz", "allow_rigid_modes"});
-    const Field type = m.require("type");
-    const std::string t = text(type, "an analysis type");
-    if (t != "modal") {
-      type.fail("'" + t + "'; expected one of: modal." +
-                did_you_mean(t, std::vector<std::string>{"modal"}));
-    }
-    a.type = AnalysisType::modal;
-    if (auto nf = m.find("name")) {
-      a.name = text(*nf, "an analysis name");
-      if (!is_valid_name(a.name)) {
-        nf->fail("'" + a.name + "'; expected a name of letters, digits, '_' and '-'");
-      }
-      if (!used.insert(a.name).second) {
-        nf->fail("'" + a.name +
-                 "' is already the name of an earlier analysis; expected "
-                 "unique analysis names");
-      }
-    } else {
-      unnamed.push_back(r.c.analyses.size());
-    }
-    ModalAnalysisDef& d = a.modal;
-    const auto modes = m.find("modes");
-    if (modes) {
-      d.modes = integer(*modes);
-      if (d.modes < 1) modes->fail_expected("an integer >= 1");
-    }
-    if (auto bf = m.find("band_hz")) {
-      if (modes) {
-        bf->fail(
-            "given together with modes; expected either modes (the lowest n) or "
-            "band_hz (all modes in [f1, f2]), not both");
-      }
-      const std::vector<double> b = numbers(*bf, {2}, "a band [f1, f2]", "Hz");
-      const std::vector<Field> bi = bf->items("");
-      if (!(b[0] >= 0)) bi[0].fail_expected("f1 >= 0 (Hz)");
-      if (!(b[1] > b[0])) bi[1].fail_expected("f2 > f1 = " + fmt(b[0]) + " (Hz)");
-      d.band_hz = std::array<double, 2>{b[0], b[1]};
-    }
-    if (auto sf = m.find("shift_hz")) {
-      if (d.band_hz) {
-        sf->fail(
-            "given together with band_hz; a shift applies to the lowest-n search "
-            "(modes) only");
-      }
-      d.shift_hz = non_negative(*sf, "shift_hz", "Hz");
-    }
-    if (auto rf = m.find("allow_rigid_modes")) d.allow_rigid_modes = boolean(*rf);
-    r.c.analyses.push_back(a);
-  }
-  // Unnamed analyses take the first free name of "modal", "modal_2", "modal_3", ...
-  for (std::size_t i : unnamed) {
-    const std::string base = "modal";
-    std::string name = base;
-    for (int n = 2; used.count(name); ++n) name = base + "_" + std::to_string(n);
-    used.insert(name);
-    r.c.analyses[i].name = name;
-  }
+RayleighDef read_rayleigh(const Field& f) {
+  const MapField m(f, "Rayleigh damping {alpha: 1/s, beta: s} (C = alpha M + beta K)");
+  m.allow_only({"alpha", "beta"});
+  RayleighDef d;
+  if (auto af = m.find("alpha")) d.alpha = non_negative(*af, "alpha", "1/s");
+  if (auto bf = m.find("beta")) d.beta = non_negative(*bf, "beta", "s");
+  return d;
+}
+
+void read_damping(const Field& f, CaseReader& r) {
+  const MapField m(f, "damping {rayleigh: {alpha: 1/s, beta: s}}", true);
+  m.allow_only({"rayleigh"});
+  if (auto rf = m.find("rayleigh")) r.c.rayleigh = read_rayleigh(*rf);
 }
 
 }  // namespace tmdfe::study::detail

@@ -11,7 +11,7 @@ namespace tmdfe::study::detail {
 
 namespace {
 
-/// Below this length (m) a member or direction counts as zero.
+/// Below this length (m) a member counts as zero.
 constexpr double kTinyLength = 1e-9;
 /// |sin| of the angle below which two directions count as parallel.
 constexpr double kParallel = 1e-6;
@@ -19,24 +19,6 @@ constexpr double kParallel = 1e-6;
 constexpr double kOrthogonal = 1e-4;
 
 const char* const kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
-
-std::string reference(const Field& f, const std::vector<std::string>& known,
-                      std::string_view what) {
-  const std::string name = text(f, "a " + std::string(what) + " name");
-  bool found = false;
-  for (const std::string& k : known) found = found || k == name;
-  if (!found) {
-    f.fail("'" + name + "' is not a known " + std::string(what) +
-           known_list(name, known, "known", "the case defines no " + std::string(what) + "s"));
-  }
-  return name;
-}
-
-Vec3 direction(const Field& f, std::string_view what) {
-  const Vec3 v = vec3(f, what, "");
-  if (v.norm() < kTinyLength) f.fail(fmt(v) + "; expected a non-zero direction");
-  return v;
-}
 
 /// Stiffness or damping values: 3 (translational; rotational ones are 0) or 6, all >= 0.
 Vec6 six_values(const Field& f, const char* what, const char* units) {
@@ -102,8 +84,8 @@ void read_members(const Field& f, CaseReader& r) {
   if (f.is_null()) return;
   std::map<std::string, int> names;  // name → line
   for (const Field& item : f.items("a list of members [{from, to, section, material}, ...]")) {
-    const MapField m(item, "a member {from, to, section, material, elements, up, name}");
-    m.allow_only({"from", "to", "section", "material", "elements", "up", "name"});
+    const MapField m(item, "a member {from, to, section, material, elements, up, name, rayleigh}");
+    m.allow_only({"from", "to", "section", "material", "elements", "up", "name", "rayleigh"});
     MemberDef d;
     d.where = item.where();
     if (auto nf = m.find("name")) {
@@ -146,6 +128,7 @@ void read_members(const Field& f, CaseReader& r) {
       // Global Z, or global X for a member along Z.
       d.up = Vec3::UnitZ().cross(e).norm() < kParallel ? Vec3::UnitX() : Vec3::UnitZ();
     }
+    if (auto rf = m.find("rayleigh")) d.rayleigh = read_rayleigh(*rf);
     r.c.members.push_back(d);
   }
 }
@@ -208,8 +191,8 @@ void read_point_masses(const Field& f, CaseReader& r) {
 void read_mounts(const Field& f, CaseReader& r) {
   if (f.is_null()) return;
   for (const Field& item : f.items("a list of mounts [{between: [a, b], k: [..]}, ...]")) {
-    const MapField m(item, "a mount {between, k, c, frame, location}");
-    m.allow_only({"between", "k", "c", "frame", "location"});
+    const MapField m(item, "a mount {between, k, c, loss_factor, frame, location}");
+    m.allow_only({"between", "k", "c", "loss_factor", "frame", "location"});
     MountDef d;
     d.where = item.where();
     const Field bf = m.require("between");
@@ -248,6 +231,7 @@ void read_mounts(const Field& f, CaseReader& r) {
     if (auto cf = m.find("c")) {
       d.c = six_values(*cf, "[cx, cy, cz] or [cx, cy, cz, crx, cry, crz]", "N*s/m, N*m*s/rad");
     }
+    if (auto lf = m.find("loss_factor")) d.loss_factor = non_negative(*lf, "loss_factor", "");
     if (auto ff = m.find("frame")) d.frame = read_frame(*ff);
     if (auto lf = m.find("location")) d.location = vec3(*lf, "the spring location [x, y, z]", "m");
     r.c.mounts.push_back(d);

@@ -22,7 +22,7 @@ struct NameInfo {
 };
 
 /// Where a reference is used; decides which kinds it may name.
-enum class RefUse { member_end, point_mass, mount, support, set_entry };
+enum class RefUse { member_end, point_mass, mount, support, set_entry, load, output };
 
 class NameTable {
  public:

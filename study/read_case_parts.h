@@ -13,7 +13,7 @@ namespace tmdfe::study::detail {
 struct CaseReader {
   Case& c;
   NameTable names;
-  std::vector<std::string> material_names, section_names;  ///< in file order
+  std::vector<std::string> material_names, section_names, load_set_names;  ///< in file order
 };
 
 void read_materials(const Field& f, CaseReader& r);
@@ -25,7 +25,16 @@ void read_members(const Field& f, CaseReader& r);
 void read_supports(const Field& f, CaseReader& r);
 void read_point_masses(const Field& f, CaseReader& r);
 void read_mounts(const Field& f, CaseReader& r);
+void read_damping(const Field& f, CaseReader& r);
+void read_loads(const Field& f, CaseReader& r);
 void read_analyses(const Field& f, CaseReader& r);
+
+/// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
+RayleighDef read_rayleigh(const Field& f);
+
+/// Reads the spectrum CSV named by `f` (relative to the case file's folder) into
+/// d.file, d.table_hz and d.table_values; errors name the CSV's line and column.
+void read_spectrum(const Field& f, LoadDef& d);
 
 /// [Ixx, Iyy, Izz] or a symmetric 3×3 tensor; positive semi-definite, principal moments
 /// satisfying the triangle inequality (kg·m²).

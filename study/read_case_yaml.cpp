@@ -10,6 +10,9 @@ namespace tmdfe::study::detail {
 
 namespace {
 
+/// Below this length a direction counts as zero.
+constexpr double kTinyLength = 1e-9;
+
 SourceLocation location(const std::string& file, const YAML::Mark& m) {
   if (m.is_null() || m.line < 0) return {file, 0, 0};
   return {file, m.line + 1, m.column + 1};
@@ -32,19 +35,27 @@ std::string sized_list(std::initializer_list<std::size_t> sizes) {
   return out;
 }
 
+/// " (unit)", or "" for a dimensionless value.
+std::string in_parentheses(std::string_view unit) {
+  return unit.empty() ? std::string() : " (" + std::string(unit) + ")";
+}
+
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
 bool is_quoted(const Field& f) { return f.is_scalar() && f.node().Tag() == "!"; }
 
-/// A finite number written as YAML plain scalar text ("+1.5e3", ".5"; not ".inf", "0x10").
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+}  // namespace
+
 bool parse_number(std::string_view s, double& v) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return ec == std::errc() && end == s.data() + s.size() && std::isfinite(v);
 }
-
-}  // namespace
 
 Field::Field(const std::string& file, YAML::Node node, std::string path, SourceLocation where)
     : file_(&file), node_(std::move(node)), path_(std::move(path)), where_(std::move(where)) {}
@@ -113,11 +124,15 @@ MapField::MapField(const Field& f, std::string_view what, bool null_is_empty) : 
 }
 
 void MapField::allow_only(std::initializer_list<std::string_view> keys) const {
+  allow_only(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void MapField::allow_only(const std::vector<std::string>& keys, std::string_view qualifier) const {
   for (const Entry& e : entries_) {
     if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) continue;
-    std::vector<std::string> allowed(keys.begin(), keys.end());
     Field(field_.file(), YAML::Node(), path_of(e.key), e.key_where)
-        .fail("unknown key; allowed keys: " + join(allowed) + "." + did_you_mean(e.key, allowed));
+        .fail("unknown key" + std::string(qualifier) + "; allowed keys: " + join(keys) + "." +
+              did_you_mean(e.key, keys));
   }
 }
 
@@ -141,9 +156,24 @@ std::string MapField::path_of(std::string_view key) const {
   return field_.path().empty() ? std::string(key) : field_.path() + "." + std::string(key);
 }
 
+void allow_only_for_type(const MapField& m, const std::string& type, const KeysByType& keys) {
+  const std::vector<std::string>* mine = nullptr;
+  for (const auto& [t, k] : keys) mine = t == type ? &k : mine;
+  TMDFE_ASSERT(mine != nullptr);
+  for (const MapField::Entry& e : m.entries()) {
+    if (contains(*mine, e.key)) continue;
+    for (const auto& [t, k] : keys) {
+      // Every earlier key is allowed, so this one is the first that allow_only reports.
+      if (t != type && contains(k, e.key)) {
+        m.allow_only(*mine, " for type " + type + " (a key of type " + t + ")");
+      }
+    }
+    m.allow_only(*mine);
+  }
+}
+
 double number(const Field& f, std::string_view unit) {
-  const std::string expected =
-      "a number" + (unit.empty() ? std::string() : " (" + std::string(unit) + ")");
+  const std::string expected = "a number" + in_parentheses(unit);
   if (!f.is_scalar()) f.fail_expected(expected);
   if (is_quoted(f)) f.fail(f.shown() + " is quoted text; expected " + expected);
   double v = 0;
@@ -153,13 +183,13 @@ double number(const Field& f, std::string_view unit) {
 
 double positive(const Field& f, std::string_view symbol, std::string_view unit) {
   const double v = number(f, unit);
-  if (!(v > 0)) f.fail_expected(std::string(symbol) + " > 0 (" + std::string(unit) + ")");
+  if (!(v > 0)) f.fail_expected(std::string(symbol) + " > 0" + in_parentheses(unit));
   return v;
 }
 
 double non_negative(const Field& f, std::string_view symbol, std::string_view unit) {
   const double v = number(f, unit);
-  if (!(v >= 0)) f.fail_expected(std::string(symbol) + " >= 0 (" + std::string(unit) + ")");
+  if (!(v >= 0)) f.fail_expected(std::string(symbol) + " >= 0" + in_parentheses(unit));
   return v;
 }
 
@@ -205,6 +235,22 @@ std::vector<double> numbers(const Field& f, std::initializer_list<std::size_t> s
 Vec3 vec3(const Field& f, std::string_view what, std::string_view unit) {
   const std::vector<double> v = numbers(f, {3}, what, unit);
   return Vec3(v[0], v[1], v[2]);
+}
+
+Vec3 direction(const Field& f, std::string_view what) {
+  const Vec3 v = vec3(f, what, "");
+  if (v.norm() < kTinyLength) f.fail(fmt(v) + "; expected a non-zero direction");
+  return v;
+}
+
+std::string reference(const Field& f, const std::vector<std::string>& known,
+                      std::string_view what) {
+  const std::string name = text(f, "a " + std::string(what) + " name");
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    f.fail("'" + name + "' is not a known " + std::string(what) +
+           known_list(name, known, "known", "the case defines no " + std::string(what) + "s"));
+  }
+  return name;
 }
 
 bool is_valid_name(std::string_view s) {

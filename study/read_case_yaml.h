@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
@@ -69,6 +70,8 @@ class MapField {
 
   /// Unknown key → InputError at the key, listing the allowed keys and a near match.
   void allow_only(std::initializer_list<std::string_view> keys) const;
+  /// The same; `qualifier` follows "unknown key" in the message (" for type harmonic").
+  void allow_only(const std::vector<std::string>& keys, std::string_view qualifier = {}) const;
   std::optional<Field> find(std::string_view key) const;
   /// The value of a required key (missing → InputError at the mapping).
   Field require(std::string_view key) const;
@@ -84,6 +87,14 @@ class MapField {
   std::vector<Entry> entries_;
 };
 
+/// Keys allowed per value of a mapping's `type` key, e.g. {"modal", {"type", "modes"}}.
+using KeysByType = std::vector<std::pair<std::string, std::vector<std::string>>>;
+/// MapField::allow_only with the keys of `type`; a key that belongs to another type is
+/// reported as "unknown key for type <type> (a key of type <other>)".
+void allow_only_for_type(const MapField& m, const std::string& type, const KeysByType& keys);
+
+/// A finite number in YAML plain-scalar form ("+1.5e3", ".5"; not ".inf", "0x10").
+bool parse_number(std::string_view s, double& v);
 double number(const Field& f, std::string_view unit);
 double positive(const Field& f, std::string_view symbol, std::string_view unit);
 double non_negative(const Field& f, std::string_view symbol, std::string_view unit);
@@ -96,6 +107,10 @@ std::vector<double> numbers(const Field& f, std::initializer_list<std::size_t> s
                             std::string_view what, std::string_view unit);
 /// [x, y, z].
 Vec3 vec3(const Field& f, std::string_view what, std::string_view unit);
+/// A non-zero [x, y, z] (not normalised).
+Vec3 direction(const Field& f, std::string_view what);
+/// A scalar naming one of `known` (e.g. a section); unknown → the known names, closest first.
+std::string reference(const Field& f, const std::vector<std::string>& known, std::string_view what);
 
 /// True for the names tmdfe accepts: letters, digits, '_' and '-'.
 bool is_valid_name(std::string_view s);

@@ -51,10 +51,15 @@ MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrice
 
 System build_system(const Case& c, const BuiltModel& m) {
   const auto t0 = std::chrono::steady_clock::now();
-  System s{fem::assemble(m.model), fem::Constraints(m.model), {}, {}, {}, {}, 0.0};
+  System s{fem::assemble(m.model), fem::Constraints(m.model), {}, {}, {}, {}, {}, {}, 0.0};
   s.K = s.constraints.reduce(s.full.K);
   s.M = s.constraints.reduce(s.full.M);
   s.C = s.constraints.reduce(s.full.C);
+  if (c.rayleigh.alpha != 0 || c.rayleigh.beta != 0) {
+    s.C += c.rayleigh.alpha * s.M + c.rayleigh.beta * s.K;
+  }
+  s.Kh = s.constraints.reduce(s.full.Kh);
+  s.G = s.constraints.reduce(s.full.G);
   s.mass = mass_properties(m.model, s.full, s.constraints, s.M);
   if (s.K.rows() == 0) {
     throw InputError(SourceLocation{c.file}, "model", "no free degrees of freedom are left");
@@ -84,6 +89,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
   const Matrix Rr = s.constraints.restrict(R);
 
   for (const AnalysisDef& a : c.analyses) {
+    if (a.type == AnalysisType::harmonic) {
+      out.harmonic.push_back(run_harmonic(c, a, m, s, log));
+      continue;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     solver::ModalOptions opt;
     opt.n_modes = a.modal.modes;

@@ -121,6 +121,108 @@ void write_modes_vtu(const std::filesystem::path& path, const fem::Model& model,
   mesh::write_vtu(path, v);
 }
 
+const char* quantity_name(OutputDef::Quantity q) {
+  switch (q) {
+    case OutputDef::Quantity::displacement: return "displacement";
+    case OutputDef::Quantity::velocity: return "velocity";
+    case OutputDef::Quantity::acceleration: return "acceleration";
+  }
+  return "?";
+}
+
+const char* quantity_unit(OutputDef::Quantity q, int direction) {
+  const bool rot = direction >= 3;
+  switch (q) {
+    case OutputDef::Quantity::displacement: return rot ? "rad" : "m";
+    case OutputDef::Quantity::velocity: return rot ? "rad/s" : "m/s";
+    case OutputDef::Quantity::acceleration: return rot ? "rad/s^2" : "m/s^2";
+  }
+  return "?";
+}
+
+std::string channel_label(const HarmonicChannel& ch) {
+  return ch.point + "." + direction_name(ch.direction) + "." + quantity_name(ch.quantity);
+}
+
+json harmonic_json(const HarmonicRun& run) {
+  json channels = json::array();
+  for (const HarmonicChannel& ch : run.channels) {
+    std::vector<double> re, im, mag, ph;
+    for (const Complex& v : ch.values) {
+      re.push_back(v.real());
+      im.push_back(v.imag());
+      mag.push_back(std::abs(v));
+      ph.push_back(std::arg(v) * 180.0 / M_PI);
+    }
+    json j = {{"point", ch.point},
+              {"direction", direction_name(ch.direction)},
+              {"quantity", quantity_name(ch.quantity)},
+              {"unit", quantity_unit(ch.quantity, ch.direction)},
+              {"peak", {{"frequency_hz", ch.peak_hz}, {"magnitude", ch.peak}}},
+              {"real", re},
+              {"imag", im},
+              {"magnitude", mag},
+              {"phase_deg", ph}};
+    if (ch.rms_band >= 0) j["rms_band"] = ch.rms_band;
+    channels.push_back(j);
+  }
+  json ods = json::array();
+  for (const OdsShape& o : run.ods) ods.push_back(o.frequency_hz);
+  return {{"type", "harmonic"},
+          {"method", run.method},
+          {"method_reason", run.method_reason},
+          {"modes_used", run.modes_used},
+          {"static_correction", run.static_correction},
+          {"modal_check_error", run.modal_check_error},
+          {"spin_hz", run.spin_hz},
+          {"seconds", run.seconds},
+          {"frequencies_hz", run.frequencies_hz},
+          {"outputs", channels},
+          {"ods_hz", ods}};
+}
+
+void write_frf_csv(const std::filesystem::path& path, const HarmonicRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "frequency_hz";
+  for (const auto& ch : run.channels) {
+    const std::string l = channel_label(ch);
+    out << ',' << l << ".magnitude," << l << ".phase_deg," << l << ".real," << l << ".imag";
+  }
+  out << '\n';
+  for (std::size_t k = 0; k < run.frequencies_hz.size(); ++k) {
+    out << run.frequencies_hz[k];
+    for (const auto& ch : run.channels) {
+      const Complex v = ch.values[k];
+      out << ',' << std::abs(v) << ',' << std::arg(v) * 180.0 / M_PI << ',' << v.real() << ','
+          << v.imag();
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+void write_ods_vtu(const std::filesystem::path& path, const fem::Model& model,
+                   const HarmonicRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  const Index n = model.mesh.n_nodes();
+  for (const OdsShape& o : run.ods) {
+    char label[64];
+    std::snprintf(label, sizeof label, "ODS %.4g Hz", o.frequency_hz);
+    for (int part = 0; part < 2; ++part) {
+      mesh::VtuArray u{std::string(label) + (part ? " imag" : " real") + " displacement", 3, {}};
+      for (Index k = 0; k < n; ++k) {
+        for (int c = 0; c < 3; ++c) {
+          const Complex z = o.u_full(fem::dof_index(k, c));
+          u.values.push_back(part ? z.imag() : z.real());
+        }
+      }
+      v.point_data.push_back(std::move(u));
+    }
+  }
+  mesh::write_vtu(path, v);
+}
+
 }  // namespace
 
 std::string modes_csv_name(const std::string& analysis_name) {
@@ -159,6 +261,20 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     write_modes_vtu(out.path(vtu), m.model, run);
     names.push_back(csv);
     names.push_back(vtu);
+  }
+  for (const HarmonicRun& run : r.harmonic) {
+    j[run.name] = harmonic_json(run);
+    const std::string csv = run.name + "_frf.csv";
+    write_frf_csv(out.path(csv), run);
+    names.push_back(csv);
+    j[run.name]["files"] = {{"frf_csv", csv}};
+    if (!run.ods.empty()) {
+      const std::string vtu = run.name + "_ods.vtu";
+      write_ods_vtu(out.path(vtu), m.model, run);
+      names.push_back(vtu);
+      j[run.name]["files"]["ods_vtu"] = vtu;
+    }
+    list.push_back({{"name", run.name}, {"type", "harmonic"}});
   }
   j["analyses"] = list;
   {

@@ -1,1 +1,8 @@
-
+tmdfe_add_test(solver_tests
+  cholmod_solver_test.cpp
+  modal_solver_test.cpp
+  LIBS tmdfe::solver)
+tmdfe_add_test(harmonic_tests
+  harmonic_umfpack_test.cpp harmonic_grid_test.cpp harmonic_tmd_test.cpp
+  harmonic_energy_test.cpp harmonic_gyro_test.cpp harmonic_modal_test.cpp
+  LIBS tmdfe::solver)

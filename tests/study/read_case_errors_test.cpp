@@ -39,7 +39,7 @@ TEST_F(ReadCase, UnknownMaterialKeySuggests) {
   const std::string msg = error_of("materials: {steel: {E: 210e9, nu: 0.3, rh0: 7850}}\n" +
                                    kSections + kNodes + kAnalyses);
   EXPECT_THAT(msg, HasSubstr("case.yaml:1:40: materials.steel.rh0: unknown key; allowed keys: "
-                             "E, nu, rho. Did you mean 'rho'?"));
+                             "E, nu, rho, loss_factor. Did you mean 'rho'?"));
 }
 
 TEST_F(ReadCase, SectionSizeMustBePositive) {
@@ -122,7 +122,8 @@ TEST_F(ReadCase, UnknownKeyInMember) {
   const std::string msg =
       error_of(kBase + "members:\n  - {from: A, to: B, secton: bar, material: steel}\n");
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:22: members[0].secton: unknown key; allowed keys: from, "
-                             "to, section, material, elements, up, name. Did you mean 'section'?"));
+                             "to, section, material, elements, up, name, rayleigh. Did you mean "
+                             "'section'?"));
 }
 
 TEST_F(ReadCase, MissingMemberKey) {
@@ -390,8 +391,8 @@ TEST_F(ReadCase, GroundOnlyInMounts) {
 
 TEST_F(ReadCase, UnknownAnalysisType) {
   const std::string msg = error_of(kMaterials + kSections + kNodes + "analyses: [{type: modl}]\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:4:19: analyses[0].type: 'modl'; expected one of: modal. "
-                             "Did you mean 'modal'?"));
+  EXPECT_THAT(msg, HasSubstr("case.yaml:4:19: analyses[0].type: 'modl'; expected one of: modal, "
+                             "harmonic. Did you mean 'modal'?"));
 }
 
 TEST_F(ReadCase, UnknownAnalysisKeySuggestsTheLongerKey) {
