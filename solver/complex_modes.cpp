@@ -89,10 +89,12 @@ std::vector<ComplexMode> modes_at(const Reduced& r, const Matrix& phi, double sp
     if (judge_whirl && !is_real) {
       // Time average of q_a q̇_b − q_b q̇_a for q = Re(x e^{st}) is ∝ Im(s)·Im(x_a x̄_b):
       // positive when (q_a, q_b) turns from a towards b, i.e. positively about the spin axis.
-      const Complex xa = phi.row(whirl->dof_a).dot(mode.modal_coordinates.real()) +
-                         Complex(0.0, 1.0) * phi.row(whirl->dof_a).dot(mode.modal_coordinates.imag());
-      const Complex xb = phi.row(whirl->dof_b).dot(mode.modal_coordinates.real()) +
-                         Complex(0.0, 1.0) * phi.row(whirl->dof_b).dot(mode.modal_coordinates.imag());
+      const Complex xa =
+          phi.row(whirl->dof_a).dot(mode.modal_coordinates.real()) +
+          Complex(0.0, 1.0) * phi.row(whirl->dof_a).dot(mode.modal_coordinates.imag());
+      const Complex xb =
+          phi.row(whirl->dof_b).dot(mode.modal_coordinates.real()) +
+          Complex(0.0, 1.0) * phi.row(whirl->dof_b).dot(mode.modal_coordinates.imag());
       const double sense = (xa * std::conj(xb)).imag();
       const double size = 0.5 * (std::norm(xa) + std::norm(xb));
       if (size > 0.0 && std::abs(sense) > whirl->tolerance * size) {

@@ -20,11 +20,11 @@ struct WhirlOptions {
 };
 
 struct ComplexMode {
-  Complex s;                     ///< eigenvalue (1/s); motion ∝ e^{st}
-  double frequency_hz;           ///< damped frequency Im(s)/2π (0 for overdamped roots)
-  double undamped_frequency_hz;  ///< undamped-equivalent |s|/2π
-  double damping_ratio;          ///< ζ = −Re(s)/|s| (0 for s = 0)
-  int whirl;                     ///< +1 forward, −1 backward, 0 none / not judged
+  Complex s;                        ///< eigenvalue (1/s); motion ∝ e^{st}
+  double frequency_hz;              ///< damped frequency Im(s)/2π (0 for overdamped roots)
+  double undamped_frequency_hz;     ///< undamped-equivalent |s|/2π
+  double damping_ratio;             ///< ζ = −Re(s)/|s| (0 for s = 0)
+  int whirl;                        ///< +1 forward, −1 backward, 0 none / not judged
   ComplexVector modal_coordinates;  ///< y (size m): the physical shape is Φ·y
 };
 

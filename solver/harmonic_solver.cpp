@@ -164,9 +164,10 @@ ModalHarmonicSolver::ModalHarmonicSolver(const DynamicSystem& sys, const Matrix&
   k_factor_->analyze_pattern(sys.K);
   const FactorStatus fs = k_factor_->factorize(sys.K);
   if (fs != FactorStatus::success) {
-    correction_message_ = "static correction off: K is not positive definite (CHOLMOD fails at "
-                          "column " + std::to_string(k_factor_->failed_column()) +
-                          "; free structure or mechanism)";
+    correction_message_ =
+        "static correction off: K is not positive definite (CHOLMOD fails at "
+        "column " +
+        std::to_string(k_factor_->failed_column()) + "; free structure or mechanism)";
     k_factor_.reset();
     return;
   }

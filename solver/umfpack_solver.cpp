@@ -21,9 +21,12 @@ double* packed(Complex* z) { return reinterpret_cast<double*>(z); }
 
 const char* to_string(HarmonicStatus status) {
   switch (status) {
-    case HarmonicStatus::success: return "success";
-    case HarmonicStatus::singular: return "singular";
-    case HarmonicStatus::failed: return "failed";
+    case HarmonicStatus::success:
+      return "success";
+    case HarmonicStatus::singular:
+      return "singular";
+    case HarmonicStatus::failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -37,8 +40,8 @@ struct UmfpackSolver::Impl {
   std::vector<Index> row_ind;
   /// Values of the last factorised matrix (solve's iterative refinement reads A).
   std::vector<Complex> values;
-  mutable std::vector<int> wi;     ///< umfpack_zi_wsolve workspace: n ints
-  mutable std::vector<double> w;   ///< and 10n doubles (with iterative refinement)
+  mutable std::vector<int> wi;    ///< umfpack_zi_wsolve workspace: n ints
+  mutable std::vector<double> w;  ///< and 10n doubles (with iterative refinement)
 
   Impl() { umfpack_zi_defaults(control); }
   ~Impl() { free_all(); }
@@ -82,9 +85,9 @@ HarmonicStatus UmfpackSolver::analyze_pattern(const ComplexSparse& A) {
   s.wi.assign(static_cast<size_t>(n_), 0);
   s.w.assign(10 * static_cast<size_t>(n_), 0.0);
 
-  umfpack_status_ = umfpack_zi_symbolic(n_, n_, s.col_ptr.data(), s.row_ind.data(),
-                                        packed(s.values.data()), nullptr, &s.symbolic,
-                                        s.control, s.info);
+  umfpack_status_ =
+      umfpack_zi_symbolic(n_, n_, s.col_ptr.data(), s.row_ind.data(), packed(s.values.data()),
+                          nullptr, &s.symbolic, s.control, s.info);
   ++n_symbolic_;
   if (umfpack_status_ != UMFPACK_OK) {
     s.free_all();
@@ -109,23 +112,24 @@ HarmonicStatus UmfpackSolver::factorize(const ComplexSparse& A) {
     a = &compressed;
   }
   const Index nnz = a->nonZeros();
-  const bool same_pattern =
-      a->rows() == n_ && a->cols() == n_ && nnz == static_cast<Index>(s.row_ind.size()) &&
-      std::equal(s.col_ptr.begin(), s.col_ptr.end(), a->outerIndexPtr()) &&
-      std::equal(s.row_ind.begin(), s.row_ind.end(), a->innerIndexPtr());
+  const bool same_pattern = a->rows() == n_ && a->cols() == n_ &&
+                            nnz == static_cast<Index>(s.row_ind.size()) &&
+                            std::equal(s.col_ptr.begin(), s.col_ptr.end(), a->outerIndexPtr()) &&
+                            std::equal(s.row_ind.begin(), s.row_ind.end(), a->innerIndexPtr());
   if (!same_pattern) {
-    throw InternalError("UmfpackSolver::factorize: the pattern differs from the one given to "
-                        "analyze_pattern");
+    throw InternalError(
+        "UmfpackSolver::factorize: the pattern differs from the one given to "
+        "analyze_pattern");
   }
   s.values.assign(a->valuePtr(), a->valuePtr() + nnz);
-  if (!std::all_of(s.values.begin(), s.values.end(),
-                   [](const Complex& z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); })) {
+  if (!std::all_of(s.values.begin(), s.values.end(), [](const Complex& z) {
+        return std::isfinite(z.real()) && std::isfinite(z.imag());
+      })) {
     return status_;
   }
 
-  umfpack_status_ = umfpack_zi_numeric(s.col_ptr.data(), s.row_ind.data(),
-                                       packed(s.values.data()), nullptr, s.symbolic,
-                                       &s.numeric, s.control, s.info);
+  umfpack_status_ = umfpack_zi_numeric(s.col_ptr.data(), s.row_ind.data(), packed(s.values.data()),
+                                       nullptr, s.symbolic, &s.numeric, s.control, s.info);
   ++n_numeric_;
   if (umfpack_status_ == UMFPACK_WARNING_singular_matrix) {
     status_ = HarmonicStatus::singular;
@@ -148,9 +152,8 @@ void UmfpackSolver::solve_in_place(const Complex* b, Complex* x) const {
   const Impl& s = *impl_;
   double info[UMFPACK_INFO];
   const int rc = umfpack_zi_wsolve(UMFPACK_A, s.col_ptr.data(), s.row_ind.data(),
-                                   packed(s.values.data()), nullptr, packed(x), nullptr,
-                                   packed(b), nullptr, s.numeric, s.control, info, s.wi.data(),
-                                   s.w.data());
+                                   packed(s.values.data()), nullptr, packed(x), nullptr, packed(b),
+                                   nullptr, s.numeric, s.control, info, s.wi.data(), s.w.data());
   if (rc != UMFPACK_OK && rc != UMFPACK_WARNING_singular_matrix) {
     throw NumericalError("UMFPACK: solve failed (status " + std::to_string(rc) + ")");
   }

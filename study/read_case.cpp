@@ -73,8 +73,7 @@ Case read_case(const std::string& path) {
   }
   const MapField top(root, "a mapping");
   top.allow_only({"format", "title", "materials", "sections", "nodes", "bodies", "node_sets",
-                  "members", "supports", "point_masses", "mounts", "damping", "loads",
-                  "analyses"});
+                  "members", "supports", "point_masses", "mounts", "damping", "loads", "analyses"});
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");

@@ -20,8 +20,8 @@ const KeysByType& analysis_keys() {
 
 /// The top-level keys of the results file, which an analysis name must not shadow.
 const std::vector<std::string>& reserved_names() {
-  static const std::vector<std::string> names = {"model", "analyses",     "case",
-                                                 "title", "units", "tmdfe_version"};
+  static const std::vector<std::string> names = {"model", "analyses", "case",
+                                                 "title", "units",    "tmdfe_version"};
   return names;
 }
 
@@ -43,7 +43,7 @@ std::size_t choice(const Field& f, const std::vector<std::string>& words, std::s
 }
 
 std::string range_text(const HarmonicAnalysisDef& d) {
-  return "[" + fmt(d.f_min_hz) + ", " + fmt(d.f_max_hz) + "]";
+  return std::string("[").append(fmt(d.f_min_hz)).append(", ").append(fmt(d.f_max_hz)) + "]";
 }
 
 /// A frequency inside the analysed range [from, to].
@@ -165,19 +165,22 @@ void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& 
   if (auto mf = m.find("method")) {
     d.method = static_cast<Method>(choice(*mf, {"auto", "direct", "modal"}, "a solution method"));
   }
-  const auto modal_only = [&](const Field& f, const char* key) {
-    if (d.method == Method::direct) {
-      f.fail(std::string("given with method: direct; ") + key +
-             " applies to the modal method (method: modal or auto)");
-    }
-  };
   if (auto nf = m.find("modes")) {
-    modal_only(*nf, "modes");
+    // The direct method uses modes only to place frequency_hz.resonance_points.
+    if (d.method == Method::direct && d.resonance_points == 0) {
+      nf->fail(
+          "given with method: direct and no frequency_hz.resonance_points; modes applies to "
+          "the modal method (method: modal or auto) and to finding resonances");
+    }
     d.modes = integer(*nf);
     if (d.modes < 1) nf->fail_expected("an integer >= 1");
   }
   if (auto zf = m.find("modal_damping")) {
-    modal_only(*zf, "modal_damping");
+    if (d.method == Method::direct) {
+      zf->fail(
+          "given with method: direct; modal_damping applies to the modal method (method: "
+          "modal or auto)");
+    }
     d.modal_damping = number(*zf, "");
     if (!(d.modal_damping >= 0 && d.modal_damping < 1)) {
       zf->fail_expected("0 <= modal_damping < 1 (a damping ratio)");

@@ -44,8 +44,9 @@ void read_force(const MapField& m, LoadDef& d) {
   }
   if (d.force.isZero(0) && d.moment.isZero(0)) {
     (ff ? *ff : *mf)
-        .fail("all zero; expected at least one non-zero force or moment component (a zero "
-              "load excites nothing)");
+        .fail(
+            "all zero; expected at least one non-zero force or moment component (a zero "
+            "load excites nothing)");
   }
 }
 

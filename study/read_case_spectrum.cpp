@@ -69,6 +69,11 @@ class SpectrumFile {
   }
 
   void check_header(const std::vector<Cell>& cells, int line) const {
+    if (cells.size() == 1 && cells[0].text.find_first_of(";\t") != std::string_view::npos) {
+      fail(line, 1, "header",
+           quoted(cells[0].text) + "; expected columns separated by commas, e.g. " +
+               "f_hz,Fx_re,Fx_im,Fy_re,Fy_im,Fz_re,Fz_im");
+    }
     for (std::size_t i = 0; i < std::min(cells.size(), kAllColumns); ++i) {
       if (cells[i].text != kColumns[i]) {
         fail(line, cells[i].column, label(i),
@@ -158,8 +163,9 @@ void read_spectrum(const Field& f, LoadDef& d) {
   }
   if (in.bad()) f.fail("'" + name + "': cannot read " + d.file);
   if (n_columns == 0) {
-    csv.fail(1, 1, "", "the file is empty; expected a header line with " +
-                           std::string(kHeaderRule) + " columns, then one row per frequency");
+    csv.fail(1, 1, "",
+             "the file is empty; expected a header line with " + std::string(kHeaderRule) +
+                 " columns, then one row per frequency");
   }
   if (d.table_hz.empty()) {
     csv.fail(header_line, 1, "", "a header but no rows; expected at least one row of values");

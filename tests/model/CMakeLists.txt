@@ -1,1 +1,1 @@
-tmdfe_add_test(model_tests modal_model_test.cpp constraints_test.cpp LIBS tmdfe::fem tmdfe::solver)
+tmdfe_add_test(model_tests modal_model_test.cpp constraints_test.cpp harmonic_model_test.cpp LIBS tmdfe::fem tmdfe::solver)

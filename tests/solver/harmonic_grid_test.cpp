@@ -1,11 +1,10 @@
-#include "solver/frequency_grid.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
+#include "solver/frequency_grid.h"
 
 namespace tmdfe::solver {
 namespace {

@@ -97,8 +97,8 @@ TEST(ComplexModes, ModalDampingRatiosAndUndampedLimit) {
     const double w = std::sqrt(lambda[i]);
     EXPECT_NEAR(damped[i].damping_ratio, zeta[i], 1e-8) << i;
     EXPECT_NEAR(damped[i].undamped_frequency_hz, w / (2 * pi), 1e-8 * w) << i;
-    EXPECT_NEAR(damped[i].frequency_hz, w * std::sqrt(1 - zeta[i] * zeta[i]) / (2 * pi),
-                1e-8 * w) << i;
+    EXPECT_NEAR(damped[i].frequency_hz, w * std::sqrt(1 - zeta[i] * zeta[i]) / (2 * pi), 1e-8 * w)
+        << i;
   }
 }
 

@@ -66,29 +66,42 @@ TEST(ModalHarmonic, StaticCorrectionRepairsTruncation) {
   const double err_corrected = sweep_error(model.sys, f, corrected, f_band, spin);
   const double err_plain = sweep_error(model.sys, f, plain, f_band, spin);
   std::cout << "[ measured ] " << m << " of " << lambda_all.size()
-            << " modes: max rel error with static correction " << err_corrected
-            << ", without " << err_plain << "\n";
+            << " modes: max rel error with static correction " << err_corrected << ", without "
+            << err_plain << "\n";
   EXPECT_LT(err_corrected, 1.5e-2);
   EXPECT_GT(err_plain, 10.0 * err_corrected);
 }
 
 TEST(ModalHarmonic, FreeStructureDisablesStaticCorrection) {
-  // Free–free two-mass chain: K singular, one rigid mode.
+  // Free–free three-mass chain: K singular, one rigid mode.
   DynamicSystem s;
-  s.K = test::sparse_from(2, {{0, 0, 1e4}, {0, 1, -1e4}, {1, 0, -1e4}, {1, 1, 1e4}});
-  s.M = test::sparse_from(2, {{0, 0, 1.0}, {1, 1, 2.0}});
+  s.K = test::sparse_from(3, {{0, 0, 1e4},
+                              {0, 1, -1e4},
+                              {1, 0, -1e4},
+                              {1, 1, 2e4},
+                              {1, 2, -1e4},
+                              {2, 1, -1e4},
+                              {2, 2, 1e4}});
+  s.M = test::sparse_from(3, {{0, 0, 1.0}, {1, 1, 2.0}, {2, 2, 1.5}});
+  s.C = test::sparse_from(3, {{2, 2, 3.0}});
   const auto [phi, lambda] = test::dense_modes(s.K, s.M);
-  ModalHarmonicSolver modal(s, phi.rightCols(1), lambda.tail(1));
-  EXPECT_FALSE(modal.static_correction_active());
-  EXPECT_FALSE(modal.static_correction_message().empty());
-  ModalHarmonicSolver with_rigid(s, phi, lambda);
-  EXPECT_FALSE(with_rigid.static_correction_active());
-  ComplexMatrix f = ComplexMatrix::Zero(2, 1), qm, qd;
+  // Elastic modes only: K itself fails to factorise.
+  ModalHarmonicSolver elastic(s, phi.rightCols(2), lambda.tail(2));
+  EXPECT_FALSE(elastic.static_correction_active());
+  EXPECT_NE(elastic.static_correction_message().find("not positive definite"), std::string::npos);
+  // Rigid mode kept: Λ⁻¹ does not exist.
+  ModalHarmonicSolver rigid(s, phi.leftCols(2), lambda.head(2));
+  EXPECT_FALSE(rigid.static_correction_active());
+  EXPECT_NE(rigid.static_correction_message().find("rigid"), std::string::npos);
+  // All modes: still exact.
+  ModalHarmonicSolver all(s, phi, lambda);
+  ComplexMatrix f = ComplexMatrix::Zero(3, 1), qm, qd;
   f(0, 0) = 1.0;
   DirectHarmonicSolver direct(s);
-  ASSERT_EQ(with_rigid.solve(30.0, 0.0, f, qm), HarmonicStatus::success);
+  ASSERT_EQ(all.solve(30.0, 0.0, f, qm), HarmonicStatus::success);
   ASSERT_EQ(direct.solve(30.0, 0.0, f, qd), HarmonicStatus::success);
   EXPECT_LT(test::rel_err(qm, qd), 1e-10);
+  ASSERT_EQ(rigid.solve(30.0, 0.0, f, qm), HarmonicStatus::success);
 }
 
 TEST(DirectHarmonic, UndampedAtNaturalFrequencyIsSingular) {
@@ -112,8 +125,9 @@ TEST(DirectHarmonic, ThousandsOfDofsSweepReusesSymbolic) {
   for (int i = 1; i <= n_points; ++i) {
     ASSERT_EQ(direct.solve(2 * pi * 5.0 * i, 500.0, f, q), HarmonicStatus::success);
   }
-  const double ms = std::chrono::duration<double, std::milli>(
-                        std::chrono::steady_clock::now() - t0).count() / n_points;
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+      n_points;
   std::cout << "[ measured ] " << model.sys.n_dofs() << " DOFs, 2 RHS: " << ms
             << " ms per frequency point\n";
   EXPECT_EQ(direct.lu().n_symbolic(), 1);

@@ -1,11 +1,10 @@
-#include "solver/umfpack_solver.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
 #include "common/error.h"
+#include "solver/umfpack_solver.h"
 
 namespace tmdfe::solver {
 namespace {

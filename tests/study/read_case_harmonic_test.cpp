@@ -98,7 +98,7 @@ TEST_F(ReadCase, HarmonicCaseGivesTheWrittenValues) {
   EXPECT_EQ(unb[0].kind, LoadDef::Kind::force);
   EXPECT_EQ(unb[0].at.name, "pump");
   EXPECT_EQ(unb[0].at.where.line, 22);
-  EXPECT_EQ(unb[0].at.where.column, 30);
+  EXPECT_EQ(unb[0].at.where.column, 25);
   EXPECT_EQ(unb[0].where.line, 22);
   EXPECT_EQ(unb[0].force, Vec3(3.0, 1.8, 2.0));
   EXPECT_EQ(unb[0].force_phase_deg, Vec3(0, 90, 0));
@@ -154,8 +154,8 @@ TEST_F(ReadCase, HarmonicCaseGivesTheWrittenValues) {
   EXPECT_EQ(h.outputs[0].directions, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(h.outputs[0].quantity, OutputDef::Quantity::velocity);
   EXPECT_EQ(h.outputs[1].at.name, "pump.m1");
-  EXPECT_EQ(h.outputs[1].at.where.line, 41);
-  EXPECT_EQ(h.outputs[1].at.where.column, 13);
+  EXPECT_EQ(h.outputs[1].at.where.line, 40);
+  EXPECT_EQ(h.outputs[1].at.where.column, 14);
   EXPECT_EQ(h.outputs[1].directions, (std::vector<int>{5, 0}));  // in the order given
   EXPECT_EQ(h.outputs[1].quantity, OutputDef::Quantity::displacement);
   EXPECT_EQ(h.outputs[2].directions, (std::vector<int>{4}));
@@ -192,13 +192,13 @@ TEST_F(ReadCase, CaseWithoutDampingOrLoadsHasNone) {
 }
 
 TEST_F(ReadCase, DefaultNamesAreUniqueAcrossTypes) {
-  const Case c = read_case(write(
-      kMaterials + kSections + kNodes + kBody +
-      "loads: {unb: [{type: force, at: pump, force: [1, 0, 0]}]}\n"
-      "analyses:\n"
-      "  - {type: modal, name: harmonic}\n"
-      "  - {type: harmonic, loads: [unb], frequency_hz: {from: 1, to: 2}, "
-      "outputs: [{at: A, directions: [x]}]}\n"));
+  const Case c =
+      read_case(write(kMaterials + kSections + kNodes + kBody +
+                      "loads: {unb: [{type: force, at: pump, force: [1, 0, 0]}]}\n"
+                      "analyses:\n"
+                      "  - {type: modal, name: harmonic}\n"
+                      "  - {type: harmonic, loads: [unb], frequency_hz: {from: 1, to: 2}, "
+                      "outputs: [{at: A, directions: [x]}]}\n"));
   EXPECT_EQ(c.analyses[1].name, "harmonic_2");
 }
 
@@ -217,8 +217,8 @@ std::string harmonic(const std::string& extra = "") {
 }
 /// Lines 1-4 and an analysis after one load set line (5).
 std::string with_loads(const std::string& loads_line) {
-  return kMaterials + kSections + kNodes + kBody + loads_line + kHarmonic + kHLoads +
-         kHFrequency + kHOutputs;
+  return kMaterials + kSections + kNodes + kBody + loads_line + kHarmonic + kHLoads + kHFrequency +
+         kHOutputs;
 }
 
 // ---- damping ----------------------------------------------------------------------------
@@ -246,15 +246,16 @@ TEST_F(ReadCase, UnknownDampingKeySuggests) {
 
 TEST_F(ReadCase, MemberRayleighBetaMustBeNonNegative) {
   const std::string msg = error_of(
-      kBase + "members:\n  - {from: A, to: B, section: bar, material: steel, rayleigh: {beta: -1}}\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:6:72: members[0].rayleigh.beta: -1; expected beta >= 0 "
+      kBase +
+      "members:\n  - {from: A, to: B, section: bar, material: steel, rayleigh: {beta: -1}}\n");
+  EXPECT_THAT(msg, HasSubstr("case.yaml:6:70: members[0].rayleigh.beta: -1; expected beta >= 0 "
                              "(s)"));
 }
 
 TEST_F(ReadCase, MountLossFactorMustBeNonNegative) {
   const std::string msg = error_of(
       kBase + kBody + "mounts: [{between: [pump.m1, A], k: [1, 1, 1], loss_factor: -0.1}]\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:6:62: mounts[0].loss_factor: -0.1; expected loss_factor "
+  EXPECT_THAT(msg, HasSubstr("case.yaml:6:61: mounts[0].loss_factor: -0.1; expected loss_factor "
                              ">= 0"));
 }
 
@@ -265,7 +266,7 @@ TEST_F(ReadCase, RotorPolarInertiaMustBePositive) {
       error_of(kBase +
                "bodies:\n  pump:\n    mass: 65\n    cg: [1, 0, 0.3]\n    inertia: [1, 1, 1]\n"
                "    rotor: {polar_inertia: 0, axis: [0, 0, 1]}\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:10:31: bodies.pump.rotor.polar_inertia: 0; expected "
+  EXPECT_THAT(msg, HasSubstr("case.yaml:10:28: bodies.pump.rotor.polar_inertia: 0; expected "
                              "polar_inertia > 0 (kg*m^2)"));
 }
 
@@ -274,7 +275,7 @@ TEST_F(ReadCase, RotorAxisMustNotBeZero) {
       error_of(kBase +
                "bodies:\n  pump:\n    mass: 65\n    cg: [1, 0, 0.3]\n    inertia: [1, 1, 1]\n"
                "    rotor: {polar_inertia: 0.05, axis: [0, 0, 0]}\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:10:42: bodies.pump.rotor.axis: [0, 0, 0]; expected a "
+  EXPECT_THAT(msg, HasSubstr("case.yaml:10:40: bodies.pump.rotor.axis: [0, 0, 0]; expected a "
                              "non-zero direction"));
 }
 
@@ -307,7 +308,7 @@ TEST_F(ReadCase, LoadAtANodeSet) {
       with_loads("node_sets: {feet: [A, B]}\nloads: {unb: [{type: force, at: feet, force: [1, "
                  "0, 0]}]}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:33: loads.unb[0].at: 'feet' is a node set; expected a "
-                              "single node, body or body point"));
+                             "single node, body or body point"));
 }
 
 TEST_F(ReadCase, LoadAtGround) {
@@ -318,8 +319,8 @@ TEST_F(ReadCase, LoadAtGround) {
 }
 
 TEST_F(ReadCase, ForceLoadMustNotBeZero) {
-  const std::string msg = error_of(with_loads(
-      "loads: {unb: [{type: force, at: pump, force: [0, 0, 0], moment: [0, 0, 0]}]}\n"));
+  const std::string msg = error_of(
+      with_loads("loads: {unb: [{type: force, at: pump, force: [0, 0, 0], moment: [0, 0, 0]}]}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:5:46: loads.unb[0].force: all zero; expected at least one "
                              "non-zero force or moment component"));
 }
@@ -374,8 +375,9 @@ TEST_F(ReadCase, SpectrumBadNumberNamesLineAndColumn) {
   write(kHeader + "10,1,0,0,0,0,0\n20, 1, 2 N, 0, 0, 0, 0\n", "f.csv");
   const std::string msg = error_of(with_loads(kSpectrumLoads));
   const std::string csv = (dir_ / "f.csv").string();
-  EXPECT_THAT(msg, HasSubstr(csv + ":3:8: Fx_im (column 3): '2 N'; expected a number (N); file of "
-                                   "loads.unb[0].file at " +
+  EXPECT_THAT(msg, HasSubstr(csv +
+                             ":3:8: Fx_im (column 3): '2 N'; expected a number (N); file of "
+                             "loads.unb[0].file at " +
                              (dir_ / "case.yaml").string() + ":5:48"));
 }
 
@@ -419,6 +421,13 @@ TEST_F(ReadCase, SpectrumHeaderColumnCount) {
                              "Fy_im, Fz_re, Fz_im) or 13"));
 }
 
+TEST_F(ReadCase, SpectrumColumnsAreSeparatedByCommas) {
+  write("f_hz;Fx_re;Fx_im;Fy_re;Fy_im;Fz_re;Fz_im\n10;1;0;0;0;0;0\n", "f.csv");
+  const std::string msg = error_of(with_loads(kSpectrumLoads));
+  EXPECT_THAT(msg, HasSubstr("f.csv:1:1: header: 'f_hz;Fx_re;Fx_im;Fy_re;Fy_im;Fz_re;Fz_im'; "
+                             "expected columns separated by commas"));
+}
+
 TEST_F(ReadCase, SpectrumNeedsRows) {
   write("# no data yet\n" + kHeader, "f.csv");
   const std::string msg = error_of(with_loads(kSpectrumLoads));
@@ -428,15 +437,15 @@ TEST_F(ReadCase, SpectrumNeedsRows) {
 // ---- harmonic analyses ------------------------------------------------------------------
 
 TEST_F(ReadCase, HarmonicNeedsKnownLoadSets) {
-  const std::string msg = error_of(kHead + kHarmonic + "    loads: [unbb]\n" + kHFrequency +
-                                   kHOutputs);
+  const std::string msg =
+      error_of(kHead + kHarmonic + "    loads: [unbb]\n" + kHFrequency + kHOutputs);
   EXPECT_THAT(msg, HasSubstr("case.yaml:8:13: analyses[0].loads[0]: 'unbb' is not a known load "
                              "set; known: unb. Did you mean 'unb'?"));
 }
 
 TEST_F(ReadCase, HarmonicLoadSetListedTwice) {
-  const std::string msg = error_of(kHead + kHarmonic + "    loads: [unb, unb]\n" + kHFrequency +
-                                   kHOutputs);
+  const std::string msg =
+      error_of(kHead + kHarmonic + "    loads: [unb, unb]\n" + kHFrequency + kHOutputs);
   EXPECT_THAT(msg, HasSubstr("case.yaml:8:18: analyses[0].loads[1]: 'unb' is listed twice"));
 }
 
@@ -446,40 +455,40 @@ TEST_F(ReadCase, HarmonicNeedsLoads) {
 }
 
 TEST_F(ReadCase, FrequencyRangeUpperAboveLower) {
-  const std::string msg = error_of(kHead + kHarmonic + kHLoads +
-                                   "    frequency_hz: {from: 50, to: 50}\n" + kHOutputs);
-  EXPECT_THAT(msg, HasSubstr("case.yaml:9:36: analyses[0].frequency_hz.to: 50; expected to > "
+  const std::string msg =
+      error_of(kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 50, to: 50}\n" + kHOutputs);
+  EXPECT_THAT(msg, HasSubstr("case.yaml:9:34: analyses[0].frequency_hz.to: 50; expected to > "
                              "from = 50 (Hz)"));
 }
 
 TEST_F(ReadCase, FrequencyPointsAtLeastTwo) {
   const std::string msg = error_of(kHead + kHarmonic + kHLoads +
                                    "    frequency_hz: {from: 5, to: 50, points: 1}\n" + kHOutputs);
-  EXPECT_THAT(msg, HasSubstr("case.yaml:9:43: analyses[0].frequency_hz.points: 1; expected an "
+  EXPECT_THAT(msg, HasSubstr("case.yaml:9:45: analyses[0].frequency_hz.points: 1; expected an "
                              "integer >= 2"));
 }
 
 TEST_F(ReadCase, LogSpacingNeedsPositiveStart) {
-  const std::string msg = error_of(
-      kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 0, to: 50, spacing: log}\n" +
-      kHOutputs);
-  EXPECT_THAT(msg, HasSubstr("case.yaml:9:29: analyses[0].frequency_hz.from: 0; expected from > 0 "
+  const std::string msg =
+      error_of(kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 0, to: 50, spacing: log}\n" +
+               kHOutputs);
+  EXPECT_THAT(msg, HasSubstr("case.yaml:9:26: analyses[0].frequency_hz.from: 0; expected from > 0 "
                              "(Hz) for spacing: log"));
 }
 
 TEST_F(ReadCase, UnknownSpacingSuggests) {
-  const std::string msg = error_of(
-      kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 1, to: 50, spacing: lin}\n" +
-      kHOutputs);
-  EXPECT_THAT(msg, HasSubstr("case.yaml:9:49: analyses[0].frequency_hz.spacing: 'lin'; expected "
-                             "one of: linear, log."));
+  const std::string msg =
+      error_of(kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 1, to: 50, spacing: lin}\n" +
+               kHOutputs);
+  EXPECT_THAT(msg, HasSubstr("case.yaml:9:46: analyses[0].frequency_hz.spacing: 'lin'; expected "
+                             "one of: linear, log. Did you mean 'linear'?"));
 }
 
 TEST_F(ReadCase, IncludedFrequencyOutsideTheRange) {
-  const std::string msg = error_of(
-      kHead + kHarmonic + kHLoads + "    frequency_hz: {from: 5, to: 100, include: [47, 120]}\n" +
-      kHOutputs);
-  EXPECT_THAT(msg, HasSubstr("case.yaml:9:54: analyses[0].frequency_hz.include[1]: 120; expected "
+  const std::string msg =
+      error_of(kHead + kHarmonic + kHLoads +
+               "    frequency_hz: {from: 5, to: 100, include: [47, 120]}\n" + kHOutputs);
+  EXPECT_THAT(msg, HasSubstr("case.yaml:9:52: analyses[0].frequency_hz.include[1]: 120; expected "
                              "a frequency within frequency_hz [from, to] = [5, 100] (Hz)"));
 }
 
@@ -489,10 +498,21 @@ TEST_F(ReadCase, UnknownMethodSuggests) {
                              "direct, modal. Did you mean 'modal'?"));
 }
 
-TEST_F(ReadCase, ModesNeedTheModalMethod) {
+TEST_F(ReadCase, ModesNeedTheModalMethodOrResonancePoints) {
   const std::string msg = error_of(harmonic("    method: direct\n    modes: 20\n"));
-  EXPECT_THAT(msg, HasSubstr("case.yaml:12:12: analyses[0].modes: given with method: direct; "
-                             "modes applies to the modal method"));
+  EXPECT_THAT(msg,
+              HasSubstr("case.yaml:12:12: analyses[0].modes: given with method: direct and "
+                        "no frequency_hz.resonance_points; modes applies to the modal method"));
+  const Case c = read_case(write(kHead + kHarmonic + kHLoads +
+                                 "    frequency_hz: {from: 5, to: 100, resonance_points: 3}\n" +
+                                 kHOutputs + "    method: direct\n    modes: 20\n"));
+  EXPECT_EQ(c.analyses[0].harmonic.modes, 20);
+}
+
+TEST_F(ReadCase, ModalDampingNeedsTheModalMethod) {
+  const std::string msg = error_of(harmonic("    method: direct\n    modal_damping: 0.02\n"));
+  EXPECT_THAT(msg, HasSubstr("case.yaml:12:20: analyses[0].modal_damping: given with method: "
+                             "direct; modal_damping applies to the modal method"));
 }
 
 TEST_F(ReadCase, HarmonicModesMustBePositive) {
@@ -519,8 +539,7 @@ TEST_F(ReadCase, SpinMustBeNonNegative) {
 }
 
 TEST_F(ReadCase, HarmonicNeedsOutputs) {
-  const std::string msg =
-      error_of(kHead + kHarmonic + kHLoads + kHFrequency + "    outputs: []\n");
+  const std::string msg = error_of(kHead + kHarmonic + kHLoads + kHFrequency + "    outputs: []\n");
   EXPECT_THAT(msg, HasSubstr("case.yaml:10:14: analyses[0].outputs: an empty list; expected at "
                              "least one output"));
 }
@@ -548,11 +567,11 @@ TEST_F(ReadCase, OutputDirectionListedTwice) {
 }
 
 TEST_F(ReadCase, UnknownOutputQuantity) {
-  const std::string msg =
-      error_of(kHead + kHarmonic + kHLoads + kHFrequency +
-               "    outputs: [{at: pump, directions: [x], quantity: accel}]\n");
-  EXPECT_THAT(msg, HasSubstr("case.yaml:10:51: analyses[0].outputs[0].quantity: 'accel'; expected "
-                             "one of: displacement, velocity, acceleration."));
+  const std::string msg = error_of(kHead + kHarmonic + kHLoads + kHFrequency +
+                                   "    outputs: [{at: pump, directions: [x], quantity: accel}]\n");
+  EXPECT_THAT(msg, HasSubstr("case.yaml:10:53: analyses[0].outputs[0].quantity: 'accel'; expected "
+                             "one of: displacement, velocity, acceleration. Did you mean "
+                             "'acceleration'?"));
 }
 
 TEST_F(ReadCase, RmsBandUpperAboveLower) {
