@@ -58,5 +58,18 @@ mounts:
   - {between: [pump.m3, P3], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
   - {between: [pump.m4, P4], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
 
+loads:
+  # The study's identified unbalance forces at the 47 Hz running speed (2820 rpm).
+  unbalance:
+    - {type: force, at: pump, force: [3.0, 1.8, 2.0], force_phase_deg: [0, 90, 0]}
+
 analyses:
   - {type: modal, modes: 12}
+  - type: harmonic
+    name: unbalance
+    loads: [unbalance]
+    frequency_hz: {from: 2, to: 100, points: 197, resonance_points: 5, include: [47]}
+    outputs:
+      - {at: pump, directions: [x, y, z]}
+    rms_band_hz: [25, 55]
+    ods_hz: [47]

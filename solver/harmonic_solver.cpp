@@ -122,20 +122,74 @@ HarmonicStatus DirectHarmonicSolver::solve(double omega, double spin, const Comp
 ModalHarmonicSolver::ModalHarmonicSolver(const DynamicSystem& sys, const Matrix& modes,
                                          const Vector& eigenvalues,
                                          const ModalHarmonicOptions& options)
-    : phi_(modes), lambda_(eigenvalues) {
+    : basis_(modes), lambda_(eigenvalues) {
   check_sizes(sys);
   const Index n = sys.K.rows();
   const Index m = static_cast<Index>(eigenvalues.size());
   TMDFE_ASSERT(modes.rows() == n && modes.cols() == m && m > 0);
   const Vector& zeta = options.modal_damping_ratios;
   TMDFE_ASSERT(zeta.size() == 0 || zeta.size() == m);
+  const Matrix& shapes = options.load_shapes;
+  const bool want_augmentation = shapes.size() > 0;
+  TMDFE_ASSERT(!want_augmentation || shapes.rows() == n);
 
-  // Projections ΦᵀAΦ (dense m × m).
+  // K⁻¹ for the truncated part (residual flexibility or augmentation vectors).
+  std::string k_problem;
+  if (!want_augmentation && !options.static_correction) {
+    correction_message_ = "static correction disabled by option";
+  } else if (!want_augmentation && m == n) {
+    // K⁻¹ − ΦΛ⁻¹Φᵀ = 0 for a complete basis; computing it would only add cancellation error.
+    correction_message_ = "static correction not needed: all modes kept";
+  } else if (lambda_.minCoeff() <= 1e-12 * lambda_.cwiseAbs().maxCoeff()) {
+    k_problem = "a kept mode has λ ≈ 0 (rigid-body mode; K is singular)";
+  } else {
+    k_factor_ = std::make_unique<CholmodSolver>(FactorKind::supernodal_llt);
+    k_factor_->analyze_pattern(sys.K);
+    if (k_factor_->factorize(sys.K) != FactorStatus::success) {
+      k_problem = "K is not positive definite (CHOLMOD fails at column " +
+                  std::to_string(k_factor_->failed_column()) + "; free structure or mechanism)";
+      k_factor_.reset();
+    }
+  }
+
+  if (want_augmentation && k_factor_) {
+    augmented_ = true;
+    correction_message_ = "static correction not needed: contained in the augmented basis";
+    const Matrix r = augmentation_vectors(sys.M, shapes);
+    const Index p = static_cast<Index>(r.cols());
+    if (p < shapes.cols()) {
+      augmentation_message_ = std::to_string(shapes.cols() - p) + " of " +
+                              std::to_string(shapes.cols()) +
+                              " load shapes dropped: already in span(Φ, earlier shapes)";
+    }
+    basis_.conservativeResize(n, m + p);
+    basis_.rightCols(p) = r;
+    k_factor_.reset();  // no longer needed: the static part lives in the basis
+  } else if (want_augmentation) {
+    augmentation_message_ =
+        "modal truncation augmentation off: " + k_problem + "; plain modal truncation";
+    correction_message_ = "static correction off: " + k_problem;
+  } else if (k_factor_) {
+    correction_active_ = true;
+  } else if (!k_problem.empty()) {
+    correction_message_ = "static correction off: " + k_problem;
+  }
+
+  // Projections VᵀAV (dense r × r). Plain truncation takes ΦᵀKΦ = Λ. With augmentation the
+  // whole VᵀKV is projected, Φ block included: the static response is exact only if the
+  // Galerkin matrix is consistent with V, and ΦᵀKΦ of computed modes departs from Λ by
+  // ~ε·κ(K) (measured on the 30-element beam: 1e-9 static error with Λ, 3e-11 projected).
+  const Index nb = n_basis();
   const auto project = [this](const SparseMatrix& a) -> Matrix {
-    const Matrix a_phi = a * phi_;
-    return phi_.transpose() * a_phi;
+    const Matrix a_v = a * basis_;
+    return basis_.transpose() * a_v;
   };
-  c_r_ = present(sys.C) ? project(sys.C) : Matrix::Zero(m, m);
+  if (augmented_) {
+    k_r_ = project(sys.K);
+  } else {
+    k_r_ = lambda_.asDiagonal();
+  }
+  c_r_ = present(sys.C) ? project(sys.C) : Matrix::Zero(nb, nb);
   for (Index i = 0; i < zeta.size(); ++i) {
     c_r_(i, i) += 2.0 * zeta[i] * std::sqrt(std::max(lambda_[i], 0.0));
   }
@@ -143,35 +197,37 @@ ModalHarmonicSolver::ModalHarmonicSolver(const DynamicSystem& sys, const Matrix&
   has_g_ = present(sys.G);
   if (has_kh_) kh_r_ = project(sys.Kh);
   if (has_g_) g_r_ = project(sys.G);
-  d_r_.resize(m, m);
+  d_r_.resize(nb, nb);
+}
 
-  if (!options.static_correction) {
-    correction_message_ = "static correction disabled by option";
-    return;
+Matrix ModalHarmonicSolver::augmentation_vectors(const SparseMatrix& M,
+                                                 const Matrix& shapes) const {
+  // Dickens et al. 1997: static residuals R = K⁻¹S − ΦΛ⁻¹ΦᵀS.
+  const Index m = n_modes();
+  const Matrix phi = basis_.leftCols(m);
+  const Matrix u = k_factor_->solve(shapes);
+  const Matrix phi_t_s = phi.transpose() * shapes;
+  const Matrix r = u - phi * (lambda_.cwiseInverse().asDiagonal() * phi_t_s);
+
+  // Classical Gram–Schmidt twice in the M inner product against [Φ, kept columns]. A column
+  // is dependent when what is left is below drop_tol of its static response ‖K⁻¹sⱼ‖_M:
+  // leaving it out then changes no static response in span(S) by more than that.
+  constexpr double drop_tol = 1e-10;
+  Matrix q(r.rows(), r.cols());
+  Index p = 0;
+  for (Index j = 0; j < r.cols(); ++j) {
+    const double reference = std::sqrt(std::max(u.col(j).dot(M * u.col(j)), 0.0));
+    Vector v = r.col(j);
+    for (int pass = 0; pass < 2; ++pass) {
+      const Vector mv = M * v;
+      v -= phi * (phi.transpose() * mv);
+      v -= q.leftCols(p) * (q.leftCols(p).transpose() * mv);
+    }
+    const double norm = std::sqrt(std::max(v.dot(M * v), 0.0));
+    if (!(norm > drop_tol * reference)) continue;
+    q.col(p++) = v / norm;
   }
-  if (m == n) {
-    // K⁻¹ − ΦΛ⁻¹Φᵀ = 0 for a complete basis; computing it would only add cancellation error.
-    correction_message_ = "static correction not needed: all modes kept";
-    return;
-  }
-  const double lambda_max = lambda_.cwiseAbs().maxCoeff();
-  if (lambda_.minCoeff() <= 1e-12 * lambda_max) {
-    correction_message_ =
-        "static correction off: a kept mode has λ ≈ 0 (rigid-body mode; K is singular)";
-    return;
-  }
-  k_factor_ = std::make_unique<CholmodSolver>(FactorKind::supernodal_llt);
-  k_factor_->analyze_pattern(sys.K);
-  const FactorStatus fs = k_factor_->factorize(sys.K);
-  if (fs != FactorStatus::success) {
-    correction_message_ =
-        "static correction off: K is not positive definite (CHOLMOD fails at "
-        "column " +
-        std::to_string(k_factor_->failed_column()) + "; free structure or mechanism)";
-    k_factor_.reset();
-    return;
-  }
-  correction_active_ = true;
+  return q.leftCols(p);
 }
 
 ModalHarmonicSolver::~ModalHarmonicSolver() = default;
@@ -179,36 +235,36 @@ ModalHarmonicSolver::~ModalHarmonicSolver() = default;
 HarmonicStatus ModalHarmonicSolver::solve(double omega, double spin, const ComplexMatrix& F,
                                           ComplexMatrix& Q) {
   TMDFE_ASSERT(F.rows() == n_dofs());
-  const Index m = n_modes();
 
-  // D_r = Λ − ω²I + i·Φᵀ K_h Φ + iω(Φᵀ C Φ + diag(2ζω) + Ω·Φᵀ G Φ)
+  // D_r = VᵀKV − ω²I + i·Vᵀ K_h V + iω(Vᵀ C V + diag(2ζω) + Ω·Vᵀ G V)
   const Complex iw(0.0, omega);
-  d_r_ = iw * c_r_.cast<Complex>();
+  d_r_ = k_r_.cast<Complex>() + iw * c_r_.cast<Complex>();
   if (has_g_ && spin != 0.0) d_r_ += (iw * spin) * g_r_.cast<Complex>();
   if (has_kh_) d_r_ += Complex(0.0, 1.0) * kh_r_.cast<Complex>();
-  d_r_.diagonal().array() += (lambda_.array() - omega * omega).cast<Complex>();
+  d_r_.diagonal().array() -= omega * omega;
 
-  // f_r = Φᵀ F
-  ComplexMatrix f_r(m, F.cols());
-  f_r.real() = phi_.transpose() * F.real();
-  f_r.imag() = phi_.transpose() * F.imag();
+  // f_r = Vᵀ F
+  ComplexMatrix f_r(n_basis(), F.cols());
+  f_r.real() = basis_.transpose() * F.real();
+  f_r.imag() = basis_.transpose() * F.imag();
 
   const Eigen::PartialPivLU<ComplexMatrix> lu(d_r_);
   if (!(lu.rcond() > std::numeric_limits<double>::epsilon())) return HarmonicStatus::singular;
   const ComplexMatrix y = lu.solve(f_r);
 
   Q.resize(F.rows(), F.cols());
-  Q.real() = phi_ * y.real();
-  Q.imag() = phi_ * y.imag();
+  Q.real() = basis_ * y.real();
+  Q.imag() = basis_ * y.imag();
 
   if (correction_active_) {
     // Residual flexibility (K⁻¹ − Φ Λ⁻¹ Φᵀ) F does not depend on ω: cached for a fixed F.
+    // Without augmentation the basis is Φ alone.
     if (cached_f_.rows() != F.rows() || cached_f_.cols() != F.cols() || cached_f_ != F) {
       cached_correction_.resize(F.rows(), F.cols());
       const Matrix lambda_inv_fr_re = lambda_.cwiseInverse().asDiagonal() * f_r.real();
       const Matrix lambda_inv_fr_im = lambda_.cwiseInverse().asDiagonal() * f_r.imag();
-      cached_correction_.real() = k_factor_->solve(Matrix(F.real())) - phi_ * lambda_inv_fr_re;
-      cached_correction_.imag() = k_factor_->solve(Matrix(F.imag())) - phi_ * lambda_inv_fr_im;
+      cached_correction_.real() = k_factor_->solve(Matrix(F.real())) - basis_ * lambda_inv_fr_re;
+      cached_correction_.imag() = k_factor_->solve(Matrix(F.imag())) - basis_ * lambda_inv_fr_im;
       cached_f_ = F;
     }
     Q += cached_correction_;

@@ -65,7 +65,10 @@ Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
   const Index n_locked = found.size();
   // Spectra needs nev < ncv ≤ n; the deflated operator has only n − locked non-zero ν.
   nev = std::min(nev, n - 1 - n_locked);
-  if (nev < 1) return 0;
+  if (nev < 1) {
+    stats.exhausted = true;
+    return 0;
+  }
   const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, 20));
   if (n_locked > 0) op.set_deflation(&found.phi, &found.lambda);
 

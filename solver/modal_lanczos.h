@@ -29,6 +29,8 @@ struct RunStats {
   int n_iterations = 0;
   bool all_converged = true;
   std::string error;  ///< text of an exception thrown inside Spectra, if any
+  /// A run was asked for with n − locked ≤ 1: Lanczos has no room for a new mode.
+  bool exhausted = false;
 };
 
 /// One Lanczos run for the nev eigenvalues nearest op.shift() (op already factorised there),

@@ -94,14 +94,19 @@ std::unique_ptr<CholmodShiftInvertOp> make_operator(const SparseMatrix& K, const
   return op;
 }
 
-/// After a first run at the automatic σ₀: if rigid modes (λ₁ − σ₀ within 100|σ₀|) make the
-/// ν-spread (λ_n − σ)/(λ₁ − σ) exceed kMaxSpread, refactorise at the σ₁ < λ₁ whose spread is
-/// kTargetSpread, σ₁ = (S·λ₁ − λ_n)/(S − 1), and clear `found`. Returns true if it did.
-bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found, Index n_want) {
+/// After a run at the automatic σ₀: if rigid modes (λ₁ − σ₀ within 100|σ₀|) make the ν-spread
+/// (λ_max − σ)/(λ₁ − σ) of the computed modes exceed kMaxSpread, refactorise at the σ₁ < λ₁
+/// whose spread is kTargetSpread, σ₁ = (S·λ₁ − λ_max)/(S − 1), and clear `found`. Returns true
+/// if it did. λ_max is the highest mode computed, wanted or not: a deflated run (a rigid cluster
+/// cut by n, or elastic modes that did not converge at σ₀) computes modes above the wanted ones,
+/// and at σ₀ the locked rigid modes leave a deflation residual tol·ν₁ that swamps their ν
+/// (measured on a 30-DOF free beam, spread 5e9: a "new" rigid mode with 3e-6 of a bending mode
+/// mixed in, and an elastic eigenvalue 4 % off).
+bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found) {
   if (found.size() < 2) return false;
   found.sort();
   const double l1 = found.lambda[0];
-  const double ln = found.lambda[std::min(n_want, found.size()) - 1];
+  const double ln = found.lambda[found.size() - 1];
   if (!(l1 - sigma < 100.0 * std::abs(sigma)) || !(ln - sigma > kMaxSpread * (l1 - sigma))) {
     return false;
   }
@@ -118,6 +123,18 @@ bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found, Index
   sigma = s1;
   found = ModeSet{};
   return true;
+}
+
+/// One Lanczos run for nev modes; at the automatic σ₀ (`refine` true) followed, if refine_shift
+/// moves the shift, by a fresh first run for `n_first` modes at σ₁ (runs at σ₀ no longer count).
+void run_and_refine(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev, Index n_first,
+                    const ModalOptions& opts, double& sigma, bool& refine, ModeSet& found,
+                    RunStats& stats) {
+  detail::run_lanczos(op, M, nev, opts, found, stats);
+  if (!refine || !refine_shift(op, sigma, found)) return;
+  refine = false;
+  stats = RunStats{0, stats.n_iterations, true, {}, false};
+  detail::run_lanczos(op, M, n_first, opts, found, stats);
 }
 
 /// Fills eigenvalues, mass- and sign-normalised modes, frequencies and residuals; downgrades a
@@ -170,6 +187,7 @@ std::string missing_message(const RunStats& stats, Index need, Index count, Inde
   if (!stats.all_converged) msg << "Lanczos did not converge; ";
   msg << need << " mode(s) still missing after " << stats.n_runs << " Lanczos runs (Sturm count "
       << count << ", computed " << computed << ")";
+  if (stats.exhausted) msg << "; Lanczos needs at least 2 unlocked modes (n - computed)";
   if (!stats.error.empty()) msg << "; Spectra: " << stats.error;
   return msg.str();
 }
@@ -192,12 +210,8 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
   ldlt.analyze_pattern(pattern);
   ModeSet found;
   RunStats stats;
-  detail::run_lanczos(*op, M, n_req, opts, found, stats);
-  if (automatic && refine_shift(*op, sigma, found, n_req)) {
-    stats.n_runs = 0;
-    detail::run_lanczos(*op, M, n_req, opts, found, stats);
-  }
-  res.shift_used = sigma;
+  bool refine = automatic;
+  run_and_refine(*op, M, n_req, n_req, opts, sigma, refine, found, stats);
   while (true) {
     found.sort();
     Index need = n_req - found.size();
@@ -229,13 +243,15 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
         break;
       }
     }
-    if (stats.n_runs >= kMaxRuns) {
+    if (stats.n_runs >= kMaxRuns || stats.exhausted) {
       res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
       res.message = missing_message(stats, need, res.sturm_count, res.sturm_expected);
       break;
     }
-    detail::run_lanczos(*op, M, need + std::max<Index>(2, need / 2), opts, found, stats);
+    run_and_refine(*op, M, need + std::max<Index>(2, need / 2), n_req, opts, sigma, refine, found,
+                   stats);
   }
+  res.shift_used = sigma;
   res.n_iterations = stats.n_iterations;
   res.n_factorizations = n_fact + op->n_factorizations();
   const ModeSet lowest = found.head(n_req);
@@ -306,12 +322,8 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   ModeSet found;
   RunStats stats;
   const Index nev = count + std::max<Index>(3, count / 5);
-  detail::run_lanczos(*op, M, nev, opts, found, stats);
-  if (lowest && refine_shift(*op, sigma, found, count)) {
-    stats.n_runs = 0;
-    detail::run_lanczos(*op, M, nev, opts, found, stats);
-  }
-  res.shift_used = sigma;
+  bool refine = lowest;
+  run_and_refine(*op, M, nev, nev, opts, sigma, refine, found, stats);
   ModeSet band;
   while (true) {
     band = found.in_range(lambda_lo, lambda_hi);
@@ -326,13 +338,15 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
       res.message = msg.str();
       break;
     }
-    if (stats.n_runs >= kMaxRuns) {
+    if (stats.n_runs >= kMaxRuns || stats.exhausted) {
       res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
       res.message = missing_message(stats, need, count, band.size());
       break;
     }
-    detail::run_lanczos(*op, M, need + std::max<Index>(3, need / 2), opts, found, stats);
+    run_and_refine(*op, M, need + std::max<Index>(3, need / 2), nev, opts, sigma, refine, found,
+                   stats);
   }
+  res.shift_used = sigma;
   band.sort();
   res.n_iterations = stats.n_iterations;
   res.n_factorizations = n_fact + op->n_factorizations();

@@ -43,7 +43,15 @@ struct UmfpackSolver::Impl {
   mutable std::vector<int> wi;    ///< umfpack_zi_wsolve workspace: n ints
   mutable std::vector<double> w;  ///< and 10n doubles (with iterative refinement)
 
-  Impl() { umfpack_zi_defaults(control); }
+  Impl() {
+    umfpack_zi_defaults(control);
+    // D(ω) has a symmetric pattern (and is symmetric but for the gyroscopic part): the
+    // symmetric strategy orders Aᵀ+A (METIS nested dissection, AMD fallback) and prefers
+    // diagonal pivots. Measured on a 9 132-DOF grillage: 2.5e8 flops, 0.15 s per numeric
+    // factorisation.
+    control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    control[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;
+  }
   ~Impl() { free_all(); }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;

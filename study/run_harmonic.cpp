@@ -86,6 +86,28 @@ double band_rms(const std::vector<double>& f, const std::vector<Complex>& x, dou
   return std::sqrt(integral / (f2 - f1));
 }
 
+/// Load shapes for modal truncation augmentation (Dickens et al. 1997): unit loads on every
+/// DOF of the loaded points and of the discrete dashpots' nodes, in reduced coordinates, so
+/// the static response to the loads and to the dashpot forces lies in the modal basis.
+Matrix augmentation_shapes(const Case& c, const HarmonicAnalysisDef& h, const BuiltModel& m,
+                           const System& s) {
+  std::vector<Index> nodes;
+  for (const std::string& set : h.loads)
+    for (const LoadDef& l : c.loads.at(set)) nodes.push_back(resolve_node(m, l.at));
+  for (const fem::Spring& sp : m.model.springs) {
+    if (sp.c.isZero() && sp.loss_factor == 0) continue;
+    nodes.push_back(sp.n1);
+    if (sp.n2 >= 0) nodes.push_back(sp.n2);
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  Matrix unit = Matrix::Zero(m.model.n_dofs(), fem::kDofsPerNode * static_cast<Index>(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int d = 0; d < fem::kDofsPerNode; ++d)
+      unit(fem::dof_index(nodes[i], d), fem::kDofsPerNode * static_cast<Index>(i) + d) = 1.0;
+  return s.constraints.reduce_rhs(unit);
+}
+
 }  // namespace
 
 const char* direction_name(int d) {
@@ -195,10 +217,12 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
     if (h.modal_damping > 0) {
       opt.modal_damping_ratios = Vector::Constant(modes.eigenvalues.size(), h.modal_damping);
     }
+    opt.load_shapes = augmentation_shapes(c, h, m, s);
     modal = std::make_unique<solver::ModalHarmonicSolver>(sys, modes.modes, modes.eigenvalues, opt);
     run.method = "modal";
     run.modes_used = static_cast<int>(modes.eigenvalues.size());
-    run.static_correction = modal->static_correction_active();
+    run.static_correction = modal->augmented() || modal->static_correction_active();
+    run.augmentation_vectors = static_cast<int>(modal->n_augmentation_vectors());
   } else {
     make_direct();
     run.method = "direct";
@@ -238,8 +262,8 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
                           " at the check points; direct solve used";
     } else {
       run.method_reason = "automatic: modal method (" + std::to_string(run.modes_used) +
-                          " modes, static correction " + (run.static_correction ? "on" : "off") +
-                          ") checked against direct at 3 points, max relative error " +
+                          " modes + " + std::to_string(run.augmentation_vectors) +
+                          " static-residual vectors) checked against direct at 3 points, max relative error " +
                           std::to_string(worst);
     }
   } else if (h.method == HarmonicAnalysisDef::Method::automatic) {

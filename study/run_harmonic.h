@@ -28,7 +28,8 @@ struct HarmonicRun {
   std::string method;          ///< "direct" or "modal"
   std::string method_reason;   ///< why this method (and the accuracy check of the modal one)
   int modes_used = 0;
-  bool static_correction = false;
+  bool static_correction = false;  ///< truncated modes represented (augmentation or correction)
+  int augmentation_vectors = 0;    ///< static-residual vectors added to the modal basis
   double modal_check_error = -1;  ///< max relative error vs direct at check points (auto)
   double spin_hz = 0;
   std::vector<double> frequencies_hz;

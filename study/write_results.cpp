@@ -173,6 +173,7 @@ json harmonic_json(const HarmonicRun& run) {
           {"method_reason", run.method_reason},
           {"modes_used", run.modes_used},
           {"static_correction", run.static_correction},
+          {"augmentation_vectors", run.augmentation_vectors},
           {"modal_check_error", run.modal_check_error},
           {"spin_hz", run.spin_hz},
           {"seconds", run.seconds},

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +96,27 @@ TEST(Cli, PortalFrameCaseRuns) {
   for (const auto& m : j["modal"]["modes"]) sum_x += m["effective_mass_fraction"]["x"].get<double>();
   EXPECT_GT(sum_x, 0.5);
   EXPECT_LE(sum_x, 1.0 + 1e-9);
+}
+
+TEST(Cli, PumpOnMountsUnbalanceAmplitudeMatchesTheStudy) {
+  // 65 kg on kx = 4e5 N/m, cx = 356 N·s/m, 3.0 N at 47 Hz along x: |x| = 5.69e-7 m.
+  const auto dir = scratch("pump_mounts");
+  const auto j = run_case("pump_on_mounts.yaml", dir);
+  const auto& h = j["frf_x"];
+  const auto f = h["frequencies_hz"].get<std::vector<double>>();
+  const auto it = std::find(f.begin(), f.end(), 47.0);
+  ASSERT_NE(it, f.end());
+  const auto k = static_cast<std::size_t>(it - f.begin());
+  const double x = h["outputs"][0]["magnitude"][k].get<double>();
+  EXPECT_NEAR(x / 5.69e-7, 1.0, 0.005);
+  const double w = 2 * M_PI * 47.0;
+  EXPECT_NEAR(x, 3.0 / std::abs(std::complex<double>(4e5 - 65 * w * w, 356 * w)), 1e-12);
+  // y and z are not excited by an x force on this decoupled layout
+  EXPECT_LT(h["outputs"][1]["magnitude"][k].get<double>(), 1e-6 * x);
+  // the unbalance analysis: RMS over the study's 25–55 Hz band, an ODS file, a CSV
+  EXPECT_GT(j["unbalance"]["outputs"][0]["rms_band"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "unbalance_ods.vtu"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "unbalance_frf.csv"));
 }
 
 TEST(Cli, CheckValidatesWithoutWritingResults) {
