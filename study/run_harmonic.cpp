@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fem/mass_element.h"
+#include "solver/complex_modes.h"
 #include "solver/frequency_grid.h"
 #include "solver/harmonic_solver.h"
 #include "solver/modal_solver.h"
@@ -179,6 +180,29 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
     modes = solver::solve_modes(s.K, s.M, mo);
     if (modes.status != solver::ModalStatus::success) {
       throw NumericalError(a.name + ": modal solve failed: " + modes.message);
+    }
+  }
+
+  if (modes.eigenvalues.size() > 0) {
+    // Whirl is judged on the first rotor's two rotations normal to its spin axis.
+    solver::WhirlOptions whirl;
+    bool judge = false;
+    if (spin != 0.0 && !m.model.rotors.empty()) {
+      const fem::Rotor& r = m.model.rotors.front();
+      Index axis = 0;
+      r.axis.cwiseAbs().maxCoeff(&axis);
+      const int a = 3 + static_cast<int>((axis + 1) % 3), b = 3 + static_cast<int>((axis + 2) % 3);
+      for (Index i = 0; i < s.constraints.n_reduced(); ++i) {
+        if (s.constraints.full_dof(i) == fem::dof_index(r.node, a)) whirl.dof_a = i;
+        if (s.constraints.full_dof(i) == fem::dof_index(r.node, b)) whirl.dof_b = i;
+      }
+      judge = whirl.dof_a >= 0 && whirl.dof_b >= 0;
+    }
+    Vector zeta;
+    if (h.modal_damping > 0) zeta = Vector::Constant(modes.eigenvalues.size(), h.modal_damping);
+    for (const auto& cm : solver::complex_modes(sys, modes.modes, modes.eigenvalues, spin,
+                                                judge ? &whirl : nullptr, zeta)) {
+      run.damped_modes.push_back({cm.frequency_hz, cm.damping_ratio, cm.whirl});
     }
   }
 

@@ -23,6 +23,13 @@ struct OdsShape {
   Eigen::VectorXcd u_full;  ///< all 6·n_nodes DOFs (complex displacement phasors)
 };
 
+/// A complex mode of the modally reduced damped (and spinning) system.
+struct DampedMode {
+  double frequency_hz = 0;  ///< damped natural frequency
+  double damping_ratio = 0;
+  int whirl = 0;            ///< +1 forward, −1 backward, 0 none (only with a spinning rotor)
+};
+
 struct HarmonicRun {
   std::string name;
   std::string method;          ///< "direct" or "modal"
@@ -35,6 +42,7 @@ struct HarmonicRun {
   std::vector<double> frequencies_hz;
   std::vector<HarmonicChannel> channels;
   std::vector<OdsShape> ods;
+  std::vector<DampedMode> damped_modes;  ///< when modes were computed (modal method or grid)
   double seconds = 0;
 };
 

@@ -168,6 +168,12 @@ json harmonic_json(const HarmonicRun& run) {
   }
   json ods = json::array();
   for (const OdsShape& o : run.ods) ods.push_back(o.frequency_hz);
+  json damped = json::array();
+  for (const DampedMode& d : run.damped_modes) {
+    damped.push_back({{"frequency_hz", d.frequency_hz},
+                      {"damping_ratio", d.damping_ratio},
+                      {"whirl", d.whirl > 0 ? "forward" : d.whirl < 0 ? "backward" : "none"}});
+  }
   return {{"type", "harmonic"},
           {"method", run.method},
           {"method_reason", run.method_reason},
@@ -179,7 +185,8 @@ json harmonic_json(const HarmonicRun& run) {
           {"seconds", run.seconds},
           {"frequencies_hz", run.frequencies_hz},
           {"outputs", channels},
-          {"ods_hz", ods}};
+          {"ods_hz", ods},
+          {"damped_modes", damped}};
 }
 
 void write_frf_csv(const std::filesystem::path& path, const HarmonicRun& run) {
