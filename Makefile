@@ -23,6 +23,7 @@ test: build
 
 bench: build
 	@./$(BUILD)/bench/modal_bench
+	@./$(BUILD)/bench/harmonic_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

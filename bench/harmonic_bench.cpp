@@ -3,12 +3,11 @@
 // check points; the modal method (Sturm-checked modes + static correction) on all 1 000;
 // prints time per point for both and the modal error against direct at the check points.
 // Usage: harmonic_bench [nx ny] [points]
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench/bench_util.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/section.h"
@@ -20,16 +19,8 @@ using namespace tmdfe;
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
+using bench::now;
+using bench::peak_rss_mib;
 
 /// nx × ny grid of nodes 0.5 m apart in the x-y plane joined by beams; the four edges are
 /// pinned (translations fixed); 1 % of the nodes carry a dashpot + spring to ground.

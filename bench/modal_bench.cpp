@@ -1,12 +1,11 @@
 // Modal benchmark (not a test): a generated 3D steel frame of about 100 000 DOF, 20 lowest
 // modes. Prints DOF, non-zeros, factor fill, factorisation time, eigen time and peak memory.
 // Usage: modal_bench [nx ny nz] [n_modes]
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench/bench_util.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/section.h"
@@ -17,16 +16,8 @@ using namespace tmdfe;
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // Linux: KiB
-}
+using bench::now;
+using bench::peak_rss_mib;
 
 /// nx × ny × nz grid of nodes 1 m apart joined by beams along x, y and z; bottom layer
 /// clamped.
