@@ -9,3 +9,4 @@ target_link_libraries(tmdfe_solver
   PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra tmdfe_warnings)
 target_sources(tmdfe_solver PRIVATE umfpack_solver.cpp harmonic_solver.cpp complex_modes.cpp frequency_grid.cpp)
 target_link_libraries(tmdfe_solver PRIVATE SuiteSparse::UMFPACK)
+target_sources(tmdfe_solver PRIVATE dense_modal.cpp)

@@ -3,8 +3,11 @@
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -69,7 +72,7 @@ Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
     stats.exhausted = true;
     return 0;
   }
-  const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, 20));
+  const Index ncv = std::min(n, lanczos_basis_size(nev));
   if (n_locked > 0) op.set_deflation(&found.phi, &found.lambda);
 
   Vector lambda;
@@ -129,6 +132,48 @@ Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
   found.phi.rightCols(added) = new_phi.leftCols(added);
   for (Index j = 0; j < added; ++j) found.lambda[n_locked + j] = new_lambda[j];
   return added;
+}
+
+bool dense_modes(const SparseMatrix& K, const SparseMatrix& M, double sigma, ModeSet& modes) {
+  const Index n = static_cast<Index>(K.rows());
+  const Matrix m(M);
+  const Eigen::LLT<Matrix> llt(Matrix(K) - sigma * m);
+  if (llt.info() != Eigen::Success) return false;
+  Matrix c = llt.matrixL().solve(m);              // L⁻¹M
+  c = llt.matrixL().solve(c.transpose()).eval();  // L⁻¹ M L⁻ᵀ
+  c = 0.5 * (c + c.transpose()).eval();
+  const Eigen::SelfAdjointEigenSolver<Matrix> eig(c);
+  if (eig.info() != Eigen::Success) return false;
+  const Vector& nu = eig.eigenvalues();  // ascending ν: descending λ for ν > 0
+  const double nu_floor = 100.0 * n * std::numeric_limits<double>::epsilon() * nu.cwiseAbs().maxCoeff();
+  Index count = 0;
+  while (count < n && nu[n - 1 - count] > nu_floor) ++count;
+  const Matrix y = eig.eigenvectors().rightCols(count).rowwise().reverse();
+  const Vector nu_kept = nu.tail(count).reverse();
+  modes.lambda = (1.0 / nu_kept.array() + sigma).matrix();
+  modes.phi = llt.matrixU().solve(y) * nu_kept.cwiseSqrt().cwiseInverse().asDiagonal();
+  return true;
+}
+
+void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M,
+            ModeSet& modes) {
+  const Index n = static_cast<Index>(op.rows()), count = modes.size();
+  if (count == 0) return;
+  op.set_deflation(nullptr, nullptr);
+  Matrix psi(n, count);
+  for (Index j = 0; j < count; ++j) {
+    const Vector m_phi = M * modes.phi.col(j);
+    op.perform_op(m_phi.data(), psi.col(j).data());
+    psi.col(j) /= std::sqrt(psi.col(j).dot(M * psi.col(j)));  // ψ ≈ ν φ: rescale to B ≈ I
+  }
+  Matrix a = psi.transpose() * (K * psi);
+  Matrix b = psi.transpose() * (M * psi);
+  a = 0.5 * (a + a.transpose()).eval();
+  b = 0.5 * (b + b.transpose()).eval();
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> ritz(a, b);
+  if (ritz.info() != Eigen::Success) return;
+  modes.lambda = ritz.eigenvalues();
+  modes.phi = psi * ritz.eigenvectors();
 }
 
 Index sturm_nudged(CholmodSolver& ldlt, const SparseMatrix& K, const SparseMatrix& M, double& sigma,

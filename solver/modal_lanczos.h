@@ -2,6 +2,7 @@
 /// \file Internals of solve_modes (not a public interface): the growing set of computed modes,
 /// one Spectra shift-invert Lanczos run that deflates the modes already found, and a Sturm
 /// count that steps off a singular shift.
+#include <algorithm>
 #include <string>
 
 #include "common/types.h"
@@ -33,11 +34,33 @@ struct RunStats {
   bool exhausted = false;
 };
 
+/// Spectra's basis size for nev wanted modes, before capping at n.
+inline Index lanczos_basis_size(Index nev) { return std::max<Index>(2 * nev + 1, 20); }
+
+/// All finite eigenpairs of K φ = λ M φ, ascending and M-orthonormal, by a dense eigensolver on
+/// the shift-inverted pencil at σ, where K − σM must be positive definite: K − σM = LLᵀ,
+/// L⁻¹ M L⁻ᵀ = Y diag(ν) Yᵀ, λ = σ + 1/ν, φ = L⁻ᵀ y / √ν. Like Lanczos on (K − σM)⁻¹M, its
+/// accuracy is ε·(λ − σ)/(λ₁ − σ) relative, and ν within rounding of 0 (massless DOFs: λ = ∞)
+/// are dropped. Returns false if the LLᵀ or the eigensolver fails.
+bool dense_modes(const SparseMatrix& K, const SparseMatrix& M, double sigma, ModeSet& modes);
+
 /// One Lanczos run for the nev eigenvalues nearest op.shift() (op already factorised there),
 /// deflating the modes in `found` (see CholmodShiftInvertOp::set_deflation). The converged new
 /// modes are M-orthogonalised against `found` and appended; returns how many were added.
 Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
                   const ModalOptions& opts, ModeSet& found, RunStats& stats);
+
+/// One step of inverse iteration and a Rayleigh–Ritz step on the computed modes, so that their
+/// residuals in K φ = λ M φ, not only in the shift-invert operator, are at the tolerance:
+/// ψ_j = (K − σM)⁻¹ M φ_j (op factorised at σ, deflation off), then the Ritz pairs of (K, M) on
+/// span{ψ_j}, ascending. Lanczos converges ‖Aφ − νφ‖ ≤ tol·ν for A = (K − σM)⁻¹M; a component
+/// c_j ≈ tol along a mode with λ_j ≫ λ is invisible there but costs c_j·λ_j/λ in ‖Kφ − λMφ‖
+/// (on a coarse free beam, a rigid mode with ‖Kφ‖ = 4e-8·λ_ref‖Mφ‖). The step multiplies it by
+/// (λ − σ)/(λ_j − σ), and removes M's null-space components (Nour-Omid, Parlett, Ericsson &
+/// Jensen 1987, "How to implement the spectral transformation", Math. Comp. 48, §4).
+/// Leaves `modes` unchanged if the Ritz step fails.
+void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M,
+            ModeSet& modes);
 
 /// Number of eigenvalues below sigma from the LDLᵀ inertia of K − σM. While K − σM is singular
 /// at working precision, moves sigma by step, 10·step, 100·step (sigma is updated): a pivot

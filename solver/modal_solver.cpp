@@ -1,5 +1,7 @@
 #include "solver/modal_solver.h"
 
+#include "solver/dense_modal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,6 +42,14 @@ constexpr double kTargetSpread = 1e3;
 // against that force scale (measured: ‖Kφ‖/(λ_ref‖Mφ‖) ≈ 2e-11 for the members of a 12-fold
 // zero cluster of a free truss, whose own ‖Kφ‖ is no meaningful scale).
 constexpr double kRigid = 1e-8;
+// Lanczos is replaced by a dense eigensolver when its basis would exceed half the space
+// (n < 40, or nev > n/4) and n ≤ kDenseMax. A single-vector Krylov space holds one vector per
+// distinct eigenvalue; a small free beam has far fewer distinct eigenvalues than n (a 6-fold
+// rigid cluster, bending pairs), so a basis near n breaks down, and Spectra then reports as
+// converged rounding-born copies of repeated modes (measured: 30-DOF free beam, ncv = 25, the
+// second member of a bending pair with ‖Aφ − νφ‖ = 9e-7·ν, relative residual 1e-6..1 in
+// K φ = λ M φ). Dense costs O(n³): ~1 s at kDenseMax.
+constexpr Index kDenseMax = 1000;
 constexpr int kMaxRuns = 8;          // Lanczos runs (first + deflated) per shift
 constexpr int kMaxShiftRetries = 3;  // automatic σ₀ not positive definite: ×100 each time
 
@@ -54,6 +64,10 @@ double reference_eigenvalue(const SparseMatrix& K, const SparseMatrix& M) {
   const auto mid = ratio.begin() + static_cast<std::ptrdiff_t>(ratio.size() / 2);
   std::nth_element(ratio.begin(), mid, ratio.end());
   return *mid;
+}
+
+bool use_dense(Index n, Index nev) {
+  return n <= kDenseMax && 2 * detail::lanczos_basis_size(nev) > n;
 }
 
 ModalResult factorization_failed(ModalResult res, FactorStatus status, Index dof, double sigma) {
@@ -95,18 +109,13 @@ std::unique_ptr<CholmodShiftInvertOp> make_operator(const SparseMatrix& K, const
 }
 
 /// After a run at the automatic σ₀: if rigid modes (λ₁ − σ₀ within 100|σ₀|) make the ν-spread
-/// (λ_max − σ)/(λ₁ − σ) of the computed modes exceed kMaxSpread, refactorise at the σ₁ < λ₁
-/// whose spread is kTargetSpread, σ₁ = (S·λ₁ − λ_max)/(S − 1), and clear `found`. Returns true
-/// if it did. λ_max is the highest mode computed, wanted or not: a deflated run (a rigid cluster
-/// cut by n, or elastic modes that did not converge at σ₀) computes modes above the wanted ones,
-/// and at σ₀ the locked rigid modes leave a deflation residual tol·ν₁ that swamps their ν
-/// (measured on a 30-DOF free beam, spread 5e9: a "new" rigid mode with 3e-6 of a bending mode
-/// mixed in, and an elastic eigenvalue 4 % off).
-bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found) {
+/// (λ_top − σ)/(λ₁ − σ) exceed kMaxSpread, refactorise at the σ₁ < λ₁ whose spread is
+/// kTargetSpread, σ₁ = (S·λ₁ − λ_top)/(S − 1), and clear `found`. Returns true if it did.
+bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found, double lambda_top) {
   if (found.size() < 2) return false;
   found.sort();
   const double l1 = found.lambda[0];
-  const double ln = found.lambda[found.size() - 1];
+  const double ln = lambda_top;
   if (!(l1 - sigma < 100.0 * std::abs(sigma)) || !(ln - sigma > kMaxSpread * (l1 - sigma))) {
     return false;
   }
@@ -127,14 +136,41 @@ bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found) {
 
 /// One Lanczos run for nev modes; at the automatic σ₀ (`refine` true) followed, if refine_shift
 /// moves the shift, by a fresh first run for `n_first` modes at σ₁ (runs at σ₀ no longer count).
+/// λ_top is the highest mode computed, wanted or not, and the check follows every run at σ₀,
+/// not only the first: when the first run finds only rigid modes (a rigid cluster cut by n, or
+/// elastic modes that did not converge at σ₀), deflated runs compute the modes above them, and
+/// at σ₀ the locked rigid modes leave a deflation residual tol·ν₁ that swamps their ν (measured
+/// on a 30-DOF free beam, spread 5e9: a "new" rigid mode with 3e-6 of a bending mode mixed in,
+/// and an elastic eigenvalue 4 % off).
 void run_and_refine(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev, Index n_first,
                     const ModalOptions& opts, double& sigma, bool& refine, ModeSet& found,
                     RunStats& stats) {
   detail::run_lanczos(op, M, nev, opts, found, stats);
-  if (!refine || !refine_shift(op, sigma, found)) return;
+  if (!refine || found.size() == 0 || !refine_shift(op, sigma, found, found.lambda.maxCoeff())) {
+    return;
+  }
   refine = false;
   stats = RunStats{0, stats.n_iterations, true, {}, false};
   detail::run_lanczos(op, M, n_first, opts, found, stats);
+}
+
+/// The dense counterpart of run_and_refine (see use_dense): all modes at the automatic σ₀, then,
+/// if refine_shift moves the shift for the highest wanted mode `top` (ascending index), all
+/// modes again at σ₁. No later run can add a mode: sets stats.exhausted.
+void run_dense(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M, Index top,
+               double& sigma, ModeSet& found, RunStats& stats) {
+  stats.exhausted = true;
+  ++stats.n_runs;
+  bool ok = detail::dense_modes(K, M, sigma, found);
+  if (ok && found.size() > 0 &&
+      refine_shift(op, sigma, found, found.lambda[std::min(top, found.size() - 1)])) {
+    ++stats.n_runs;
+    ok = detail::dense_modes(K, M, sigma, found);
+  }
+  if (!ok) {
+    stats.all_converged = false;
+    stats.error = "dense LL^T of K - sigma*M or its eigensolver failed";
+  }
 }
 
 /// Fills eigenvalues, mass- and sign-normalised modes, frequencies and residuals; downgrades a
@@ -182,12 +218,14 @@ void finish(ModalResult& res, const ModeSet& modes, const SparseMatrix& K, const
   }
 }
 
-std::string missing_message(const RunStats& stats, Index need, Index count, Index computed) {
+std::string missing_message(const RunStats& stats, bool dense, Index need, Index count,
+                            Index computed) {
   std::ostringstream msg;
-  if (!stats.all_converged) msg << "Lanczos did not converge; ";
-  msg << need << " mode(s) still missing after " << stats.n_runs << " Lanczos runs (Sturm count "
-      << count << ", computed " << computed << ")";
-  if (stats.exhausted) msg << "; Lanczos needs at least 2 unlocked modes (n - computed)";
+  const char* method = dense ? "dense" : "Lanczos";
+  if (!stats.all_converged) msg << method << " did not converge; ";
+  msg << need << " mode(s) still missing after " << stats.n_runs << " " << method
+      << " runs (Sturm count " << count << ", computed " << computed << ")";
+  if (stats.exhausted && !dense) msg << "; Lanczos needs at least 2 unlocked modes (n - computed)";
   if (!stats.error.empty()) msg << "; Spectra: " << stats.error;
   return msg.str();
 }
@@ -197,7 +235,8 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
   ModalResult res;
   const Index n = K.rows();
   const Index n_req = std::min<Index>(opts.n_modes, n - 1);
-  const bool automatic = !std::isfinite(opts.shift);
+  const bool dense = use_dense(n, n_req);  // at the automatic shift: opts.shift steers Lanczos
+  const bool automatic = dense || !std::isfinite(opts.shift);
   double sigma = automatic ? -kScale * lambda_ref : opts.shift;
   int n_fact = 0;  // factorisations outside `op`
   auto op = make_operator(K, M, pattern, sigma, automatic, n_fact);
@@ -211,7 +250,11 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
   ModeSet found;
   RunStats stats;
   bool refine = automatic;
-  run_and_refine(*op, M, n_req, n_req, opts, sigma, refine, found, stats);
+  if (dense) {
+    run_dense(*op, K, M, n_req - 1, sigma, found, stats);
+  } else {
+    run_and_refine(*op, M, n_req, n_req, opts, sigma, refine, found, stats);
+  }
   while (true) {
     found.sort();
     Index need = n_req - found.size();
@@ -245,7 +288,7 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
     }
     if (stats.n_runs >= kMaxRuns || stats.exhausted) {
       res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
-      res.message = missing_message(stats, need, res.sturm_count, res.sturm_expected);
+      res.message = missing_message(stats, dense, need, res.sturm_count, res.sturm_expected);
       break;
     }
     run_and_refine(*op, M, need + std::max<Index>(2, need / 2), n_req, opts, sigma, refine, found,
@@ -254,7 +297,8 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
   res.shift_used = sigma;
   res.n_iterations = stats.n_iterations;
   res.n_factorizations = n_fact + op->n_factorizations();
-  const ModeSet lowest = found.head(n_req);
+  ModeSet lowest = found.head(n_req);
+  detail::purify(*op, K, M, lowest);
   finish(res, lowest, K, M, lambda_ref);
   if (opts.n_modes > n_req) {
     res.message += (res.message.empty() ? "" : "; ") + std::string("n_modes capped at n - 1 = ") +
@@ -301,7 +345,9 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   // Nothing below the band: its modes are the lowest ones, found about the automatic negative
   // shift with the fast LLᵀ. Otherwise shift to the band centre (indefinite, LDLᵀ): the band
   // modes are then exactly the `count` nearest σ.
-  const bool lowest = n_lo == 0;
+  const Index nev = count + std::max<Index>(3, count / 5);
+  const bool dense = use_dense(n, nev);  // all modes at the automatic shift, then the band
+  const bool lowest = dense || n_lo == 0;
   double sigma = lowest ? -kScale * lambda_ref : 0.5 * (lambda_lo + lambda_hi);
   std::unique_ptr<CholmodShiftInvertOp> op;
   if (lowest) {
@@ -321,9 +367,12 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
 
   ModeSet found;
   RunStats stats;
-  const Index nev = count + std::max<Index>(3, count / 5);
   bool refine = lowest;
-  run_and_refine(*op, M, nev, nev, opts, sigma, refine, found, stats);
+  if (dense) {
+    run_dense(*op, K, M, n_hi - 1, sigma, found, stats);
+  } else {
+    run_and_refine(*op, M, nev, nev, opts, sigma, refine, found, stats);
+  }
   ModeSet band;
   while (true) {
     band = found.in_range(lambda_lo, lambda_hi);
@@ -340,7 +389,7 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
     }
     if (stats.n_runs >= kMaxRuns || stats.exhausted) {
       res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
-      res.message = missing_message(stats, need, count, band.size());
+      res.message = missing_message(stats, dense, need, count, band.size());
       break;
     }
     run_and_refine(*op, M, need + std::max<Index>(3, need / 2), nev, opts, sigma, refine, found,
@@ -348,6 +397,7 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   }
   res.shift_used = sigma;
   band.sort();
+  detail::purify(*op, K, M, band);
   res.n_iterations = stats.n_iterations;
   res.n_factorizations = n_fact + op->n_factorizations();
   finish(res, band, K, M, lambda_ref);
@@ -358,6 +408,8 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
 
 ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& opts) {
   TMDFE_ASSERT(K.rows() == K.cols() && M.rows() == K.rows() && M.cols() == K.cols());
+  // Small models: the whole spectrum densely (Lanczos needs nev < n; this costs microseconds).
+  if (K.rows() <= opts.dense_limit) return solve_modes_dense(K, M, opts);
   TMDFE_ASSERT(K.rows() >= 2);
   const bool band = opts.band_hz_max > 0.0;
   TMDFE_ASSERT(band ? opts.band_hz_min <= opts.band_hz_max : opts.n_modes >= 1);

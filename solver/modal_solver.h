@@ -19,6 +19,9 @@ struct ModalOptions {
   /// free structures with rigid-body modes factorise as positive definite).
   double shift = std::numeric_limits<double>::quiet_NaN();
   double tolerance = 1e-10;  ///< Spectra's relative convergence tolerance
+  /// Models with at most this many DOF are solved densely (all modes; the Sturm count is then
+  /// exact by construction). 0 forces the Lanczos path.
+  int dense_limit = 200;
   int max_iterations = 1000;
 };
 
