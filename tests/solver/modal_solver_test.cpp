@@ -10,6 +10,14 @@
 namespace tmdfe::solver {
 namespace {
 
+/// Options that force the Lanczos path even for the small test problems.
+ModalOptions lanczos_options() {
+  ModalOptions o;
+  o.dense_limit = 0;
+  return o;
+}
+
+
 using DenseGeneralized = Eigen::GeneralizedSelfAdjointEigenSolver<Matrix>;
 
 double hz(double lambda) { return std::sqrt(lambda) / (2.0 * std::numbers::pi); }
@@ -29,6 +37,7 @@ TEST(SolveModes, LowestModesMatchDenseGeneralizedEigensolver) {
   const auto [k, m] = test::grid_problem(18, 16, 1.0, 0.85, 42);  // 288 DOF
   const DenseGeneralized dense{Matrix(k), Matrix(m)};
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 12;
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -56,6 +65,7 @@ TEST(SolveModes, FreeChainFindsRigidModeThenElasticModes) {
   const SparseMatrix k = test::chain_stiffness(n, 1.0e4, false);
   const SparseMatrix m = test::diagonal(Vector::Ones(n));
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 8;
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -78,6 +88,7 @@ TEST(SolveModes, FreeTrussHasSixRigidModesThenElasticModes) {
   const DenseGeneralized dense{Matrix(k), Matrix(m)};
   ASSERT_LT(std::abs(dense.eigenvalues()[5]), 1e-10 * dense.eigenvalues()[6]);  // rigid truss
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 14;
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -111,6 +122,7 @@ TEST(SolveModes, BandReturnsExactlyTheModesInTheBand) {
   const auto [k, m] = test::grid_problem(17, 14, 1.0, 0.9, 21);
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.band_hz_min = hz(0.5 * (lam[9] + lam[10]));
   opts.band_hz_max = hz(0.5 * (lam[24] + lam[25]));
   const ModalResult r = solve_modes(k, m, opts);
@@ -134,6 +146,7 @@ TEST(SolveModes, BandEdgeJustAboveARepeatedEigenvalue) {
   const double cluster = lam[c];
   // Upper edge just above the cluster: all four members are inside.
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.band_hz_min = hz(0.5 * (lam[c - 6] + lam[c - 5]));
   opts.band_hz_max = hz(cluster) * (1 + 1e-7);
   ModalResult r = solve_modes(k, m, opts);
@@ -167,6 +180,7 @@ TEST(SolveModes, RepeatedClusterCutByNModesIsNotAMissedMode) {
   const SparseMatrix m = test::diagonal(mass);
   for (int n_modes : {4, 5, 9, 10}) {
     ModalOptions opts;
+    opts.dense_limit = 0;  // these tests exercise the Lanczos path
     opts.n_modes = n_modes;
     const ModalResult r = solve_modes(k, m, opts);
     ASSERT_EQ(r.status, ModalStatus::success) << n_modes << ": " << r.message;
@@ -182,6 +196,7 @@ TEST(SolveModes, RepeatedChainClustersCutByNModes) {
   const auto [k, m] = repeated_chains();
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 10;  // cuts a 4-fold cluster
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -194,6 +209,7 @@ TEST(SolveModes, UserShiftInsideTheSpectrumStillGivesTheLowestModes) {
   const auto [k, m] = test::grid_problem(16, 15, 1.0, 0.8, 4);
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 8;
   opts.shift = 0.5 * (lam[3] + lam[4]);
   const ModalResult r = solve_modes(k, m, opts);
@@ -226,7 +242,7 @@ TEST(SolveModes, DofWithNeitherStiffnessNorMassIsReported) {
     }
   }
   mass[42] = 0.0;
-  const ModalResult r = solve_modes(k, test::diagonal(mass), ModalOptions{});
+  const ModalResult r = solve_modes(k, test::diagonal(mass), lanczos_options());
   EXPECT_EQ(r.status, ModalStatus::factorization_failed);
   EXPECT_EQ(r.failed_dof, 42);
   EXPECT_NE(r.message.find("DOF 42"), std::string::npos) << r.message;
@@ -248,7 +264,7 @@ TEST(SolveModes, MasslessFloatingPairIsAMechanism) {
   const SparseMatrix k = test::from_triplets(n, t);
   Vector mass = Vector::Ones(n);
   mass[60] = mass[61] = 0.0;
-  const ModalResult r = solve_modes(k, test::diagonal(mass), ModalOptions{});
+  const ModalResult r = solve_modes(k, test::diagonal(mass), lanczos_options());
   EXPECT_EQ(r.status, ModalStatus::factorization_failed);
   EXPECT_TRUE(r.failed_dof == 60 || r.failed_dof == 61) << r.failed_dof;
   EXPECT_NE(r.message.find("DOF 6"), std::string::npos) << r.message;
@@ -281,6 +297,8 @@ TEST(SolveModes, MasslessDofsMatchTheStaticallyCondensedProblem) {
   const DenseGeneralized dense{k_red, Matrix(m_red.asDiagonal())};
 
   ModalOptions opts;
+
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 10;
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -299,6 +317,7 @@ TEST(SolveModes, MoreModesThanLanczosAllowsAreCappedAtNMinusOne) {
   const SparseMatrix k = test::chain_stiffness(12, 1.0, true);
   const SparseMatrix m = test::diagonal(Vector::Ones(12));
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 30;
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
@@ -315,6 +334,7 @@ TEST(ParticipationFactors, RigidModeCarriesTheWholeMass) {
   for (Index i = 0; i < n; ++i) mass[i] = 1.0 + 0.01 * i;
   const SparseMatrix m = test::diagonal(mass);
   ModalOptions opts;
+  opts.dense_limit = 0;  // these tests exercise the Lanczos path
   opts.n_modes = 79;  // all but one: the sum of effective masses is then nearly the total
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
