@@ -51,7 +51,9 @@ void print_harmonic(const study::HarmonicRun& h) {
               h.method.c_str(), h.method_reason.c_str());
   std::printf("    output                          peak        at Hz      band RMS\n");
   for (const auto& ch : h.channels) {
-    const std::string label = ch.point + " " + study::direction_name(ch.direction);
+    static const char* kQuantity[] = {"disp", "vel", "acc"};
+    const std::string label = ch.point + " " + study::direction_name(ch.direction) + " " +
+                              kQuantity[static_cast<int>(ch.quantity)];
     std::printf("    %-28s %11.4e  %9.3f  ", label.c_str(), ch.peak, ch.peak_hz);
     if (ch.rms_band >= 0) std::printf("%11.4e", ch.rms_band);
     std::printf("\n");

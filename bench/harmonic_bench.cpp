@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     ny = std::atoi(argv[2]);
   }
   if (argc >= 4) points = std::atoi(argv[3]);
-  const double f_max = 50.0;
+  const double f_max = 20.0;  // band of the sweep: 1–20 Hz; modes kept up to 40 Hz
 
   double t = now();
   const fem::Model m = grillage(nx, ny);

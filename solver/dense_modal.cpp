@@ -28,6 +28,7 @@ double eigenvalue_scale(const SparseMatrix& K, const SparseMatrix& M) {
 ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
                               const ModalOptions& opts) {
   ModalResult res;
+  res.method = "dense (Eigen SelfAdjointEigenSolver of L^-1 M L^-T, K - sigma*M = L L^T)";
   const Index n = K.rows();
   // σ well below the spectrum but not so far that the elastic modes lose digits:
   // relative accuracy of mode i ≈ ε (λᵢ − σ)/(λ₁ − σ).

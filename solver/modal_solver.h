@@ -35,6 +35,9 @@ enum class ModalStatus {
 struct ModalResult {
   ModalStatus status = ModalStatus::success;
   std::string message;        ///< human-readable detail on failure
+  /// "Spectra shift-invert Lanczos on CHOLMOD factor of K - sigma*M", or "dense" for models
+  /// within ModalOptions::dense_limit.
+  std::string method = "Spectra shift-invert Lanczos on CHOLMOD factor of K - sigma*M";
   Index failed_dof = -1;      ///< reduced DOF where factorisation failed, if known
   Vector eigenvalues;         ///< λ = ω² (rad²/s²), ascending
   Matrix modes;               ///< columns φ_i, mass-normalised: φᵢᵀ M φᵢ = 1

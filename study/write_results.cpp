@@ -52,7 +52,7 @@ json modal_json(const ModalRun& run, const System& s) {
             {"computed_below_shift", r.sturm_expected},
             {"passed", r.sturm_count == r.sturm_expected}}},
           {"solver",
-           {{"method", "Spectra shift-invert Lanczos on CHOLMOD factor of K - sigma*M"},
+           {{"method", r.method},
             {"shift", r.shift_used},
             {"iterations", r.n_iterations},
             {"factorizations", r.n_factorizations},
