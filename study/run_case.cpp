@@ -83,8 +83,11 @@ System build_system(const Case& c, const BuiltModel& m) {
 
 RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, const Log& log) {
   RunResults out;
-  // Reference eigenvalue scale: a mode far below it is a zero-energy (rigid or mechanism) mode.
-  const double lambda_ref = s.K.diagonal().sum() / std::max(s.M.diagonal().sum(), 1e-300);
+  // A mode below this frequency (SI: 1e-4 Hz, a period of hours) has no elastic energy to
+  // speak of: a rigid-body or mechanism mode that the LLᵀ check of K let through at rounding
+  // level. (A ratio to a diagonal-based eigenvalue scale would flag the lowest modes of
+  // finely meshed slender structures.)
+  constexpr double kZeroEnergyHz = 1e-4;
   const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
   const Matrix Rr = s.constraints.restrict(R);
 
@@ -130,7 +133,7 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
     }
     if (!a.modal.allow_rigid_modes) {
       for (Index i = 0; i < r.eigenvalues.size(); ++i) {
-        if (std::abs(r.eigenvalues(i)) < 1e-9 * lambda_ref) {
+        if (std::abs(r.frequencies_hz(i)) < kZeroEnergyHz) {
           Index dof = 0;
           r.modes.col(i).cwiseAbs().maxCoeff(&dof);
           mechanism_error(m, s, dof,

@@ -186,6 +186,25 @@ TEST(Cli, FreeStructureRunsWhenRigidModesAreAllowed) {
   EXPECT_GT(j["modal"]["modes"][6]["frequency_hz"].get<double>(), 10.0);
 }
 
+TEST(Cli, FinelyMeshedSlenderBeamIsNotAMechanism) {
+  // 2 m, 6 mm bar, 400 elements: λ₁ is ~1e-13 of the largest diagonal ratio K_ii/M_ii, which
+  // must not be mistaken for a zero-energy mode.
+  const auto dir = scratch("fine");
+  const fs::path file = dir / "case.yaml";
+  std::ofstream(file) << "materials: {steel: {E: 200e9, nu: 0.3, rho: 7850}}\n"
+                         "sections: {bar: {shape: rectangle, b: 0.006, h: 0.006}}\n"
+                         "nodes: {A: [0, 0, 0], B: [2, 0, 0]}\n"
+                         "members: [{from: A, to: B, section: bar, material: steel, elements: 400}]\n"
+                         "supports: [{nodes: [A], fix: all}]\n"
+                         "analyses: [{type: modal, modes: 4}]\n";
+  const CmdResult r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  const double I = 0.006 * 0.006 * 0.006 * 0.006 / 12, A = 0.006 * 0.006;
+  const double f1 = 1.8751040687 * 1.8751040687 / (2 * M_PI * 4.0) * std::sqrt(200e9 * I / (7850 * A));
+  EXPECT_NEAR(j["modal"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-4);
+}
+
 TEST(Cli, MissingFileIsAnInputError) {
   const auto dir = scratch("missing");
   const CmdResult r = tmdfe("run " + (dir / "nope.yaml").string(), dir);

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "test_matrices.h"
 
@@ -325,6 +328,150 @@ TEST(SolveModes, MoreModesThanLanczosAllowsAreCappedAtNMinusOne) {
   EXPECT_NE(r.message.find("capped"), std::string::npos) << r.message;
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   for (Index j = 0; j < 11; ++j) EXPECT_NEAR(r.eigenvalues[j], lam[j], 1e-9 * lam[j]);
+}
+
+/// Free straight frame along x: n_el Euler–Bernoulli elements of length h, 6 DOF per node
+/// (u v w θx θy θz), steel bar b × d, consistent mass (Przemieniecki 1968, §11). Six rigid
+/// modes; the median K_ii/M_ii is set by the rotational DOFs, far above the first elastic λ —
+/// the spectrum of the 30-DOF CLI case that failed (4 elements, 8 modes).
+std::pair<SparseMatrix, SparseMatrix> free_frame(Index n_el, double h, double b, double d) {
+  const double e = 210e9, g = e / 2.6, rho = 7850.0;
+  const double a = b * d, iz = b * d * d * d / 12, iy = d * b * b * b / 12;
+  const double j = 0.229 * b * b * b * d;  // St Venant, d/b = 2
+  std::vector<Triplet> tk, tm;
+  const auto add = [](std::vector<Triplet>& t, Index base, const std::vector<int>& dof,
+                      const Matrix& ke) {
+    for (size_t r = 0; r < dof.size(); ++r)
+      for (size_t c = 0; c < dof.size(); ++c) t.emplace_back(base + dof[r], base + dof[c], ke(r, c));
+  };
+  Matrix bar(2, 2), bend(4, 4), bend_m(4, 4);
+  bar << 1, -1, -1, 1;
+  Matrix bar_m(2, 2);
+  bar_m << 2, 1, 1, 2;
+  bend << 12, 6 * h, -12, 6 * h, 6 * h, 4 * h * h, -6 * h, 2 * h * h, -12, -6 * h, 12, -6 * h, 6 * h,
+      2 * h * h, -6 * h, 4 * h * h;
+  bend_m << 156, 22 * h, 54, -13 * h, 22 * h, 4 * h * h, 13 * h, -3 * h * h, 54, 13 * h, 156,
+      -22 * h, -13 * h, -3 * h * h, -22 * h, 4 * h * h;
+  // The x–z plane (w, θy) has θy = −w′: the same matrices with the rotation columns negated.
+  const Vector flip = (Vector(4) << 1, -1, 1, -1).finished();
+  const Matrix bend_y = flip.asDiagonal() * bend * flip.asDiagonal();
+  const Matrix bend_my = flip.asDiagonal() * bend_m * flip.asDiagonal();
+  for (Index el = 0; el < n_el; ++el) {
+    const Index base = 6 * el;
+    add(tk, base, {0, 6}, e * a / h * bar);
+    add(tk, base, {3, 9}, g * j / h * bar);
+    add(tk, base, {1, 5, 7, 11}, e * iz / (h * h * h) * bend);
+    add(tk, base, {2, 4, 8, 10}, e * iy / (h * h * h) * bend_y);
+    add(tm, base, {0, 6}, rho * a * h / 6 * bar_m);
+    add(tm, base, {3, 9}, rho * (iy + iz) * h / 6 * bar_m);
+    add(tm, base, {1, 5, 7, 11}, rho * a * h / 420 * bend_m);
+    add(tm, base, {2, 4, 8, 10}, rho * a * h / 420 * bend_my);
+  }
+  const Index n = 6 * (n_el + 1);
+  return {test::from_triplets(n, tk), test::from_triplets(n, tm)};
+}
+
+/// The lowest n_modes of (k, m) against the dense generalised eigensolver: rigid modes (dense
+/// λ below 1e-10 λ_max) at ≈ 0 and spanning the dense rigid space, elastic λ to 1e-9, every
+/// residual below 1e-8, M-orthonormal.
+void expect_lowest_modes_match_dense(const SparseMatrix& k, const SparseMatrix& m,
+                                     const ModalOptions& opts, const std::string& what) {
+  const DenseGeneralized dense{Matrix(k), Matrix(m)};
+  const Vector& lam = dense.eigenvalues();
+  const Index n = k.rows();
+  Index n_rigid = 0;
+  while (n_rigid < n && lam[n_rigid] < 1e-10 * lam[n - 1]) ++n_rigid;
+  const ModalResult r = solve_modes(k, m, opts);
+  ASSERT_EQ(r.status, ModalStatus::success) << what << ": " << r.message;
+  ASSERT_EQ(r.eigenvalues.size(), std::min<Index>(opts.n_modes, n - 1)) << what;
+  const Index count = r.eigenvalues.size();
+  for (Index j = 0; j < count; ++j) {
+    if (j < n_rigid) {
+      EXPECT_LT(std::abs(r.eigenvalues[j]), 1e-9 * lam[n_rigid]) << what << ", mode " << j;
+    } else {
+      EXPECT_NEAR(r.eigenvalues[j], lam[j], 1e-9 * lam[j]) << what << ", mode " << j;
+    }
+    EXPECT_LT(r.relative_residuals[j], 1e-8) << what << ", mode " << j;
+  }
+  expect_mass_orthonormal(r, m, 1e-9);
+  if (count >= n_rigid && n_rigid > 0) {
+    const Matrix p = r.modes.leftCols(n_rigid).transpose() *
+                     (m * dense.eigenvectors().leftCols(n_rigid));
+    EXPECT_LT((p * p.transpose() - Matrix::Identity(n_rigid, n_rigid)).norm(), 1e-7) << what;
+  }
+}
+
+TEST(SolveModes, SmallFreeFrameMatchesDenseForEveryModeCount) {
+  // The failing CLI case: 30 free DOF, 6 rigid modes, 8 modes asked ("mode 1 has relative
+  // residual 1"). Its Lanczos basis (20) exceeds half the space: solved densely on either path.
+  const auto [k, m] = free_frame(4, 0.25, 0.01, 0.02);
+  ASSERT_EQ(k.rows(), 30);
+  const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
+  ASSERT_LT(std::abs(lam[5]), 1e-10 * lam[6]);  // exactly six rigid modes
+  for (const int dense_limit : {200, 0}) {
+    for (const int n_modes : {8, 1, 5, 6, 7, 28, 29}) {
+      ModalOptions opts;
+      opts.dense_limit = dense_limit;
+      opts.n_modes = n_modes;
+      expect_lowest_modes_match_dense(k, m, opts,
+                                      "dense_limit " + std::to_string(dense_limit) +
+                                          ", n_modes " + std::to_string(n_modes));
+    }
+  }
+}
+
+TEST(SolveModes, SmallFreeProblemsOfEverySizeAndModeCount) {
+  // n = 7..40, n_modes from 1 to n − 1: a free chain (one rigid mode), two free chains (a
+  // 2-fold zero and repeated elastic pairs), a free 3D truss (six rigid modes, n = 3·nodes).
+  for (Index n = 7; n <= 40; ++n) {
+    const SparseMatrix m = test::diagonal(Vector::LinSpaced(n, 1.0, 2.0));
+    std::vector<std::pair<std::string, SparseMatrix>> problems;
+    problems.emplace_back("free chain", test::chain_stiffness(n, 1.0e4, false));
+    problems.emplace_back("two chains", SparseMatrix(test::chain_stiffness(n / 2, 5.0, false, 0, n) +
+                                                     test::chain_stiffness(n - n / 2, 5.0, false,
+                                                                           n / 2, n)));
+    for (const auto& [name, k] : problems) {
+      for (const Index n_modes : {Index{1}, Index{2}, n / 4, n / 2, n - 2, n - 1}) {
+        ModalOptions opts;
+        opts.dense_limit = 0;  // the Lanczos driver; the default dense path is dense_modal_test
+        opts.n_modes = static_cast<int>(n_modes);
+        expect_lowest_modes_match_dense(k, m, opts,
+                                        name + ", n " + std::to_string(n) + ", n_modes " +
+                                            std::to_string(n_modes));
+      }
+    }
+  }
+  for (Index nodes = 3; nodes <= 13; ++nodes) {
+    const auto [k, m] = test::free_truss(nodes, 10.0, static_cast<unsigned>(3 + nodes));
+    const Index n = k.rows();
+    for (const Index n_modes : {Index{1}, Index{5}, Index{6}, Index{8}, n - 2, n - 1}) {
+      ModalOptions opts;
+      opts.dense_limit = 0;
+      opts.n_modes = static_cast<int>(n_modes);
+      expect_lowest_modes_match_dense(k, m, opts,
+                                      "truss, n " + std::to_string(n) + ", n_modes " +
+                                          std::to_string(n_modes));
+    }
+  }
+}
+
+TEST(SolveModes, RigidClusterCutByNModesOnLanczos) {
+  // 60-DOF free truss, 5 of its 6 rigid modes asked: Lanczos (basis 20 ≤ n/2) finds 5 rigid
+  // modes, the Sturm check asks for the sixth, and the deflated run also computes elastic
+  // modes. At the automatic σ₀ that run had a ν-spread of 1e8 and returned a rigid/elastic
+  // mixture ("computed 7 modes below σ_c but the Sturm count is 6"); the shift is now refined
+  // after it, as after a first run.
+  const auto [k, m] = test::free_truss(20, 10.0, 23);
+  for (const int n_modes : {5, 1, 3, 6}) {
+    ModalOptions opts;
+    opts.dense_limit = 0;
+    opts.n_modes = n_modes;
+    const ModalResult r = solve_modes(k, m, opts);
+    EXPECT_NE(r.method.find("Lanczos"), std::string::npos) << r.method;
+    EXPECT_EQ(r.sturm_count, 6) << n_modes;
+    EXPECT_EQ(r.sturm_expected, 6) << n_modes;
+    expect_lowest_modes_match_dense(k, m, opts, "n_modes " + std::to_string(n_modes));
+  }
 }
 
 TEST(ParticipationFactors, RigidModeCarriesTheWholeMass) {
