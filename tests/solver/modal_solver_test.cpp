@@ -337,7 +337,7 @@ TEST(SolveModes, MoreModesThanLanczosAllowsAreCappedAtNMinusOne) {
 std::pair<SparseMatrix, SparseMatrix> free_frame(Index n_el, double h, double b, double d) {
   const double e = 210e9, g = e / 2.6, rho = 7850.0;
   const double a = b * d, iz = b * d * d * d / 12, iy = d * b * b * b / 12;
-  const double j = 0.229 * b * b * b * d;  // St Venant, d/b = 2
+  const double j = b * b * b * d * (1.0 / 3 - 0.21 * b / d * (1 - std::pow(b / d, 4) / 12));  // d ≥ b
   std::vector<Triplet> tk, tm;
   const auto add = [](std::vector<Triplet>& t, Index base, const std::vector<int>& dof,
                       const Matrix& ke) {
