@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "solver/cholmod_solver.h"
@@ -65,7 +66,10 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
   }
   std::vector<Index> pick;
   const bool band = opts.band_hz_max > 0;
-  const double lo = std::pow(2 * M_PI * opts.band_hz_min, 2);
+  // A band from 0 Hz includes the rigid-body modes, whose λ come out at rounding level on
+  // either side of zero.
+  const double lo = opts.band_hz_min > 0 ? std::pow(2 * M_PI * opts.band_hz_min, 2)
+                                         : -std::numeric_limits<double>::infinity();
   const double hi = std::pow(2 * M_PI * opts.band_hz_max, 2);
   for (Index i : finite) {
     const double lambda = sigma + 1.0 / es.eigenvalues()(i);

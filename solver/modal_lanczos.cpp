@@ -4,7 +4,6 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -145,7 +144,8 @@ bool dense_modes(const SparseMatrix& K, const SparseMatrix& M, double sigma, Mod
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(c);
   if (eig.info() != Eigen::Success) return false;
   const Vector& nu = eig.eigenvalues();  // ascending ν: descending λ for ν > 0
-  const double nu_floor = 100.0 * n * std::numeric_limits<double>::epsilon() * nu.cwiseAbs().maxCoeff();
+  const double nu_floor =
+      100.0 * n * std::numeric_limits<double>::epsilon() * nu.cwiseAbs().maxCoeff();
   Index count = 0;
   while (count < n && nu[n - 1 - count] > nu_floor) ++count;
   const Matrix y = eig.eigenvectors().rightCols(count).rowwise().reverse();

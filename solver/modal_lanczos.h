@@ -1,7 +1,8 @@
 #pragma once
 /// \file Internals of solve_modes (not a public interface): the growing set of computed modes,
-/// one Spectra shift-invert Lanczos run that deflates the modes already found, and a Sturm
-/// count that steps off a singular shift.
+/// one Spectra shift-invert Lanczos run that deflates the modes already found, its dense
+/// counterpart for problems too small for Lanczos, the purification of the final modes, and a
+/// Sturm count that steps off a singular shift.
 #include <algorithm>
 #include <string>
 
@@ -59,8 +60,7 @@ Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
 /// (λ − σ)/(λ_j − σ), and removes M's null-space components (Nour-Omid, Parlett, Ericsson &
 /// Jensen 1987, "How to implement the spectral transformation", Math. Comp. 48, §4).
 /// Leaves `modes` unchanged if the Ritz step fails.
-void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M,
-            ModeSet& modes);
+void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M, ModeSet& modes);
 
 /// Number of eigenvalues below sigma from the LDLᵀ inertia of K − σM. While K − σM is singular
 /// at working precision, moves sigma by step, 10·step, 100·step (sigma is updated): a pivot

@@ -1,7 +1,5 @@
 #include "solver/modal_solver.h"
 
-#include "solver/dense_modal.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,6 +10,7 @@
 
 #include "common/error.h"
 #include "solver/cholmod_shift_invert_op.h"
+#include "solver/dense_modal.h"
 #include "solver/modal_lanczos.h"
 
 namespace tmdfe::solver {
@@ -50,6 +49,9 @@ constexpr double kRigid = 1e-8;
 // second member of a bending pair with ‖Aφ − νφ‖ = 9e-7·ν, relative residual 1e-6..1 in
 // K φ = λ M φ). Dense costs O(n³): ~1 s at kDenseMax.
 constexpr Index kDenseMax = 1000;
+constexpr const char* kDenseMethod =
+    "dense shift-invert (Eigen SelfAdjointEigenSolver of L^-1 M L^-T, K - sigma*M = L L^T): "
+    "a Lanczos basis would exceed half the space";
 constexpr int kMaxRuns = 8;          // Lanczos runs (first + deflated) per shift
 constexpr int kMaxShiftRetries = 3;  // automatic σ₀ not positive definite: ×100 each time
 
@@ -139,9 +141,10 @@ bool refine_shift(CholmodShiftInvertOp& op, double& sigma, ModeSet& found, doubl
 /// λ_top is the highest mode computed, wanted or not, and the check follows every run at σ₀,
 /// not only the first: when the first run finds only rigid modes (a rigid cluster cut by n, or
 /// elastic modes that did not converge at σ₀), deflated runs compute the modes above them, and
-/// at σ₀ the locked rigid modes leave a deflation residual tol·ν₁ that swamps their ν (measured
-/// on a 30-DOF free beam, spread 5e9: a "new" rigid mode with 3e-6 of a bending mode mixed in,
-/// and an elastic eigenvalue 4 % off).
+/// at σ₀ the locked rigid modes leave a deflation residual tol·ν₁ that swamps their ν (measured:
+/// on a 30-DOF free beam, spread 5e9, a "new" rigid mode with 3e-6 of a bending mode mixed in
+/// and an elastic eigenvalue 4 % off; on free trusses of 42–120 DOF asked for 5 modes, a rigid
+/// ghost, "computed 7 modes below σ_c but the Sturm count is 6").
 void run_and_refine(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev, Index n_first,
                     const ModalOptions& opts, double& sigma, bool& refine, ModeSet& found,
                     RunStats& stats) {
@@ -226,7 +229,7 @@ std::string missing_message(const RunStats& stats, bool dense, Index need, Index
   msg << need << " mode(s) still missing after " << stats.n_runs << " " << method
       << " runs (Sturm count " << count << ", computed " << computed << ")";
   if (stats.exhausted && !dense) msg << "; Lanczos needs at least 2 unlocked modes (n - computed)";
-  if (!stats.error.empty()) msg << "; Spectra: " << stats.error;
+  if (!stats.error.empty()) msg << (dense ? "; " : "; Spectra: ") << stats.error;
   return msg.str();
 }
 
@@ -251,6 +254,7 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
   RunStats stats;
   bool refine = automatic;
   if (dense) {
+    res.method = kDenseMethod;
     run_dense(*op, K, M, n_req - 1, sigma, found, stats);
   } else {
     run_and_refine(*op, M, n_req, n_req, opts, sigma, refine, found, stats);
@@ -369,6 +373,7 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   RunStats stats;
   bool refine = lowest;
   if (dense) {
+    res.method = kDenseMethod;
     run_dense(*op, K, M, n_hi - 1, sigma, found, stats);
   } else {
     run_and_refine(*op, M, nev, nev, opts, sigma, refine, found, stats);

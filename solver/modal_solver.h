@@ -20,7 +20,8 @@ struct ModalOptions {
   double shift = std::numeric_limits<double>::quiet_NaN();
   double tolerance = 1e-10;  ///< Spectra's relative convergence tolerance
   /// Models with at most this many DOF are solved densely (all modes; the Sturm count is then
-  /// exact by construction). 0 forces the Lanczos path.
+  /// exact by construction). 0 sends models to the Lanczos path, which still
+  /// solves densely when its basis would exceed half the space.
   int dense_limit = 200;
   int max_iterations = 1000;
 };

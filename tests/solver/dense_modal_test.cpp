@@ -41,6 +41,19 @@ TEST(DenseModes, FreeChainEveryModeIncludingTheRigidOne) {
   }
 }
 
+TEST(DenseModes, BandFromZeroKeepsTheRigidMode) {
+  const Index n = 8;
+  const SparseMatrix K = test::chain_stiffness(n, 100.0, false);
+  SparseMatrix M(n, n);
+  M.setIdentity();
+  ModalOptions band;
+  band.band_hz_max = std::sqrt(400.0) / (2 * M_PI);  // above every mode
+  const ModalResult r = solve_modes(K, M, band);
+  ASSERT_EQ(r.status, ModalStatus::success) << r.message;
+  EXPECT_EQ(r.eigenvalues.size(), n);
+  EXPECT_LT(std::abs(r.eigenvalues(0)), 1e-9);
+}
+
 TEST(DenseModes, MasslessDofsGiveNoInfiniteModesAndBandSelects) {
   // Chain of 6 with the odd DOFs massless: 3 finite modes, equal to the statically
   // condensed problem's.

@@ -20,7 +20,6 @@ ModalOptions lanczos_options() {
   return o;
 }
 
-
 using DenseGeneralized = Eigen::GeneralizedSelfAdjointEigenSolver<Matrix>;
 
 double hz(double lambda) { return std::sqrt(lambda) / (2.0 * std::numbers::pi); }
@@ -200,7 +199,7 @@ TEST(SolveModes, RepeatedChainClustersCutByNModes) {
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   ModalOptions opts;
   opts.dense_limit = 0;  // these tests exercise the Lanczos path
-  opts.n_modes = 10;  // cuts a 4-fold cluster
+  opts.n_modes = 10;     // cuts a 4-fold cluster
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
   for (Index j = 0; j < 10; ++j) EXPECT_NEAR(r.eigenvalues[j], lam[j], 1e-9 * lam[j]) << j;
@@ -337,19 +336,21 @@ TEST(SolveModes, MoreModesThanLanczosAllowsAreCappedAtNMinusOne) {
 std::pair<SparseMatrix, SparseMatrix> free_frame(Index n_el, double h, double b, double d) {
   const double e = 210e9, g = e / 2.6, rho = 7850.0;
   const double a = b * d, iz = b * d * d * d / 12, iy = d * b * b * b / 12;
-  const double j = b * b * b * d * (1.0 / 3 - 0.21 * b / d * (1 - std::pow(b / d, 4) / 12));  // d ≥ b
+  const double j =
+      b * b * b * d * (1.0 / 3 - 0.21 * b / d * (1 - std::pow(b / d, 4) / 12));  // d ≥ b
   std::vector<Triplet> tk, tm;
   const auto add = [](std::vector<Triplet>& t, Index base, const std::vector<int>& dof,
                       const Matrix& ke) {
     for (size_t r = 0; r < dof.size(); ++r)
-      for (size_t c = 0; c < dof.size(); ++c) t.emplace_back(base + dof[r], base + dof[c], ke(r, c));
+      for (size_t c = 0; c < dof.size(); ++c)
+        t.emplace_back(base + dof[r], base + dof[c], ke(r, c));
   };
   Matrix bar(2, 2), bend(4, 4), bend_m(4, 4);
   bar << 1, -1, -1, 1;
   Matrix bar_m(2, 2);
   bar_m << 2, 1, 1, 2;
-  bend << 12, 6 * h, -12, 6 * h, 6 * h, 4 * h * h, -6 * h, 2 * h * h, -12, -6 * h, 12, -6 * h, 6 * h,
-      2 * h * h, -6 * h, 4 * h * h;
+  bend << 12, 6 * h, -12, 6 * h, 6 * h, 4 * h * h, -6 * h, 2 * h * h, -12, -6 * h, 12, -6 * h,
+      6 * h, 2 * h * h, -6 * h, 4 * h * h;
   bend_m << 156, 22 * h, 54, -13 * h, 22 * h, 4 * h * h, 13 * h, -3 * h * h, 54, 13 * h, 156,
       -22 * h, -13 * h, -3 * h * h, -22 * h, 4 * h * h;
   // The x–z plane (w, θy) has θy = −w′: the same matrices with the rotation columns negated.
@@ -395,27 +396,30 @@ void expect_lowest_modes_match_dense(const SparseMatrix& k, const SparseMatrix& 
   }
   expect_mass_orthonormal(r, m, 1e-9);
   if (count >= n_rigid && n_rigid > 0) {
-    const Matrix p = r.modes.leftCols(n_rigid).transpose() *
-                     (m * dense.eigenvectors().leftCols(n_rigid));
+    const Matrix p =
+        r.modes.leftCols(n_rigid).transpose() * (m * dense.eigenvectors().leftCols(n_rigid));
     EXPECT_LT((p * p.transpose() - Matrix::Identity(n_rigid, n_rigid)).norm(), 1e-7) << what;
   }
 }
 
 TEST(SolveModes, SmallFreeFrameMatchesDenseForEveryModeCount) {
-  // The failing CLI case: 30 free DOF, 6 rigid modes, 8 modes asked ("mode 1 has relative
-  // residual 1"). Its Lanczos basis (20) exceeds half the space: solved densely on either path.
-  const auto [k, m] = free_frame(4, 0.25, 0.01, 0.02);
+  // The failing CLI case: a free 1 m bar in 4 elements, 30 DOF, 6 rigid modes, 8 modes asked:
+  // "mode 1 has relative residual 1". Which mode counts failed depended on rounding (BLAS); with
+  // this 10 × 50 mm section, n_modes = 25 did here. A Lanczos basis of 20 or more exceeds half
+  // of the 30 DOF, so both paths now solve it densely.
+  const auto [k, m] = free_frame(4, 0.25, 0.01, 0.05);
   ASSERT_EQ(k.rows(), 30);
   const Vector lam = DenseGeneralized(Matrix(k), Matrix(m), Eigen::EigenvaluesOnly).eigenvalues();
   ASSERT_LT(std::abs(lam[5]), 1e-10 * lam[6]);  // exactly six rigid modes
+  ASSERT_GT(lam[6], 1e-6 * lam[29]);
   for (const int dense_limit : {200, 0}) {
-    for (const int n_modes : {8, 1, 5, 6, 7, 28, 29}) {
+    for (int n_modes = 1; n_modes <= 29; ++n_modes) {
       ModalOptions opts;
       opts.dense_limit = dense_limit;
       opts.n_modes = n_modes;
-      expect_lowest_modes_match_dense(k, m, opts,
-                                      "dense_limit " + std::to_string(dense_limit) +
-                                          ", n_modes " + std::to_string(n_modes));
+      expect_lowest_modes_match_dense(
+          k, m, opts,
+          "dense_limit " + std::to_string(dense_limit) + ", n_modes " + std::to_string(n_modes));
     }
   }
 }
@@ -427,17 +431,16 @@ TEST(SolveModes, SmallFreeProblemsOfEverySizeAndModeCount) {
     const SparseMatrix m = test::diagonal(Vector::LinSpaced(n, 1.0, 2.0));
     std::vector<std::pair<std::string, SparseMatrix>> problems;
     problems.emplace_back("free chain", test::chain_stiffness(n, 1.0e4, false));
-    problems.emplace_back("two chains", SparseMatrix(test::chain_stiffness(n / 2, 5.0, false, 0, n) +
-                                                     test::chain_stiffness(n - n / 2, 5.0, false,
-                                                                           n / 2, n)));
+    problems.emplace_back("two chains",
+                          SparseMatrix(test::chain_stiffness(n / 2, 5.0, false, 0, n) +
+                                       test::chain_stiffness(n - n / 2, 5.0, false, n / 2, n)));
     for (const auto& [name, k] : problems) {
       for (const Index n_modes : {Index{1}, Index{2}, n / 4, n / 2, n - 2, n - 1}) {
         ModalOptions opts;
         opts.dense_limit = 0;  // the Lanczos driver; the default dense path is dense_modal_test
         opts.n_modes = static_cast<int>(n_modes);
-        expect_lowest_modes_match_dense(k, m, opts,
-                                        name + ", n " + std::to_string(n) + ", n_modes " +
-                                            std::to_string(n_modes));
+        expect_lowest_modes_match_dense(
+            k, m, opts, name + ", n " + std::to_string(n) + ", n_modes " + std::to_string(n_modes));
       }
     }
   }
@@ -448,9 +451,8 @@ TEST(SolveModes, SmallFreeProblemsOfEverySizeAndModeCount) {
       ModalOptions opts;
       opts.dense_limit = 0;
       opts.n_modes = static_cast<int>(n_modes);
-      expect_lowest_modes_match_dense(k, m, opts,
-                                      "truss, n " + std::to_string(n) + ", n_modes " +
-                                          std::to_string(n_modes));
+      expect_lowest_modes_match_dense(
+          k, m, opts, "truss, n " + std::to_string(n) + ", n_modes " + std::to_string(n_modes));
     }
   }
 }
@@ -482,7 +484,7 @@ TEST(ParticipationFactors, RigidModeCarriesTheWholeMass) {
   const SparseMatrix m = test::diagonal(mass);
   ModalOptions opts;
   opts.dense_limit = 0;  // these tests exercise the Lanczos path
-  opts.n_modes = 79;  // all but one: the sum of effective masses is then nearly the total
+  opts.n_modes = 79;     // all but one: the sum of effective masses is then nearly the total
   const ModalResult r = solve_modes(k, m, opts);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
   const Matrix gamma = participation_factors(r.modes, m, Matrix::Ones(n, 1));
