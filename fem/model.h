@@ -2,6 +2,7 @@
 /// \file The finite-element model: mesh plus element lists, rigid links and supports.
 /// Plain data; fem::assemble and fem::Constraints turn it into matrices. 6 DOF per node
 /// (ux uy uz rx ry rz); global DOF of (node, c) is 6·node + c.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,28 @@ struct Beam {
   double loss_factor = 0;     ///< hysteretic η: adds η·Kₑ to K_h
   double rayleigh_alpha = 0;  ///< element Rayleigh damping: adds α·Mₑ + β·Kₑ to C
   double rayleigh_beta = 0;
+  /// Eccentric beam (e.g. a stiffener under a deck): the beam's ends sit at x₁ + offset1 and
+  /// x₂ + offset2 (global vectors, m), joined to the nodes by rigid arms. Zero: on the nodes.
+  Vec3 offset1 = Vec3::Zero();
+  Vec3 offset2 = Vec3::Zero();
+};
+
+/// Flat shell element, 6 DOF per node so it joins beams directly: a 4-node quadrilateral
+/// (MITC4 bending and transverse shear, membrane with drilling rotation) or, when
+/// nodes[3] < 0, a 3-node triangle. Nodes counter-clockwise about the element normal.
+struct Shell {
+  std::array<Index, 4> nodes{-1, -1, -1, -1};
+  double thickness = 0;  ///< m
+  Material material;
+  /// Mid-surface offset along the element normal from the nodes' plane (m): a deck whose
+  /// nodes lie on the top flange of its beams has offset = +t/2.
+  double offset = 0;
+  Index group = 0;            ///< the case-file region it came from
+  double loss_factor = 0;     ///< hysteretic η: adds η·Kₑ to K_h
+  double rayleigh_alpha = 0;  ///< element Rayleigh damping: adds α·Mₑ + β·Kₑ to C
+  double rayleigh_beta = 0;
+  bool is_triangle() const { return nodes[3] < 0; }
+  int n_nodes() const { return is_triangle() ? 3 : 4; }
 };
 
 /// Rigid mass at a node, CG offset from it (a rigid body's own mass sits on its reference
@@ -68,6 +91,7 @@ struct FixedDof {
 struct Model {
   mesh::Mesh mesh;
   std::vector<Beam> beams;
+  std::vector<Shell> shells;
   std::vector<PointMass> masses;
   std::vector<Spring> springs;
   std::vector<RigidLink> links;

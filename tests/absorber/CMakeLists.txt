@@ -1,0 +1,2 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/design_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/identification_tests.cmake OPTIONAL)
