@@ -17,15 +17,18 @@ namespace {
 using namespace tmdfe;
 
 void print_harmonic(const study::HarmonicRun& h);
+void print_static(const study::StaticRun& st);
 
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
 
 void print_summary(const study::Case& c, const study::BuiltModel& m, const study::System& s,
                    const study::RunResults& r) {
   std::printf("%s\n", c.title.empty() ? c.file.c_str() : c.title.c_str());
-  std::printf("  model: %d nodes, %zu beam elements, %zu springs, %zu masses, %zu rigid links\n",
-              m.model.mesh.n_nodes(), m.model.beams.size(), m.model.springs.size(),
-              m.model.masses.size(), m.model.links.size());
+  std::printf(
+      "  model: %d nodes, %zu beam elements, %zu shell elements, %zu springs, %zu masses, "
+      "%zu rigid links\n",
+      m.model.mesh.n_nodes(), m.model.beams.size(), m.model.shells.size(),
+      m.model.springs.size(), m.model.masses.size(), m.model.links.size());
   std::printf("  %d free DOF of %d; total mass %.6g kg at (%.4g, %.4g, %.4g) m\n",
               s.constraints.n_reduced(), s.constraints.n_full(), s.mass.mass,
               s.mass.centre.x(), s.mass.centre.y(), s.mass.centre.z());
@@ -44,6 +47,19 @@ void print_summary(const study::Case& c, const study::BuiltModel& m, const study
     }
   }
   for (const auto& h : r.harmonic) print_harmonic(h);
+  for (const auto& st : r.statics) print_static(st);
+}
+
+void print_static(const study::StaticRun& st) {
+  std::printf("  %s: static, max |u| = %.4e m at %s, equilibrium error %.1e\n", st.name.c_str(),
+              st.max_displacement, st.max_displacement_node.c_str(), st.equilibrium_error);
+  for (const auto& o : st.outputs) {
+    std::printf("    %-28s %12.4e %s\n",
+                (o.point + " " + study::direction_name(o.direction)).c_str(), o.value,
+                o.direction < 3 ? "m" : "rad");
+  }
+  std::printf("    reaction resultant F = (%.4g, %.4g, %.4g) N\n", st.reaction_total(0),
+              st.reaction_total(1), st.reaction_total(2));
 }
 
 void print_harmonic(const study::HarmonicRun& h) {

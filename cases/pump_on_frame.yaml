@@ -65,6 +65,8 @@ loads:
 
 analyses:
   - {type: modal, modes: 12}
+  - {type: static, name: dead_weight, gravity: [0, 0, -9.81],
+     outputs: [{at: pump, directions: [x, y, z]}]}
   - type: harmonic
     name: unbalance
     loads: [unbalance]

@@ -146,7 +146,16 @@ struct HarmonicAnalysisDef {
   std::vector<double> ods_hz;        ///< frequencies for operating-deflection-shape .vtu
 };
 
-enum class AnalysisType { modal, harmonic };
+/// Linear static analysis K u = f: the force loads of the named sets (phases must be 0),
+/// plus optional gravity acting on every mass of the model (self-weight of beams and shells
+/// included).
+struct StaticAnalysisDef {
+  std::vector<std::string> loads;  ///< load set names (type: force or pressure only)
+  std::optional<Vec3> gravity;     ///< acceleration of gravity (m/s²), e.g. [0, 0, -9.81]
+  std::vector<OutputDef> outputs;  ///< displacements reported in results.json (optional)
+};
+
+enum class AnalysisType { modal, harmonic, static_ };
 
 struct ModalAnalysisDef {
   int modes = 10;                 ///< lowest n (when no band)
@@ -161,6 +170,7 @@ struct AnalysisDef {
   std::string name;  ///< unique; default "<type>", "<type>_2", ... (used for output names)
   ModalAnalysisDef modal;
   HarmonicAnalysisDef harmonic;
+  StaticAnalysisDef static_;
 };
 
 struct Case {

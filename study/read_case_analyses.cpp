@@ -14,6 +14,7 @@ const KeysByType& analysis_keys() {
       {"harmonic",
        {"type", "name", "loads", "frequency_hz", "method", "modes", "modal_damping", "spin_hz",
         "outputs", "rms_band_hz", "ods_hz"}},
+      {"static", {"type", "name", "loads", "gravity", "outputs"}},
   };
   return keys;
 }
@@ -148,17 +149,57 @@ OutputDef read_output(const Field& item, const CaseReader& r) {
   return o;
 }
 
-void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& r) {
-  const Field lf = m.require("loads");
+/// A non-empty list of distinct load set names.
+std::vector<std::string> read_load_sets(const Field& lf, const CaseReader& r) {
+  std::vector<std::string> out;
   const std::vector<Field> sets = lf.items("a list of load set names, e.g. [unbalance]");
   if (sets.empty()) lf.fail("an empty list; expected at least one load set");
   for (const Field& s : sets) {
     const std::string name = reference(s, r.load_set_names, "load set");
-    if (std::find(d.loads.begin(), d.loads.end(), name) != d.loads.end()) {
+    if (std::find(out.begin(), out.end(), name) != out.end()) {
       s.fail("'" + name + "' is listed twice; expected each load set once");
     }
-    d.loads.push_back(name);
+    out.push_back(name);
   }
+  return out;
+}
+
+void read_static(const MapField& m, StaticAnalysisDef& d, const CaseReader& r) {
+  if (auto lf = m.find("loads")) {
+    d.loads = read_load_sets(*lf, r);
+    const std::vector<Field> sets = lf->items("");
+    for (std::size_t i = 0; i < d.loads.size(); ++i) {
+      for (const LoadDef& l : r.c.loads.at(d.loads[i])) {
+        const bool phased = l.force_phase_deg != Vec3::Zero() || l.moment_phase_deg != Vec3::Zero();
+        if (l.kind != LoadDef::Kind::force || phased) {
+          sets[i].fail("'" + d.loads[i] + "' holds a load (line " + std::to_string(l.where.line) + ", column " +
+                       std::to_string(l.where.column) + ")" +
+                       " that is not a static force; expected load sets of type: force with "
+                       "zero phases (unbalance and spectrum loads are harmonic only)");
+        }
+      }
+    }
+  }
+  if (auto gf = m.find("gravity")) d.gravity = vec3(*gf, "an acceleration [gx, gy, gz]", "m/s^2");
+  if (d.loads.empty() && !d.gravity) {
+    m.field().fail(
+        "a static analysis without loads; expected loads: [SET, ...] and/or gravity: "
+        "[gx, gy, gz]");
+  }
+  if (auto of = m.find("outputs")) {
+    for (const Field& item : of->items("a list of outputs, e.g. [{at: pump, directions: [z]}]")) {
+      OutputDef o = read_output(item, r);
+      if (o.quantity != OutputDef::Quantity::displacement) {
+        item.fail("quantity other than displacement; expected displacement outputs in a "
+                  "static analysis");
+      }
+      d.outputs.push_back(o);
+    }
+  }
+}
+
+void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& r) {
+  d.loads = read_load_sets(m.require("loads"), r);
   read_frequency_range(m.require("frequency_hz"), d);
 
   using Method = HarmonicAnalysisDef::Method;
@@ -222,11 +263,12 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::set<std::string> used;
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
-    const MapField m(item, "an analysis {type: modal | harmonic, ...}");
+    const MapField m(item, "an analysis {type: modal | harmonic | static, ...}");
     AnalysisDef a;
     a.where = item.where();
-    const std::size_t type = choice(m.require("type"), {"modal", "harmonic"}, "an analysis type");
-    a.type = type == 0 ? AnalysisType::modal : AnalysisType::harmonic;
+    const std::size_t type =
+        choice(m.require("type"), {"modal", "harmonic", "static"}, "an analysis type");
+    a.type = static_cast<AnalysisType>(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {
       a.name = text(*nf, "an analysis name");
@@ -247,17 +289,17 @@ void read_analyses(const Field& f, CaseReader& r) {
     } else {
       unnamed.push_back(r.c.analyses.size());
     }
-    if (a.type == AnalysisType::modal) {
-      read_modal(m, a.modal);
-    } else {
-      read_harmonic(m, a.harmonic, r);
+    switch (a.type) {
+      case AnalysisType::modal: read_modal(m, a.modal); break;
+      case AnalysisType::harmonic: read_harmonic(m, a.harmonic, r); break;
+      case AnalysisType::static_: read_static(m, a.static_, r); break;
     }
     r.c.analyses.push_back(a);
   }
   // Unnamed analyses take the first free name of "<type>", "<type>_2", "<type>_3", ...
   for (std::size_t i : unnamed) {
     AnalysisDef& a = r.c.analyses[i];
-    const std::string base = a.type == AnalysisType::modal ? "modal" : "harmonic";
+    const std::string base = analysis_keys()[static_cast<std::size_t>(a.type)].first;
     std::string name = base;
     for (int n = 2; used.count(name); ++n) name = base + "_" + std::to_string(n);
     used.insert(name);

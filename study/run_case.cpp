@@ -96,6 +96,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       out.harmonic.push_back(run_harmonic(c, a, m, s, log));
       continue;
     }
+    if (a.type == AnalysisType::static_) {
+      out.statics.push_back(run_static(c, a, m, s, log));
+      continue;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     solver::ModalOptions opt;
     opt.n_modes = a.modal.modes;

@@ -6,6 +6,7 @@
 
 #include "solver/modal_solver.h"
 #include "study/run_harmonic.h"
+#include "study/run_static.h"
 #include "study/system.h"
 
 namespace tmdfe::study {
@@ -22,6 +23,7 @@ struct ModalRun {
 struct RunResults {
   std::vector<ModalRun> modal;
   std::vector<HarmonicRun> harmonic;
+  std::vector<StaticRun> statics;
 };
 
 /// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or

@@ -77,7 +77,7 @@ void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
 
 /// Geometry for ParaView: beams and rigid links as lines, springs as lines (or a vertex
 /// for springs to ground), masses as vertices. cell_data "kind": 0 beam, 1 rigid link,
-/// 2 spring, 3 mass.
+/// 2 spring, 3 mass, 4 shell.
 mesh::VtuData model_geometry(const fem::Model& model) {
   mesh::VtuData v;
   v.points = model.mesh.coordinates();
@@ -93,6 +93,10 @@ mesh::VtuData model_geometry(const fem::Model& model) {
     else add(mesh::VtkCell::vertex, {s.n1}, 2);
   }
   for (const auto& p : model.masses) add(mesh::VtkCell::vertex, {p.node}, 3);
+  for (const auto& sh : model.shells) {
+    if (sh.is_triangle()) add(mesh::VtkCell::triangle, {sh.nodes[0], sh.nodes[1], sh.nodes[2]}, 4);
+    else add(mesh::VtkCell::quad, {sh.nodes[0], sh.nodes[1], sh.nodes[2], sh.nodes[3]}, 4);
+  }
   v.cell_data.push_back(std::move(kind));
   return v;
 }
@@ -231,6 +235,61 @@ void write_ods_vtu(const std::filesystem::path& path, const fem::Model& model,
   mesh::write_vtu(path, v);
 }
 
+json static_json(const StaticRun& run) {
+  json outputs = json::array();
+  for (const StaticOutput& o : run.outputs) {
+    outputs.push_back({{"point", o.point},
+                       {"direction", direction_name(o.direction)},
+                       {"unit", o.direction < 3 ? "m" : "rad"},
+                       {"value", o.value}});
+  }
+  json reactions = json::array();
+  for (const NodeReaction& r : run.reactions) {
+    reactions.push_back({{"node", r.node}, {"kind", r.kind}, {"force", vec_json(r.value.head<3>())},
+                         {"moment", vec_json(r.value.tail<3>())}});
+  }
+  return {{"type", "static"},
+          {"max_displacement", {{"value", run.max_displacement},
+                                {"node", run.max_displacement_node}}},
+          {"outputs", outputs},
+          {"applied_resultant", {{"force", vec_json(run.applied.head<3>())},
+                                 {"moment_about_origin", vec_json(run.applied.tail<3>())}}},
+          {"reaction_resultant", {{"force", vec_json(run.reaction_total.head<3>())},
+                                  {"moment_about_origin", vec_json(run.reaction_total.tail<3>())}}},
+          {"equilibrium_error", run.equilibrium_error},
+          {"reactions", reactions},
+          {"seconds", run.seconds}};
+}
+
+void write_static_csv(const std::filesystem::path& path, const fem::Model& model,
+                      const StaticRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "node,x,y,z,ux,uy,uz,rx,ry,rz\n";
+  for (Index k = 0; k < model.mesh.n_nodes(); ++k) {
+    const Vec3& x = model.mesh.x(k);
+    out << model.mesh.node_label(k) << ',' << x(0) << ',' << x(1) << ',' << x(2);
+    for (int c = 0; c < 6; ++c) out << ',' << run.u_full(fem::dof_index(k, c));
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+void write_static_vtu(const std::filesystem::path& path, const fem::Model& model,
+                      const StaticRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  mesh::VtuArray u{"displacement", 3, {}}, th{"rotation", 3, {}};
+  for (Index k = 0; k < model.mesh.n_nodes(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      u.values.push_back(run.u_full(fem::dof_index(k, c)));
+      th.values.push_back(run.u_full(fem::dof_index(k, 3 + c)));
+    }
+  }
+  v.point_data.push_back(std::move(u));
+  v.point_data.push_back(std::move(th));
+  mesh::write_vtu(path, v);
+}
+
 }  // namespace
 
 std::string modes_csv_name(const std::string& analysis_name) {
@@ -249,6 +308,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
   j["units"] = "SI (m, kg, s, N, rad)";
   j["model"] = {{"nodes", m.model.mesh.n_nodes()},
                 {"beam_elements", m.model.beams.size()},
+                {"shell_elements", m.model.shells.size()},
                 {"springs", m.model.springs.size()},
                 {"point_masses", m.model.masses.size()},
                 {"rigid_links", m.model.links.size()},
@@ -283,6 +343,17 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
       j[run.name]["files"]["ods_vtu"] = vtu;
     }
     list.push_back({{"name", run.name}, {"type", "harmonic"}});
+  }
+  for (const StaticRun& run : r.statics) {
+    j[run.name] = static_json(run);
+    const std::string csv = run.name + "_displacements.csv";
+    const std::string vtu = run.name + ".vtu";
+    write_static_csv(out.path(csv), m.model, run);
+    write_static_vtu(out.path(vtu), m.model, run);
+    names.push_back(csv);
+    names.push_back(vtu);
+    j[run.name]["files"] = {{"displacements_csv", csv}, {"displacements_vtu", vtu}};
+    list.push_back({{"name", run.name}, {"type", "static"}});
   }
   j["analyses"] = list;
   {
