@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libsuitesparse-dev libspectra-dev libmetis-dev libopenblas-dev
   coinor-libipopt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libfftw3-dev libnlopt-cxx-dev libgtest-dev googletest
+  libfftw3-dev libnlopt-cxx-dev libmumps-seq-dev libgtest-dev googletest
 )
 
 missing=()

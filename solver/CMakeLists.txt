@@ -10,3 +10,5 @@ target_link_libraries(tmdfe_solver
 target_sources(tmdfe_solver PRIVATE umfpack_solver.cpp harmonic_solver.cpp complex_modes.cpp frequency_grid.cpp)
 target_link_libraries(tmdfe_solver PRIVATE SuiteSparse::UMFPACK)
 target_sources(tmdfe_solver PRIVATE dense_modal.cpp)
+target_sources(tmdfe_solver PRIVATE mumps_inertia.cpp)
+target_link_libraries(tmdfe_solver PRIVATE MUMPS::dmumps_seq)

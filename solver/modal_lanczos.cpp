@@ -176,8 +176,22 @@ void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix&
   modes.phi = psi * ritz.eigenvectors();
 }
 
-Index sturm_nudged(CholmodSolver& ldlt, const SparseMatrix& K, const SparseMatrix& M, double& sigma,
-                   double step, int& n_factorizations) {
+Index sturm_nudged(MumpsInertia& mumps, CholmodSolver& ldlt, const SparseMatrix& K,
+                   const SparseMatrix& M, double& sigma, double step, int& n_factorizations) {
+  {
+    double s = sigma, d = step;
+    for (int attempt = 0; attempt < 4; ++attempt, d *= 10.0) {
+      if (attempt > 0) s += d;
+      ++n_factorizations;
+      const InertiaStatus st = mumps.factorize(K, s, &M);
+      if (st == InertiaStatus::success) {
+        sigma = s;
+        return mumps.n_negative();
+      }
+      if (st == InertiaStatus::failed) break;
+    }
+  }
+  // CHOLMOD's LDLᵀ from the original shift: its failure names the singular column.
   for (int attempt = 0; attempt < 4; ++attempt, step *= 10.0) {
     if (attempt > 0) sigma += step;
     ++n_factorizations;

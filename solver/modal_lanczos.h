@@ -9,6 +9,7 @@
 #include "common/types.h"
 #include "solver/cholmod_shift_invert_op.h"
 #include "solver/modal_solver.h"
+#include "solver/mumps_inertia.h"
 
 namespace tmdfe::solver::detail {
 
@@ -62,11 +63,13 @@ Index run_lanczos(CholmodShiftInvertOp& op, const SparseMatrix& M, Index nev,
 /// Leaves `modes` unchanged if the Ritz step fails.
 void purify(CholmodShiftInvertOp& op, const SparseMatrix& K, const SparseMatrix& M, ModeSet& modes);
 
-/// Number of eigenvalues below sigma from the LDLᵀ inertia of K − σM. While K − σM is singular
-/// at working precision, moves sigma by step, 10·step, 100·step (sigma is updated): a pivot
-/// below its rounding bound near an eigenvalue of an ill-conditioned pencil is not a mechanism.
-/// Returns -1 if it never factorises; `ldlt` then holds the failure (status, column).
-Index sturm_nudged(CholmodSolver& ldlt, const SparseMatrix& K, const SparseMatrix& M, double& sigma,
-                   double step, int& n_factorizations);
+/// Number of eigenvalues below sigma from the LDLᵀ inertia of K − σM: MUMPS' pivoted
+/// multifrontal LDLᵀ (`mumps`), or CHOLMOD's simplicial LDLᵀ (`ldlt`) when MUMPS fails or
+/// finds K − σM singular at every nudge. While K − σM is singular at working precision, moves
+/// sigma by step, 10·step, 100·step (sigma is updated): a pivot below its rounding bound near
+/// an eigenvalue of an ill-conditioned pencil is not a mechanism. Returns -1 if it never
+/// factorises; `ldlt` then holds the failure (status, column).
+Index sturm_nudged(MumpsInertia& mumps, CholmodSolver& ldlt, const SparseMatrix& K,
+                   const SparseMatrix& M, double& sigma, double step, int& n_factorizations);
 
 }  // namespace tmdfe::solver::detail

@@ -250,6 +250,8 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
 
   CholmodSolver ldlt(FactorKind::simplicial_ldlt);
   ldlt.analyze_pattern(pattern);
+  MumpsInertia mumps;
+  mumps.analyze_pattern(pattern);
   ModeSet found;
   RunStats stats;
   bool refine = automatic;
@@ -269,7 +271,7 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
       const double lambda_n = found.lambda[n_req - 1];
       double sigma_c = lambda_n + kSturmRel * std::abs(lambda_n) + kScale * lambda_ref;
       const double step = kSturmRel * std::abs(sigma_c) + kScale * lambda_ref;
-      const Index count = detail::sturm_nudged(ldlt, K, M, sigma_c, step, n_fact);
+      const Index count = detail::sturm_nudged(mumps, ldlt, K, M, sigma_c, step, n_fact);
       if (count < 0) {
         // Singular at four shifts: K and M share a null vector, a mechanism that rounding let
         // pass the LLᵀ of the shift.
@@ -325,11 +327,13 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   // eigenvalue (K − σM singular) is moved outwards by δ.
   CholmodSolver ldlt(FactorKind::simplicial_ldlt);
   ldlt.analyze_pattern(pattern);
-  const Index n_hi = detail::sturm_nudged(ldlt, K, M, lambda_hi,
+  MumpsInertia mumps;
+  mumps.analyze_pattern(pattern);
+  const Index n_hi = detail::sturm_nudged(mumps, ldlt, K, M, lambda_hi,
                                           kSturmRel * lambda_hi + kScale * lambda_ref, n_fact);
   if (n_hi < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_hi);
   const Index n_lo =
-      has_lo ? detail::sturm_nudged(ldlt, K, M, lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
+      has_lo ? detail::sturm_nudged(mumps, ldlt, K, M, lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
   if (n_lo < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_lo);
   const Index count = n_hi - n_lo;
   res.sturm_count = count;
