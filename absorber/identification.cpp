@@ -1,13 +1,12 @@
 #include "absorber/identification.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
-
-#include <Eigen/SVD>
 
 #include "common/error.h"
 
@@ -79,7 +78,8 @@ struct LineSvd {
     if (deta == 0.0 || rho == 0.0 || eta == 0.0) return 0.0;
     const double l2 = lambda * lambda;
     const double num = l2 * deta * rho + 2.0 * lambda * eta * rho + l2 * l2 * eta * deta;
-    return 2.0 * rho * eta * num / (std::abs(deta) * std::pow(l2 * l2 * eta * eta + rho * rho, 1.5));
+    return 2.0 * rho * eta * num /
+           (std::abs(deta) * std::pow(l2 * l2 * eta * eta + rho * rho, 1.5));
   }
 };
 
@@ -128,10 +128,14 @@ void check_finite(const ComplexMatrix& a, const std::string& what) {
 
 const char* to_string(Regularisation method) {
   switch (method) {
-    case Regularisation::gcv: return "gcv";
-    case Regularisation::l_curve: return "l_curve";
-    case Regularisation::fixed: return "fixed";
-    case Regularisation::none: return "none";
+    case Regularisation::gcv:
+      return "gcv";
+    case Regularisation::l_curve:
+      return "l_curve";
+    case Regularisation::fixed:
+      return "fixed";
+    case Regularisation::none:
+      return "none";
   }
   return "?";
 }
@@ -143,8 +147,8 @@ std::vector<ComplexMatrix> receptance(const solver::DynamicSystem& sys, const Ma
   if (sensors.cols() != n || input_shapes.rows() != n) {
     throw InputError("force identification: the sensor matrix has " +
                      std::to_string(sensors.cols()) + " columns and the input shapes " +
-                     std::to_string(input_shapes.rows()) + " rows; expected both = n_dofs = " +
-                     std::to_string(n));
+                     std::to_string(input_shapes.rows()) +
+                     " rows; expected both = n_dofs = " + std::to_string(n));
   }
   solver::DirectHarmonicSolver direct(sys);
   const ComplexMatrix b = input_shapes.cast<Complex>();
@@ -168,12 +172,10 @@ std::vector<ComplexMatrix> receptance(const solver::DynamicSystem& sys, const Ma
 ComplexMatrix loads_from_motion(const solver::DynamicSystem& sys,
                                 const std::vector<double>& frequency_hz,
                                 const ComplexMatrix& motions, double spin) {
-  if (motions.rows() != sys.n_dofs() ||
-      motions.cols() != static_cast<Index>(frequency_hz.size())) {
-    throw InputError("force identification: motions are " + std::to_string(motions.rows()) +
-                     " × " + std::to_string(motions.cols()) + "; expected n_dofs × n_lines = " +
-                     std::to_string(sys.n_dofs()) + " × " +
-                     std::to_string(frequency_hz.size()));
+  if (motions.rows() != sys.n_dofs() || motions.cols() != static_cast<Index>(frequency_hz.size())) {
+    throw InputError("force identification: motions are " + std::to_string(motions.rows()) + " × " +
+                     std::to_string(motions.cols()) + "; expected n_dofs × n_lines = " +
+                     std::to_string(sys.n_dofs()) + " × " + std::to_string(frequency_hz.size()));
   }
   ComplexMatrix f(motions.rows(), motions.cols());
   for (std::size_t j = 0; j < frequency_hz.size(); ++j) {
@@ -185,8 +187,8 @@ ComplexMatrix loads_from_motion(const solver::DynamicSystem& sys,
 }
 
 LoadSpectrum identify(const std::vector<double>& frequency_hz,
-                      const std::vector<ComplexMatrix>& receptances,
-                      const ComplexMatrix& responses, const IdentificationOptions& options) {
+                      const std::vector<ComplexMatrix>& receptances, const ComplexMatrix& responses,
+                      const IdentificationOptions& options) {
   const Index n_lines = static_cast<Index>(frequency_hz.size());
   if (static_cast<Index>(receptances.size()) != n_lines || responses.cols() != n_lines ||
       n_lines == 0) {
@@ -205,11 +207,10 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
   }
   for (Index j = 0; j < n_lines; ++j) {
     if (receptances[j].rows() != m || receptances[j].cols() != n) {
-      throw InputError("force identification: the receptance at " +
-                       line_name(frequency_hz, j) + " is " +
-                       std::to_string(receptances[j].rows()) + " × " +
-                       std::to_string(receptances[j].cols()) + "; expected " +
-                       std::to_string(m) + " × " + std::to_string(n) + " as on line 0");
+      throw InputError("force identification: the receptance at " + line_name(frequency_hz, j) +
+                       " is " + std::to_string(receptances[j].rows()) + " × " +
+                       std::to_string(receptances[j].cols()) + "; expected " + std::to_string(m) +
+                       " × " + std::to_string(n) + " as on line 0");
     }
     check_finite(receptances[j], "the receptance at " + line_name(frequency_hz, j));
   }
@@ -228,10 +229,9 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
   if (options.input_scales.size() > 0) {
     if (options.input_scales.size() != n || !(options.input_scales.array() > 0).all() ||
         !options.input_scales.allFinite()) {
-      throw InputError("force identification: input_scales has " +
-                       std::to_string(options.input_scales.size()) +
-                       " entries; expected one finite scale > 0 per input (" +
-                       std::to_string(n) + ")");
+      throw InputError(
+          "force identification: input_scales has " + std::to_string(options.input_scales.size()) +
+          " entries; expected one finite scale > 0 per input (" + std::to_string(n) + ")");
     }
     scale = options.input_scales;
   }
@@ -282,8 +282,11 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
       rep.solve = LineSolve::exact;
     } else {
       switch (options.method) {
-        case Regularisation::none: break;
-        case Regularisation::fixed: lambda = options.lambda; break;
+        case Regularisation::none:
+          break;
+        case Regularisation::fixed:
+          lambda = options.lambda;
+          break;
         case Regularisation::gcv:
           lambda = choose_lambda(s, [&s](double l) { return s.gcv(l); });
           break;

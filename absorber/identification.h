@@ -45,7 +45,7 @@ ComplexMatrix loads_from_motion(const solver::DynamicSystem& sys,
                                 const ComplexMatrix& motions, double spin = 0);
 
 enum class Regularisation {
-  gcv,      ///< λ minimising the GCV function ‖r_λ‖² / (m − Σ fᵢ)² (Golub, Heath & Wahba 1979)
+  gcv,  ///< λ minimising the GCV function ‖r_λ‖² / (m − Σ fᵢ)² (Golub, Heath & Wahba 1979)
   l_curve,  ///< λ at the maximum curvature of (log‖r_λ‖, log‖x_λ‖) (Hansen & O'Leary 1993)
   fixed,    ///< IdentificationOptions::lambda on every over-determined line
   none,     ///< plain (weighted) least squares, λ = 0
@@ -73,20 +73,20 @@ struct IdentificationOptions {
 
 /// How one line was solved.
 enum class LineSolve {
-  exact,        ///< square, well conditioned: f = H⁻¹ y
+  exact,          ///< square, well conditioned: f = H⁻¹ y
   least_squares,  ///< λ = 0 (Regularisation::none, or GCV/L-curve chose no regularisation)
-  regularised,  ///< Tikhonov with λ > 0
+  regularised,    ///< Tikhonov with λ > 0
 };
 
 /// Per-line diagnostics.
 struct LineReport {
   double frequency_hz = 0;
   LineSolve solve = LineSolve::exact;
-  Index rank = 0;           ///< numerical rank of the weighted H
-  double condition = 0;     ///< σ_max / σ_min of the weighted, scaled H
-  double lambda = 0;        ///< the Tikhonov parameter used (0: none)
-  double residual_norm = 0; ///< ‖W(H f − y)‖ (weighted response units)
-  double response_norm = 0; ///< ‖W y‖, to judge the residual against
+  Index rank = 0;            ///< numerical rank of the weighted H
+  double condition = 0;      ///< σ_max / σ_min of the weighted, scaled H
+  double lambda = 0;         ///< the Tikhonov parameter used (0: none)
+  double residual_norm = 0;  ///< ‖W(H f − y)‖ (weighted response units)
+  double response_norm = 0;  ///< ‖W y‖, to judge the residual against
 };
 
 /// Identified inputs at frequency lines.
@@ -105,8 +105,8 @@ struct LoadSpectrum {
 /// Throws InputError on inconsistent sizes, non-finite data, or an under-determined line
 /// (fewer independent channels than inputs: the message names the counts).
 LoadSpectrum identify(const std::vector<double>& frequency_hz,
-                      const std::vector<ComplexMatrix>& receptances,
-                      const ComplexMatrix& responses, const IdentificationOptions& options = {});
+                      const std::vector<ComplexMatrix>& receptances, const ComplexMatrix& responses,
+                      const IdentificationOptions& options = {});
 
 /// The DOF loads of an identified spectrum: B · inputs, n_dofs × n_lines, column j the
 /// right-hand side for solver::DirectHarmonicSolver::solve at ω = 2π frequency_hz[j].

@@ -18,8 +18,8 @@ using ::testing::HasSubstr;
 const std::vector<double> kLines{6.0, 10.0, 15.0, 47.0, 94.0};
 
 /// Sensor points on the body: three not on one line, a fourth redundant one.
-const std::vector<Vec3> kPoints{{0.20, -0.10, 0.25}, {-0.15, 0.20, 0.30},
-                                {0.05, 0.15, -0.10}, {-0.20, -0.20, 0.15}};
+const std::vector<Vec3> kPoints{
+    {0.20, -0.10, 0.25}, {-0.15, 0.20, 0.30}, {0.05, 0.15, -0.10}, {-0.20, -0.20, 0.15}};
 
 /// Forces at 47 Hz only on kLines' 47 Hz line; other lines carry a smaller mixed load so every
 /// line is tested with non-zero data. Columns: lines; rows Fx Fy Fz Mx My Mz.
@@ -38,8 +38,7 @@ ComplexMatrix line_loads(bool moments) {
 TEST(Identification, ReceptanceAtCgEqualsSdofClosedForm) {
   // Mounts in the CG plane: x decouples, H_xx = 1 / (k_x − ω² m + iω c_x).
   const Rig rig = make_rig({});
-  const std::vector<ComplexMatrix> h =
-      receptance(rig.sys, rig.reference(), rig.inputs, kLines);
+  const std::vector<ComplexMatrix> h = receptance(rig.sys, rig.reference(), rig.inputs, kLines);
   for (std::size_t j = 0; j < kLines.size(); ++j) {
     const double w = 2 * M_PI * kLines[j];
     const Complex expected = 1.0 / Complex(test::kKx - w * w * test::kMass, w * test::kCx);
