@@ -288,8 +288,14 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
           lambda = options.lambda;
           break;
         case Regularisation::gcv:
-          lambda = choose_lambda(s, [&s](double l) { return s.gcv(l); });
-          break;
+          // GCV needs redundant channels: for m = n both ρ and (m − Σ fᵢ)² vanish like λ⁴ as
+          // λ → 0 and GCV tends to a constant, so it cannot tell noise from signal. A
+          // square line takes the L-curve corner instead.
+          if (m > n) {
+            lambda = choose_lambda(s, [&s](double l) { return s.gcv(l); });
+            break;
+          }
+          [[fallthrough]];
         case Regularisation::l_curve:
           lambda = choose_lambda(s, [&s](double l) { return -s.l_curvature(l); });
           break;

@@ -45,9 +45,11 @@ ComplexMatrix loads_from_motion(const solver::DynamicSystem& sys,
                                 const ComplexMatrix& motions, double spin = 0);
 
 enum class Regularisation {
-  gcv,  ///< λ minimising the GCV function ‖r_λ‖² / (m − Σ fᵢ)² (Golub, Heath & Wahba 1979)
+  /// λ minimising the GCV function ‖r_λ‖² / (m − Σ fᵢ)² (Golub, Heath & Wahba 1979). GCV
+  /// is degenerate without redundant channels: a square line (m = n) takes the L-curve.
+  gcv,
   l_curve,  ///< λ at the maximum curvature of (log‖r_λ‖, log‖x_λ‖) (Hansen & O'Leary 1993)
-  fixed,    ///< IdentificationOptions::lambda on every over-determined line
+  fixed,    ///< IdentificationOptions::lambda on every line not solved exactly
   none,     ///< plain (weighted) least squares, λ = 0
 };
 

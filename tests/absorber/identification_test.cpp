@@ -147,6 +147,48 @@ TEST(Identification, ChannelWeightsDiscountACorruptedChannel) {
   EXPECT_LT(weighted, 1e-5);
 }
 
+TEST(Identification, InputScalesLeavePlainLeastSquaresUnchanged) {
+  // Column scaling does not change the least-squares solution: f = S x must be undone right.
+  const Rig rig = make_rig(kPoints);
+  const Matrix s = rig.triaxial(std::vector<Index>{0, 1, 2, 3});
+  const ComplexMatrix f = line_loads(true);
+  const ComplexMatrix y0 = test::synthesise(rig, s, kLines, f);
+  const ComplexMatrix y = y0 + test::complex_noise(12, y0.cols(), 1e-2 * y0.norm() / 12, 5);
+  const std::vector<ComplexMatrix> h = receptance(rig.sys, s, rig.inputs, kLines);
+  IdentificationOptions opt;
+  opt.method = Regularisation::none;
+  const ComplexMatrix plain = identify(kLines, h, y, opt).inputs;
+  opt.input_scales = Vector::Ones(6);
+  opt.input_scales.tail(3).setConstant(0.1);  // moments typically a tenth, in N·m
+  EXPECT_LT(rel_err(identify(kLines, h, y, opt).inputs, plain), 1e-10);
+  EXPECT_GT(rel_err(plain, f), 1e-4);  // the noise is there
+  opt.method = Regularisation::gcv;
+  EXPECT_LT(rel_err(identify(kLines, h, y0, opt).inputs, f), 1e-10);
+}
+
+TEST(Identification, SquareAboveTheConditionLimitTakesTheLCurve) {
+  // Forcing the square route through the regulariser (limit 1): GCV is degenerate for m = n,
+  // so the line must be solved exactly as with the L-curve, λ > 0, residual as reported.
+  const Rig rig = make_rig({});
+  const ComplexMatrix f = line_loads(true);
+  const std::vector<ComplexMatrix> h = receptance(rig.sys, rig.reference(), rig.inputs, kLines);
+  const ComplexMatrix y = test::synthesise(rig, rig.reference(), kLines, f);
+  IdentificationOptions opt;
+  opt.square_condition_limit = 1.0;
+  const LoadSpectrum gcv = identify(kLines, h, y, opt);
+  opt.method = Regularisation::l_curve;
+  const LoadSpectrum lc = identify(kLines, h, y, opt);
+  EXPECT_LT(rel_err(gcv.inputs, lc.inputs), 1e-14);
+  for (Index j = 0; j < gcv.n_lines(); ++j) {
+    const LineReport& r = gcv.lines[static_cast<std::size_t>(j)];
+    EXPECT_EQ(r.solve, LineSolve::regularised);
+    EXPECT_GT(r.lambda, 0.0);
+    const double res = (h[static_cast<std::size_t>(j)] * gcv.inputs.col(j) - y.col(j)).norm();
+    EXPECT_NEAR(r.residual_norm, res, 1e-9 * res);
+    EXPECT_GT(res, 1e-6 * y.col(j).norm());  // regularised: no longer an exact fit
+  }
+}
+
 std::string identify_message(const Matrix& s, const Rig& rig) {
   try {
     identify(kLines, receptance(rig.sys, s, rig.inputs, kLines),
