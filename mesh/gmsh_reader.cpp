@@ -34,6 +34,12 @@ class Lexer {
     throw InputError(where(t), key, what);
   }
 
+  /// Position of the next token.
+  SourceLocation here() {
+    skip_space();
+    return {file_, line_, column_};
+  }
+
   bool at_end() {
     skip_space();
     return pos_ >= text_.size();
@@ -366,10 +372,19 @@ class Reader {
         node_tags_.push_back(tag);
       }
       for (long long i = 0; i < n; ++i) {
+        const std::string nkey = key + ": node " + std::to_string(node_tags_[first + i]);
+        const SourceLocation at = lex_.here();
         Vec3 x;
-        for (int c = 0; c < 3; ++c) x[c] = lex_.real(key, "a node coordinate (m)");
+        for (int c = 0; c < 3; ++c) x[c] = lex_.real(nkey, "a node coordinate (m)");
         if (parametric) {
-          for (int c = 0; c < dim; ++c) lex_.real(key, "a parametric coordinate");
+          for (int c = 0; c < dim; ++c) lex_.real(nkey, "a parametric coordinate");
+        }
+        // One node per line: extra values mean a wrong parametric flag or a corrupt line.
+        if (!lex_.line_is_done()) {
+          throw InputError(at, nkey,
+                           std::string("more values than x y z") +
+                               (parametric ? " and its parametric coordinates" : "") +
+                               " on the line; expected " + std::to_string(parametric ? 3 + dim : 3));
         }
         coords_.push_back(x);
       }

@@ -1,0 +1,3 @@
+tmdfe_add_test(mesh_meshgen_tests
+  ${CMAKE_CURRENT_LIST_DIR}/gmsh_reader_test.cpp
+  LIBS tmdfe::meshgen)
