@@ -5,7 +5,8 @@
 ///
 /// Format: Gmsh reference manual §"MSH file format", version 4.1 (sections $MeshFormat,
 /// $PhysicalNames, $Entities, $Nodes, $Elements; other sections are skipped as the manual
-/// allows). Hand-written: no Debian-packaged library reads MSH 4.1 without pulling in Gmsh.
+/// allows). Hand-written: the Gmsh API (libgmsh) reads it too, but tmdfe must build and test
+/// without Gmsh installed.
 #include <istream>
 #include <map>
 #include <string>

@@ -6,6 +6,7 @@
 ///
 /// Frame (SI, m): x along the cantilever, root (wall) at x = 0, tip at x = length; y across,
 /// deck from y = −width/2 to +width/2; z up. Deck nodes lie in the plane z = 0.
+/// Hand-written tensor-product grid (too simple to need a mesher).
 #include <array>
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ struct PlatformBeam {
 };
 
 /// A knee brace or leg: a straight beam from `wall_point` (on the wall, x = 0, below the
-/// deck) up to the centroid of the deck beam passing under deck point (x, y).
+/// deck) up to the centroid of the deck beam passing under deck point (x, y); where beams
+/// cross, the first of: edge beams, stiffeners, cross beams.
 struct PlatformBrace {
   std::string name;
   Vec3 wall_point = Vec3::Zero();  ///< m; x must be 0, z below the deck nodes

@@ -2,7 +2,9 @@
 /// \file Node selection by geometry: box, plane, nearest node; set union and intersection.
 /// Every result is in ascending node index (deterministic whatever the mesh order), and a
 /// bad argument (negative tolerance, zero normal, inverted box) is an InputError naming
-/// `key`, so the caller can pass the case-file key the query came from.
+/// `key`, so the caller can pass the case-file key the query came from. Linear scans: the
+/// queries are few (points named in a case file); a k-d tree (nanoflann) would pay only for
+/// thousands of queries on a large mesh.
 #include <optional>
 #include <string>
 #include <vector>

@@ -273,6 +273,32 @@ TEST(GmshReader, InvertedElementRelativeToNeighboursIsRejected) {
   EXPECT_EQ(parse(text, per_entity).element_groups.at("deck").size(), 2u);
 }
 
+/// kBase with the two quads replaced by triangles 3 = (1 2 5) and 4 = `second`.
+std::string with_triangles(const std::string& first, const std::string& second) {
+  std::vector<std::string> lines = kBase;
+  lines[37] = "2 1 2 2";
+  lines[38] = first;
+  lines[39] = second;
+  return join(lines);
+}
+
+TEST(GmshReader, TrianglesAreCheckedLikeQuads) {
+  const GmshMesh g = parse(with_triangles("3 1 2 5", "4 1 5 4"));
+  EXPECT_EQ(g.elements[3].type, GmshElementType::triangle);
+  EXPECT_EQ(g.mesh.find_set("deck")->size(), 4u);
+  // (1 4 5) runs the shared edge 1–5 the same way as (1 2 5) does.
+  expect_error(with_triangles("3 1 2 5", "4 1 4 5"), {"t.msh:40:1", "element 4", "inverted"});
+  // Nodes 1, 2, 3 lie on y = 0.
+  expect_error(with_triangles("3 1 2 3", "4 1 5 4"), {"t.msh:39:1", "element 3", "zero-area"});
+}
+
+TEST(GmshReader, QuotedNamesMayHoldSpaces) {
+  const GmshMesh g = parse(with_line(8, "2 1 \"main deck\""));
+  EXPECT_EQ(g.mesh.find_set("main deck")->size(), 6u);
+  expect_error(with_line(8, "2 1 \"main deck"), {"t.msh:8:5", "unterminated"});
+  expect_error(with_line(8, "2 1 \"tip\""), {"t.msh:8:5", "\"tip\" is used by two"});
+}
+
 TEST(GmshReader, MissingFileIsAnInputError) {
   EXPECT_THROW(read_gmsh("/nonexistent/x.msh"), InputError);
 }
