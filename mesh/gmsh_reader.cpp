@@ -86,7 +86,8 @@ class Lexer {
     const Token t = next(key, what);
     long long v = 0;
     const auto [end, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
-    if (ec != std::errc() || end != t.text.data() + t.text.size()) bad_number(t, key, what, "an integer");
+    if (ec != std::errc() || end != t.text.data() + t.text.size())
+      bad_number(t, key, what, "an integer");
     return v;
   }
 
@@ -96,10 +97,12 @@ class Lexer {
     const Token t = next(key, what);
     long long v = 0;
     const auto [end, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
-    if (ec != std::errc() || end != t.text.data() + t.text.size()) bad_number(t, key, what, "an integer");
+    if (ec != std::errc() || end != t.text.data() + t.text.size())
+      bad_number(t, key, what, "an integer");
     if (v < lo || v > hi) {
-      fail(t, key, std::string(t.text) + "; expected " + what + " in [" + std::to_string(lo) +
-                       ", " + std::to_string(hi) + "]");
+      fail(t, key,
+           std::string(t.text) + "; expected " + what + " in [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]");
     }
     return v;
   }
@@ -166,28 +169,45 @@ struct NamedTag {
 
 const char* type_description(long long type) {
   switch (type) {
-    case 1: return "2-node line";
-    case 2: return "3-node triangle";
-    case 3: return "4-node quadrangle";
-    case 4: return "4-node tetrahedron";
-    case 5: return "8-node hexahedron";
-    case 6: return "6-node prism";
-    case 7: return "5-node pyramid";
-    case 8: return "3-node second-order line";
-    case 9: return "6-node second-order triangle";
-    case 10: return "9-node second-order quadrangle";
-    case 11: return "10-node second-order tetrahedron";
-    case 15: return "1-node point";
-    case 16: return "8-node second-order quadrangle";
-    default: return "an element type";
+    case 1:
+      return "2-node line";
+    case 2:
+      return "3-node triangle";
+    case 3:
+      return "4-node quadrangle";
+    case 4:
+      return "4-node tetrahedron";
+    case 5:
+      return "8-node hexahedron";
+    case 6:
+      return "6-node prism";
+    case 7:
+      return "5-node pyramid";
+    case 8:
+      return "3-node second-order line";
+    case 9:
+      return "6-node second-order triangle";
+    case 10:
+      return "9-node second-order quadrangle";
+    case 11:
+      return "10-node second-order tetrahedron";
+    case 15:
+      return "1-node point";
+    case 16:
+      return "8-node second-order quadrangle";
+    default:
+      return "an element type";
   }
 }
 
 int type_dim(GmshElementType type) {
   switch (type) {
-    case GmshElementType::point: return 0;
-    case GmshElementType::line: return 1;
-    default: return 2;
+    case GmshElementType::point:
+      return 0;
+    case GmshElementType::line:
+      return 1;
+    default:
+      return 2;
   }
 }
 
@@ -205,8 +225,9 @@ class Reader {
       }
       const std::string name(t.text.substr(1));
       if (!have[0] && name != "MeshFormat") {
-        lex_.fail(t, "file", "found " + std::string(t.text) +
-                                 "; expected $MeshFormat first (is this a Gmsh .msh file?)");
+        lex_.fail(t, "file",
+                  "found " + std::string(t.text) +
+                      "; expected $MeshFormat first (is this a Gmsh .msh file?)");
       }
       if (name == "MeshFormat") {
         if (have[0]) lex_.fail(t, "$MeshFormat", "section appears twice");
@@ -256,8 +277,9 @@ class Reader {
     }
     const Token type = lex_.next(key, "the file type (0 = ASCII)");
     if (type.text == "1") {
-      lex_.fail(type, key, "binary MSH is not supported; expected ASCII (file type 0; Gmsh: "
-                           "Mesh.Binary = 0;)");
+      lex_.fail(type, key,
+                "binary MSH is not supported; expected ASCII (file type 0; Gmsh: "
+                "Mesh.Binary = 0;)");
     }
     if (type.text != "0") {
       lex_.fail(type, key, "file type '" + std::string(type.text) + "'; expected 0 (ASCII)");
@@ -280,13 +302,15 @@ class Reader {
       if (s.empty()) lex_.fail(name, key, "empty physical name; expected a non-empty name");
       const EntityKey k{dim, static_cast<int>(tag)};
       if (physical_names_.count(k)) {
-        lex_.fail(name, key, "physical group (dim " + std::to_string(dim) + ", tag " +
-                                 std::to_string(tag) + ") is named twice");
+        lex_.fail(name, key,
+                  "physical group (dim " + std::to_string(dim) + ", tag " + std::to_string(tag) +
+                      ") is named twice");
       }
       for (const auto& [other, named] : physical_names_) {
         if (named.name == s) {
-          lex_.fail(name, key, "name \"" + s + "\" is used by two physical groups (also at line " +
-                                   std::to_string(named.line) + "); expected unique names");
+          lex_.fail(name, key,
+                    "name \"" + s + "\" is used by two physical groups (also at line " +
+                        std::to_string(named.line) + "); expected unique names");
         }
       }
       physical_names_[k] = {s, name.line};
@@ -297,19 +321,21 @@ class Reader {
   void read_entities() {
     const std::string key = "$Entities";
     long long counts[4];
-    const char* what[4] = {"the number of points", "the number of curves",
-                           "the number of surfaces", "the number of volumes"};
+    const char* what[4] = {"the number of points", "the number of curves", "the number of surfaces",
+                           "the number of volumes"};
     for (int d = 0; d < 4; ++d) counts[d] = lex_.integer_in(key, what[d], 0, 1 << 30);
     for (int d = 0; d < 4; ++d) {
       for (long long i = 0; i < counts[d]; ++i) {
         const Token at = lex_.next(key, "an entity tag");
         long long tag = 0;
-        const auto [end, ec] = std::from_chars(at.text.data(), at.text.data() + at.text.size(), tag);
+        const auto [end, ec] =
+            std::from_chars(at.text.data(), at.text.data() + at.text.size(), tag);
         if (ec != std::errc() || end != at.text.data() + at.text.size() || tag <= 0) {
-          lex_.fail(at, key, "'" + std::string(at.text) + "'; expected a positive entity tag" +
-                                 (at.text.starts_with("$") ? " (the section holds fewer "
-                                                             "entities than its header declares)"
-                                                           : ""));
+          lex_.fail(at, key,
+                    "'" + std::string(at.text) + "'; expected a positive entity tag" +
+                        (at.text.starts_with("$") ? " (the section holds fewer "
+                                                    "entities than its header declares)"
+                                                  : ""));
         }
         const int n_coords = d == 0 ? 3 : 6;  // point: x y z; others: bounding box
         for (int c = 0; c < n_coords; ++c) lex_.real(key, "an entity coordinate");
@@ -319,14 +345,15 @@ class Reader {
           phys.push_back(static_cast<int>(lex_.integer(key, "a physical tag")));
         }
         if (d > 0) {
-          const long long n_bound = lex_.integer_in(key, "the number of bounding entities", 0,
-                                                    1 << 30);
+          const long long n_bound =
+              lex_.integer_in(key, "the number of bounding entities", 0, 1 << 30);
           for (long long b = 0; b < n_bound; ++b) lex_.integer(key, "a bounding entity tag");
         }
         const EntityKey k{d, static_cast<int>(tag)};
         if (entities_.count(k)) {
-          lex_.fail(at, key, "entity (dim " + std::to_string(d) + ", tag " +
-                                 std::to_string(tag) + ") is defined twice");
+          lex_.fail(at, key,
+                    "entity (dim " + std::to_string(d) + ", tag " + std::to_string(tag) +
+                        ") is defined twice");
         }
         entities_[k] = std::move(phys);
       }
@@ -337,8 +364,9 @@ class Reader {
   const std::vector<int>& entity(const Token& at, const std::string& key, int dim, long long tag) {
     auto it = entities_.find({dim, static_cast<int>(tag)});
     if (it == entities_.end()) {
-      lex_.fail(at, key, "entity (dim " + std::to_string(dim) + ", tag " + std::to_string(tag) +
-                             ") is not in $Entities");
+      lex_.fail(at, key,
+                "entity (dim " + std::to_string(dim) + ", tag " + std::to_string(tag) +
+                    ") is not in $Entities");
     }
     return it->second;
   }
@@ -363,8 +391,9 @@ class Reader {
         const Token t = lex_.next(key, "a node tag");
         const long long tag = parse_count(t, key);
         if (total > 0 && (tag < min_tag || tag > max_tag)) {
-          lex_.fail(t, key, "node tag " + std::to_string(tag) + " outside the header's range [" +
-                                std::to_string(min_tag) + ", " + std::to_string(max_tag) + "]");
+          lex_.fail(t, key,
+                    "node tag " + std::to_string(tag) + " outside the header's range [" +
+                        std::to_string(min_tag) + ", " + std::to_string(max_tag) + "]");
         }
         if (!node_index_.emplace(tag, static_cast<Index>(node_tags_.size())).second) {
           lex_.fail(t, key, "node tag " + std::to_string(tag) + " appears twice");
@@ -384,16 +413,17 @@ class Reader {
           throw InputError(at, nkey,
                            std::string("more values than x y z") +
                                (parametric ? " and its parametric coordinates" : "") +
-                               " on the line; expected " + std::to_string(parametric ? 3 + dim : 3));
+                               " on the line; expected " +
+                               std::to_string(parametric ? 3 + dim : 3));
         }
         coords_.push_back(x);
       }
       TMDFE_ASSERT(coords_.size() == first + static_cast<std::size_t>(n));
     }
     if (static_cast<long long>(node_tags_.size()) != total) {
-      lex_.fail(total_at, key, "header declares " + std::to_string(total) +
-                                   " nodes but its blocks hold " +
-                                   std::to_string(node_tags_.size()));
+      lex_.fail(total_at, key,
+                "header declares " + std::to_string(total) + " nodes but its blocks hold " +
+                    std::to_string(node_tags_.size()));
     }
     lex_.expect_end("Nodes");
   }
@@ -427,8 +457,10 @@ class Reader {
           const std::string msg = "element " + std::to_string(tag) + ": Gmsh element type " +
                                   std::to_string(type) + " (" + type_description(type) + ")";
           if (!options_.skip_unsupported) {
-            lex_.fail(t, key, msg + " is not supported; expected 1 (2-node line), 2 (3-node "
-                                    "triangle), 3 (4-node quadrangle) or 15 (point)");
+            lex_.fail(t, key,
+                      msg +
+                          " is not supported; expected 1 (2-node line), 2 (3-node "
+                          "triangle), 3 (4-node quadrangle) or 15 (point)");
           }
           warnings_.push_back(lex_.where(t).str() + ": " + msg + " skipped");
           lex_.skip_line();
@@ -437,10 +469,10 @@ class Reader {
         GmshElement e;
         e.type = static_cast<GmshElementType>(type);
         if (type_dim(e.type) != dim) {
-          lex_.fail(type_at, key, "element type " + std::to_string(type) + " (" +
-                                      type_description(type) + ") in an entity of dimension " +
-                                      std::to_string(dim) + "; expected dimension " +
-                                      std::to_string(type_dim(e.type)));
+          lex_.fail(type_at, key,
+                    "element type " + std::to_string(type) + " (" + type_description(type) +
+                        ") in an entity of dimension " + std::to_string(dim) +
+                        "; expected dimension " + std::to_string(type_dim(e.type)));
         }
         e.tag = tag;
         e.entity_dim = dim;
@@ -451,29 +483,32 @@ class Reader {
         for (int k = 0; k < n_element_nodes(e.type); ++k) {
           const Token nt = lex_.next(ekey, "a node tag");
           if (nt.line != t.line) {
-            lex_.fail(nt, ekey, "line ended after " + std::to_string(k) + " node tags; expected " +
-                                    std::to_string(n_element_nodes(e.type)) + " for a " +
-                                    type_description(type));
+            lex_.fail(nt, ekey,
+                      "line ended after " + std::to_string(k) + " node tags; expected " +
+                          std::to_string(n_element_nodes(e.type)) + " for a " +
+                          type_description(type));
           }
           const long long node_tag = parse_count(nt, ekey);
           auto it = node_index_.find(node_tag);
           if (it == node_index_.end()) {
-            lex_.fail(nt, ekey, "unknown node tag " + std::to_string(node_tag) +
-                                    "; expected a tag from $Nodes");
+            lex_.fail(
+                nt, ekey,
+                "unknown node tag " + std::to_string(node_tag) + "; expected a tag from $Nodes");
           }
           e.nodes.push_back(it->second);
         }
         if (!lex_.line_is_done()) {
-          lex_.fail(t, ekey, "more than " + std::to_string(n_element_nodes(e.type)) +
-                                 " node tags; expected exactly that many for a " +
-                                 type_description(type));
+          lex_.fail(t, ekey,
+                    "more than " + std::to_string(n_element_nodes(e.type)) +
+                        " node tags; expected exactly that many for a " + type_description(type));
         }
         elements_.push_back(std::move(e));
       }
     }
     if (seen != total) {
-      lex_.fail(total_at, key, "header declares " + std::to_string(total) +
-                                   " elements but its blocks hold " + std::to_string(seen));
+      lex_.fail(total_at, key,
+                "header declares " + std::to_string(total) + " elements but its blocks hold " +
+                    std::to_string(seen));
     }
     lex_.expect_end("Elements");
   }
@@ -500,8 +535,7 @@ class Reader {
   }
 
   [[noreturn]] void element_error(const GmshElement& e, const std::string& what) const {
-    throw InputError(lex_.where_line(e.line), "$Elements: element " + std::to_string(e.tag),
-                     what);
+    throw InputError(lex_.where_line(e.line), "$Elements: element " + std::to_string(e.tag), what);
   }
 
   std::string node_tag(Index node) const { return std::to_string(node_tags_[node]); }
@@ -538,7 +572,8 @@ void Reader::check_geometry() const {
     }
     auto x = [&](std::size_t i) -> const Vec3& { return coords_[e.nodes[i % n]]; };
     double longest2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) longest2 = std::max(longest2, (x(i + 1) - x(i)).squaredNorm());
+    for (std::size_t i = 0; i < n; ++i)
+      longest2 = std::max(longest2, (x(i + 1) - x(i)).squaredNorm());
     if (e.type == GmshElementType::line) {
       if (std::sqrt(longest2) <= tol * diag) {
         element_error(e, "zero-length line (nodes " + node_tag(e.nodes[0]) + " and " +
@@ -634,8 +669,8 @@ void Reader::check_orientation() const {
     const GmshElement& bad = elements_[surface[first]];
     const Index n_bad = minority < 0 ? flipped : static_cast<Index>(patch.size()) - flipped;
     element_error(bad, "inverted relative to its neighbours (surface " +
-                           std::to_string(bad.entity_tag) + "; " + std::to_string(n_bad) +
-                           " of " + std::to_string(patch.size()) +
+                           std::to_string(bad.entity_tag) + "; " + std::to_string(n_bad) + " of " +
+                           std::to_string(patch.size()) +
                            " elements of its patch face the other way); expected one normal "
                            "direction (Gmsh: ReverseMesh Surface{...};)");
   }
@@ -651,10 +686,9 @@ GmshMesh Reader::assemble() {
   std::map<EntityKey, std::string> names;
   for (const EntityKey& g : groups) {
     auto it = physical_names_.find(g);
-    const std::string name = it != physical_names_.end()
-                                 ? it->second.name
-                                 : "physical_" + std::to_string(g.first) + "_" +
-                                       std::to_string(g.second);
+    const std::string name = it != physical_names_.end() ? it->second.name
+                                                         : "physical_" + std::to_string(g.first) +
+                                                               "_" + std::to_string(g.second);
     names[g] = name;
     out.physical_groups.push_back({g.first, g.second, name});
   }
@@ -692,10 +726,14 @@ GmshMesh Reader::assemble() {
 
 int n_element_nodes(GmshElementType type) {
   switch (type) {
-    case GmshElementType::line: return 2;
-    case GmshElementType::triangle: return 3;
-    case GmshElementType::quad: return 4;
-    case GmshElementType::point: return 1;
+    case GmshElementType::line:
+      return 2;
+    case GmshElementType::triangle:
+      return 3;
+    case GmshElementType::quad:
+      return 4;
+    case GmshElementType::point:
+      return 1;
   }
   return 0;
 }

@@ -29,8 +29,8 @@ struct GmshElement {
   /// Node indices into GmshMesh::mesh, in Gmsh order (triangles and quads counter-clockwise
   /// about the element normal).
   std::vector<Index> nodes;
-  long long tag = 0;      ///< Gmsh element tag
-  int entity_dim = 0;     ///< dimension of the geometric entity it is classified on
+  long long tag = 0;   ///< Gmsh element tag
+  int entity_dim = 0;  ///< dimension of the geometric entity it is classified on
   int entity_tag = 0;
   std::vector<int> physical_tags;  ///< physical groups of that entity (dimension entity_dim)
   int line = 0;                    ///< 1-based line of the element in the file

@@ -33,8 +33,8 @@ class Builder {
     make_beams(nxl, nyl);
     make_braces();
     for (const PlatformPoint& pt : p_.points) {
-      out_.mesh.add_set(pt.name, {out_.deck_node(line_of(out_.x_lines, pt.x),
-                                                 line_of(out_.y_lines, pt.y))});
+      out_.mesh.add_set(pt.name,
+                        {out_.deck_node(line_of(out_.x_lines, pt.x), line_of(out_.y_lines, pt.y))});
     }
     return std::move(out_);
   }
@@ -137,7 +137,8 @@ class Builder {
         fail(key + ".x", b.x, "a value in (0, " + num(p_.length) + "] (m; not on the wall)");
       }
       in_range(key + ".y", b.y, -half, half);
-      if (std::abs(b.wall_point.x()) > tol_) fail(key + ".wall_point.x", b.wall_point.x(), "0 (on the wall)");
+      if (std::abs(b.wall_point.x()) > tol_)
+        fail(key + ".wall_point.x", b.wall_point.x(), "0 (on the wall)");
       if (!(b.wall_point.z() < -tol_)) {
         fail(key + ".wall_point.z", b.wall_point.z(), "a value < 0 (below the deck nodes)");
       }
@@ -234,7 +235,8 @@ class Builder {
     m.name = name;
     m.offset = beam_offset(c);
     std::vector<Index> nodes;
-    for (int k = 0; k < n; ++k) nodes.push_back(along_x ? out_.deck_node(k, fixed) : out_.deck_node(fixed, k));
+    for (int k = 0; k < n; ++k)
+      nodes.push_back(along_x ? out_.deck_node(k, fixed) : out_.deck_node(fixed, k));
     for (int k = 0; k + 1 < n; ++k) m.elements.push_back({nodes[k], nodes[k + 1]});
     out_.mesh.add_set(name, std::move(nodes));
     out_.beams.push_back(std::move(m));
@@ -273,7 +275,8 @@ class Builder {
       }
       m.wall_node = nodes.front();
       nodes.push_back(m.deck_node);
-      for (std::size_t k = 0; k + 1 < nodes.size(); ++k) m.elements.push_back({nodes[k], nodes[k + 1]});
+      for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+        m.elements.push_back({nodes[k], nodes[k + 1]});
       feet.push_back(m.wall_node);
       std::sort(nodes.begin(), nodes.end());
       out_.mesh.add_set(b.name, std::move(nodes));

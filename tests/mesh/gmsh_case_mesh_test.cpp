@@ -47,9 +47,8 @@ TEST(GmshCaseMesh, DeckAreaIsOutlineMinusHatchAndFacesPlusZ) {
   for (Index e : g.element_groups.at("deck")) {
     const auto& n = g.elements[e].nodes;
     // Quad area ½ (d₁ × d₂)·ẑ with the diagonals: signed, + for counter-clockwise about +z.
-    const double a = 0.5 * (g.mesh.x(n[2]) - g.mesh.x(n[0]))
-                               .cross(g.mesh.x(n[3]) - g.mesh.x(n[1]))
-                               .z();
+    const double a =
+        0.5 * (g.mesh.x(n[2]) - g.mesh.x(n[0])).cross(g.mesh.x(n[3]) - g.mesh.x(n[1])).z();
     EXPECT_GT(a, 0.0);
     area += a;
   }

@@ -16,38 +16,47 @@ namespace {
 // Two unit quads side by side on surface 1 (physical "deck"), the root edge x = 0 as a line
 // on curve 4 ("root"), the corner (2, 1, 0) as a point on point 3 ("tip").
 const std::vector<std::string> kBase = {
-    "$MeshFormat",                     // 1
-    "4.1 0 8",                         // 2
-    "$EndMeshFormat",                  // 3
-    "$PhysicalNames",                  // 4
-    "3",                               // 5
-    "0 3 \"tip\"",                     // 6
-    "1 2 \"root\"",                    // 7
-    "2 1 \"deck\"",                    // 8
-    "$EndPhysicalNames",               // 9
-    "$Entities",                       // 10
-    "1 1 1 0",                         // 11
-    "3 2 1 0 1 3",                     // 12 point 3, physical 3
-    "4 0 0 0 0 1 0 1 2 0",             // 13 curve 4, physical 2, no bounding points
-    "1 0 0 0 2 1 0 1 1 0",             // 14 surface 1, physical 1
-    "$EndEntities",                    // 15
-    "$Nodes",                          // 16
-    "1 6 1 6",                         // 17
-    "2 1 0 6",                         // 18
-    "1", "2", "3", "4", "5", "6",      // 19-24
-    "0 0 0", "1 0 0", "2 0 0",         // 25-27
-    "0 1 0", "1 1 0", "2 1 0",         // 28-30
-    "$EndNodes",                       // 31
-    "$Elements",                       // 32
-    "3 4 1 4",                         // 33
-    "0 3 15 1",                        // 34
-    "1 6",                             // 35
-    "1 4 1 1",                         // 36
-    "2 4 1",                           // 37
-    "2 1 3 2",                         // 38
-    "3 1 2 5 4",                       // 39
-    "4 2 3 6 5",                       // 40
-    "$EndElements",                    // 41
+    "$MeshFormat",          // 1
+    "4.1 0 8",              // 2
+    "$EndMeshFormat",       // 3
+    "$PhysicalNames",       // 4
+    "3",                    // 5
+    "0 3 \"tip\"",          // 6
+    "1 2 \"root\"",         // 7
+    "2 1 \"deck\"",         // 8
+    "$EndPhysicalNames",    // 9
+    "$Entities",            // 10
+    "1 1 1 0",              // 11
+    "3 2 1 0 1 3",          // 12 point 3, physical 3
+    "4 0 0 0 0 1 0 1 2 0",  // 13 curve 4, physical 2, no bounding points
+    "1 0 0 0 2 1 0 1 1 0",  // 14 surface 1, physical 1
+    "$EndEntities",         // 15
+    "$Nodes",               // 16
+    "1 6 1 6",              // 17
+    "2 1 0 6",              // 18
+    "1",                    // 19
+    "2",                    // 20
+    "3",                    // 21
+    "4",                    // 22
+    "5",                    // 23
+    "6",                    // 24
+    "0 0 0",                // 25
+    "1 0 0",                // 26
+    "2 0 0",                // 27
+    "0 1 0",                // 28
+    "1 1 0",                // 29
+    "2 1 0",                // 30
+    "$EndNodes",            // 31
+    "$Elements",            // 32
+    "3 4 1 4",              // 33
+    "0 3 15 1",             // 34
+    "1 6",                  // 35
+    "1 4 1 1",              // 36
+    "2 4 1",                // 37
+    "2 1 3 2",              // 38
+    "3 1 2 5 4",            // 39
+    "4 2 3 6 5",            // 40
+    "$EndElements",         // 41
 };
 
 std::string join(const std::vector<std::string>& lines) {
@@ -117,7 +126,8 @@ double signed_area_z(const Mesh& m, const std::vector<Index>& nodes) {
 }
 
 TEST(GmshReader, FileWrittenByGmshCoversTheUnitSquareCounterClockwise) {
-  const GmshMesh g = read_gmsh(std::string(TMDFE_SOURCE_DIR) + "/tests/mesh/data/gmsh_square_quads.msh");
+  const GmshMesh g =
+      read_gmsh(std::string(TMDFE_SOURCE_DIR) + "/tests/mesh/data/gmsh_square_quads.msh");
   EXPECT_EQ(g.mesh.n_nodes(), 9);
   EXPECT_EQ(g.element_groups.at("deck").size(), 4u);
   double area = 0;

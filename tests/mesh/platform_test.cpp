@@ -194,7 +194,7 @@ TEST(Platform, BraceRunsFromTheWallToTheBeamCentroid) {
     }
     // The element's first node (wall node, then the intermediate ones) on the brace line.
     const Vec3 p = pf.mesh.x(b.elements[k][0]);
-    EXPECT_NEAR((p - start).cross(top - start).norm(), 0.0, 1e-12);  // on the line
+    EXPECT_NEAR((p - start).cross(top - start).norm(), 0.0, 1e-12);          // on the line
     EXPECT_NEAR((p - start).norm(), (top - start).norm() * k / 5.0, 1e-12);  // evenly spaced
   }
   EXPECT_EQ(*pf.mesh.find_set("brace_feet"), std::vector<Index>{b.wall_node});
