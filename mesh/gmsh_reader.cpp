@@ -586,7 +586,8 @@ void Reader::check_geometry() const {
       // Area of a (possibly warped) bilinear quad = ½|d₁ × d₂| with the diagonals d₁, d₂;
       // its direction is the quad's mean normal.
       const Vec3 a = (x(2) - x(0)).cross(x(3) - x(1));
-      if (a.norm() <= 2.0 * tol * longest2) element_error(e, "zero-area quadrangle");
+      if (a.norm() <= 2.0 * tol * longest2)
+        element_error(e, "zero-area or self-intersecting quadrangle (its diagonals are parallel)");
       const Vec3 normal = a.normalized();
       for (std::size_t i = 0; i < 4; ++i) {
         // Signed corner area (e_next × e_prev)·n̂: positive at every corner of a convex quad

@@ -9,6 +9,14 @@
 namespace tmdfe::mesh {
 namespace {
 
+/// InputError without the leading "file:line:col: " when the caller gave no location (the
+/// parameters were built in code, not read from a file).
+InputError input_error(const SourceLocation& where, const std::string& key,
+                       const std::string& what) {
+  if (where.file.empty()) return InputError(key + ": " + what);
+  return InputError(where, key, what);
+}
+
 std::string num(double v) {
   std::ostringstream s;
   s << v;
@@ -41,11 +49,11 @@ class Builder {
 
  private:
   [[noreturn]] void fail(const std::string& key, double value, const std::string& rule) const {
-    throw InputError(p_.where, p_.key + "." + key, num(value) + "; expected " + rule);
+    throw input_error(p_.where, p_.key + "." + key, num(value) + "; expected " + rule);
   }
   [[noreturn]] void fail_name(const std::string& key, const std::string& name,
                               const std::string& rule) const {
-    throw InputError(p_.where, p_.key + "." + key, "\"" + name + "\"; expected " + rule);
+    throw input_error(p_.where, p_.key + "." + key, "\"" + name + "\"; expected " + rule);
   }
 
   void positive(const std::string& key, double v) const {
@@ -144,10 +152,10 @@ class Builder {
       }
       if (b.divisions < 1) fail(key + ".divisions", b.divisions, "an integer >= 1");
       if (!beam_under(b.x, b.y)) {
-        throw InputError(p_.where, p_.key + "." + key,
-                         "top end (" + num(b.x) + ", " + num(b.y) +
-                             ") is on no beam line; expected a point on an edge beam, "
-                             "stiffener or cross beam");
+        throw input_error(p_.where, p_.key + "." + key,
+                          "top end (" + num(b.x) + ", " + num(b.y) +
+                              ") is on no beam line; expected a point on an edge beam, "
+                              "stiffener or cross beam");
       }
       forced_x_.push_back(b.x);
       forced_y_.push_back(b.y);

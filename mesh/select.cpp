@@ -8,6 +8,14 @@
 namespace tmdfe::mesh {
 namespace {
 
+/// InputError without the leading "file:line:col: " when the caller gave no location (the
+/// parameters were built in code, not read from a file).
+InputError input_error(const SourceLocation& where, const std::string& key,
+                       const std::string& what) {
+  if (where.file.empty()) return InputError(key + ": " + what);
+  return InputError(where, key, what);
+}
+
 std::vector<Index> sorted_unique(std::vector<Index> v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -24,9 +32,9 @@ std::vector<Index> search_list(const Mesh& mesh, const std::vector<Index>* candi
   }
   for (Index c : *candidates) {
     if (c < 0 || c >= mesh.n_nodes()) {
-      throw InputError(context.where, context.key,
-                       "candidate node index " + std::to_string(c) + "; expected 0.." +
-                           std::to_string(mesh.n_nodes() - 1));
+      throw input_error(context.where, context.key,
+                        "candidate node index " + std::to_string(c) + "; expected 0.." +
+                            std::to_string(mesh.n_nodes() - 1));
     }
   }
   return sorted_unique(*candidates);
@@ -36,7 +44,7 @@ void check_tolerance(double tol, const SelectContext& context) {
   if (!(tol >= 0.0) || !std::isfinite(tol)) {
     std::ostringstream msg;
     msg << "tolerance " << tol << "; expected a finite value >= 0 (m)";
-    throw InputError(context.where, context.key, msg.str());
+    throw input_error(context.where, context.key, msg.str());
   }
 }
 
@@ -53,8 +61,8 @@ std::vector<Index> nodes_in_box(const Mesh& mesh, const Vec3& min, const Vec3& m
                                 const SelectContext& context) {
   check_tolerance(tol, context);
   if (!(min.array() <= max.array()).all()) {
-    throw InputError(context.where, context.key,
-                     "box min " + str(min) + ", max " + str(max) + "; expected min <= max");
+    throw input_error(context.where, context.key,
+                      "box min " + str(min) + ", max " + str(max) + "; expected min <= max");
   }
   std::vector<Index> out;
   for (Index i : search_list(mesh, candidates, context)) {
@@ -72,8 +80,8 @@ std::vector<Index> nodes_on_plane(const Mesh& mesh, const Vec3& point, const Vec
   check_tolerance(tol, context);
   const double length = normal.norm();
   if (!(length > 0.0) || !std::isfinite(length)) {
-    throw InputError(context.where, context.key,
-                     "plane normal " + str(normal) + "; expected a non-zero vector");
+    throw input_error(context.where, context.key,
+                      "plane normal " + str(normal) + "; expected a non-zero vector");
   }
   const Vec3 n = normal / length;
   std::vector<Index> out;
@@ -92,15 +100,15 @@ NearestNode nearest_node(const Mesh& mesh, const Vec3& point, const NearestOptio
     if (d < best.distance) best = {i, d};  // strict: ties keep the lower index
   }
   if (best.node < 0) {
-    throw InputError(context.where, context.key,
-                     "point " + str(point) + ": no candidate nodes to choose from");
+    throw input_error(context.where, context.key,
+                      "point " + str(point) + ": no candidate nodes to choose from");
   }
   if (options.max_distance && best.distance > *options.max_distance) {
     std::ostringstream msg;
     msg << "point " << str(point) << ": nearest node " << mesh.node_label(best.node) << " at "
         << str(mesh.x(best.node)) << " is " << best.distance << " m away; expected within "
         << *options.max_distance << " m";
-    throw InputError(context.where, context.key, msg.str());
+    throw input_error(context.where, context.key, msg.str());
   }
   return best;
 }

@@ -54,7 +54,7 @@ void expect_input_error(const PlatformParams& p, const std::string& key) {
     make_platform(p);
     ADD_FAILURE() << "no error; expected one for " << key;
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(": " + key + ": "), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(key + ": ", 0), 0u) << e.what();  // no location
   }
 }
 
@@ -209,6 +209,20 @@ TEST(Platform, RootPointsClampOnlyThoseNodes) {
   ASSERT_EQ(root.size(), 2u);
   EXPECT_EQ(pf.mesh.x(root[0]), Vec3(0.0, -0.8, 0.0));
   EXPECT_EQ(pf.mesh.x(root[1]), Vec3(0.0, 0.8, 0.0));
+}
+
+TEST(Platform, ErrorCarriesTheCallersLocation) {
+  PlatformParams p = plain();
+  p.where = {"deck.yaml", 7, 3};
+  p.key = "structure.platform";
+  p.width = -1;
+  try {
+    make_platform(p);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "deck.yaml:7:3: structure.platform.width: -1; expected a finite value > 0 (m)");
+  }
 }
 
 TEST(Platform, InvalidParametersNameTheirKey) {
