@@ -29,8 +29,8 @@ class Builder {
 
   Platform run() {
     validate();
-    out_.x_lines = grid_lines(forced_x_, p_.length, hx_);
-    out_.y_lines = grid_lines(forced_y_, p_.width, hy_);
+    out_.x_lines = grid_lines(forced_x_, 0.0, p_.length, hx_);
+    out_.y_lines = grid_lines(forced_y_, -0.5 * p_.width, 0.5 * p_.width, hy_);
     const int nxl = static_cast<int>(out_.x_lines.size());
     const int nyl = static_cast<int>(out_.y_lines.size());
     for (int j = 0; j < nyl; ++j) {
@@ -182,14 +182,19 @@ class Builder {
     return std::nullopt;
   }
 
-  /// Sorted forced coordinates (clusters within tol_ kept once, at their first value), each
-  /// interval split evenly into ceil(length / h) parts.
-  std::vector<double> grid_lines(std::vector<double> forced, double extent, double h) const {
+  /// Sorted forced coordinates in [lo, hi] (clusters within tol_ kept once, at their first
+  /// value; the end clusters at lo and hi exactly), each interval split evenly into
+  /// ceil(length / h) parts.
+  std::vector<double> grid_lines(std::vector<double> forced, double lo, double hi, double h) const {
+    for (double& c : forced) c = std::clamp(c, lo, hi);  // validated to within tol_ of it
     std::sort(forced.begin(), forced.end());
     std::vector<double> keep;
     for (double c : forced) {
       if (keep.empty() || c - keep.back() > tol_) keep.push_back(c);
     }
+    TMDFE_ASSERT(keep.size() >= 2);
+    keep.front() = lo;  // a point requested at hi − tol_/2 must not move the tip line
+    keep.back() = hi;
     std::vector<double> lines{keep.front()};
     for (std::size_t k = 1; k < keep.size(); ++k) {
       const double a = keep[k - 1], b = keep[k];
@@ -197,7 +202,6 @@ class Builder {
       for (int s = 1; s < n; ++s) lines.push_back(a + (b - a) * s / n);
       lines.push_back(b);
     }
-    TMDFE_ASSERT(std::abs(lines.back() - lines.front() - extent) <= 4 * tol_);
     return lines;
   }
 

@@ -92,6 +92,23 @@ TEST(Platform, GridLinesPassThroughRequestedCoordinates) {
   }
 }
 
+TEST(Platform, CoordinatesWithinTheMergeToleranceShareALine) {
+  PlatformParams p = plain();
+  // 1e-9 × max(4, 2) = 4e-9 m merge tolerance: these collapse onto x = 4, x = 1 and y = 1;
+  // the deck keeps its exact extent.
+  p.points = {{"near_tip", 4.0 - 1e-9, 0.0}, {"a", 1.0, 1.0 + 1e-9}, {"b", 1.0 + 2e-9, 0.0}};
+  const Platform pf = make_platform(p);
+  EXPECT_EQ(pf.x_lines.size(), 9u);
+  EXPECT_EQ(pf.y_lines.size(), 5u);
+  EXPECT_EQ(pf.x_lines.back(), 4.0);
+  EXPECT_EQ(pf.y_lines.back(), 1.0);
+  EXPECT_EQ(pf.mesh.x(pf.mesh.find_set("near_tip")->front()), Vec3(4.0, 0.0, 0.0));
+  EXPECT_EQ(pf.mesh.x(pf.mesh.find_set("b")->front()), Vec3(1.0, 0.0, 0.0));
+  // 1e-8 apart: two lines.
+  p.points = {{"c", 1.0 + 1e-8, 0.0}};
+  EXPECT_EQ(make_platform(p).x_lines.size(), 10u);
+}
+
 TEST(Platform, ElementSidesRespectTheTargetSize) {
   for (const double h : {0.5, 0.37, 0.11}) {
     PlatformParams p = full();
