@@ -1,2 +1,3 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/design_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/identification_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bar_tests.cmake OPTIONAL)
