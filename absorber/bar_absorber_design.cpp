@@ -155,13 +155,16 @@ BarAbsorberDesign::BarAbsorberDesign(const fem::Model& base, std::vector<BarDesi
   con_ = fem::Constraints(model_);
   // Base matrices in the combined numbering (the base's nodes keep their indices).
   const Index n = model_.n_dofs();
+  auto reduced = [&](const SparseMatrix& A) {
+    std::vector<Triplet> t;
+    append(A, t);
+    SparseMatrix B(n, n);
+    B.setFromTriplets(t.begin(), t.end());
+    return con_.reduce(B);
+  };
   const SparseMatrix* full[4] = {&g.K, &g.M, &g.C, &g.Kh};
-  for (int w = 0; w < 4; ++w) append(*full[w], base_[w]);
-  SparseMatrix G(n, n);
-  std::vector<Triplet> tg;
-  append(g.G, tg);
-  G.setFromTriplets(tg.begin(), tg.end());
-  G_ = con_.reduce(G);
+  for (int w = 0; w < 4; ++w) base_[w] = reduced(*full[w]);
+  G_ = reduced(g.G);
 }
 
 void BarAbsorberDesign::set_bounds(Index i, double lower, double upper) {
@@ -211,14 +214,16 @@ void BarAbsorberDesign::scatter_bar(Index bar, const Values& v,
 }
 
 void BarAbsorberDesign::assemble(const Vector& p, solver::DynamicSystem& sys) const {
-  std::array<std::vector<Triplet>, 4> t = base_;
+  // Tᵀ(A_base + A_bars)T = Tᵀ A_base T (once) + Tᵀ A_bars T; the sum keeps the union of both
+  // structural patterns (explicit zeros included), so the pattern is the same for every p.
+  std::array<std::vector<Triplet>, 4> t;
   for (Index j = 0; j < n_bars(); ++j) scatter_bar(j, values(spec_at(p, j)), t);
   const Index n = model_.n_dofs();
   SparseMatrix* out[4] = {&sys.K, &sys.M, &sys.C, &sys.Kh};
   for (int w = 0; w < 4; ++w) {
     SparseMatrix A(n, n);
     A.setFromTriplets(t[w].begin(), t[w].end());
-    *out[w] = con_.reduce(A);
+    *out[w] = base_[w] + con_.reduce(A);
   }
   sys.G = G_;
 }

@@ -106,8 +106,8 @@ class BarAbsorberDesign : public DesignModel {
   std::vector<Param> params_;
   std::vector<ParameterInfo> info_;
   double mass_budget_;
-  std::array<std::vector<Triplet>, 4> base_;  ///< K, M, C, K_h of the base (full numbering)
-  SparseMatrix G_;                            ///< reduced gyroscopic matrix of the base
+  std::array<SparseMatrix, 4> base_;  ///< reduced K, M, C, K_h of the base
+  SparseMatrix G_;                    ///< reduced gyroscopic matrix of the base
 };
 
 }  // namespace tmdfe::absorber

@@ -271,6 +271,45 @@ TEST(BarAbsorber, StudyBarAt47HzFormulaVersusFE) {
   EXPECT_NEAR(rep.tuning_error_percent, 100 * (f_eb - target) / target, 1.0);
   EXPECT_NEAR(rep.length_fe / l_eb, 1.0, 5e-3);
   EXPECT_LT(rep.tuning_error_percent, -10.0);  // the formula's bar is far off tune
+
+  // Other 0.65 kg steel cylinders (reported, not asserted): the error follows the tip's size.
+  for (double D : {0.04, 0.05, 0.06}) {
+    for (TipCylinderAxis ax : {TipCylinderAxis::along_bar, TipCylinderAxis::across_bar}) {
+      BarAbsorberSpec t = s;
+      t.tip.diameter = D;
+      t.tip.length = 0.65 / (7850 * kPi * D * D / 4);
+      t.tip.axis = ax;
+      const BarTuningReport q = tune_bar_length(t, target, 1);
+      std::printf("  tip D %2.0f x %5.1f mm %s: formula l %.1f mm, FE l %.1f mm, tuning error "
+                  "%.1f %%\n", 1e3 * D, 1e3 * t.tip.length,
+                  ax == TipCylinderAxis::along_bar ? "along " : "across", 1e3 * q.length_formula,
+                  1e3 * q.length_fe, q.tuning_error_percent);
+    }
+  }
+}
+
+TEST(BarAbsorber, TipDamperActsOnTheBarDeflectionOnly) {
+  BarAbsorberSpec s = skew_bar(0.1, 0.006, 0.008);
+  s.damper = 7.5;
+  const BarBlocks blk = bar_blocks(s);
+  const Mat3 R = bar_frame(s);
+  const Vec3 tip = s.root + s.length * R.row(0).transpose();
+  auto q_of = [](const Vec3& u_root, const Vec3& th_root, const Vec3& u_tip, const Vec3& th_tip) {
+    Eigen::Matrix<double, 12, 1> q;  // (tip, root) DOF order of C_damper
+    q << u_tip, th_tip, u_root, th_root;
+    return q;
+  };
+  // Unit tip deflection along bar y and z: dissipation c; along the axis or a tip rotation: 0.
+  for (int j = 0; j < 3; ++j) {
+    const auto q = q_of(Vec3::Zero(), Vec3::Zero(), R.row(j).transpose(), Vec3::Zero());
+    EXPECT_NEAR(q.dot(blk.C_damper * q), j == 0 ? 0.0 : 7.5, 1e-12);
+    const auto r = q_of(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), R.row(j).transpose());
+    EXPECT_NEAR(r.dot(blk.C_damper * r), 0.0, 1e-12);
+  }
+  // A rigid motion of bar and base: no force.
+  const Vec3 v(0.3, -0.1, 0.2), w(0.5, 0.7, -0.4);
+  const auto q = q_of(v + w.cross(s.root), w, v + w.cross(tip), w);
+  EXPECT_LT((blk.C_damper * q).norm(), 1e-12);
 }
 
 TEST(BarAbsorber, ValidationNamesFieldValueAndRule) {
