@@ -253,6 +253,12 @@ BarBlocks bar_blocks(const BarAbsorberSpec& s) {
   return b;
 }
 
+double static_root_stress(const BarAbsorberSpec& s, int plane, double delta) {
+  const bool rect = s.section == BarSectionShape::rectangle;
+  const double c = 0.5 * (rect ? (plane == 1 ? s.b : s.d) : s.diameter);
+  return 3.0 * s.material.E * delta * c / (s.length * s.length);
+}
+
 BarEstimates bar_estimates(const BarAbsorberSpec& s) {
   const fem::SectionProperties sec = bar_section(s);
   const double E = s.material.E, l = s.length, rho = s.material.rho;

@@ -121,12 +121,17 @@ struct BarBlocks {
 };
 BarBlocks bar_blocks(const BarAbsorberSpec& spec);
 
+/// Static closed form of the root bending stress at tip amplitude δ (m) in plane 1 (y) or 2
+/// (z): σ = 3EIδc/(l²I) = 3Eδc/l² (Pa), c the extreme-fibre distance (Euler–Bernoulli, point
+/// load at the tip). For comparison with the FE functionals.
+double static_root_stress(const BarAbsorberSpec& spec, int plane, double delta);
+
 /// The study's formula and its classical corrections for a bar clamped on a rigid base.
 struct BarEstimates {
   double bar_mass = 0.0;     ///< ρ A l (kg)
   double tip_mass = 0.0;     ///< M (kg)
   double k_y = 0.0, k_z = 0.0;  ///< 3EI/l³ for tip deflection along y (E Iz) and z (E Iy), N/m
-  double formula_hz_y = 0.0, formula_hz_z = 0.0;    ///< √(k/M)/2π (the study's sizing)
+  double formula_hz_y = 0.0, formula_hz_z = 0.0;    ///< √(k/M)/2π (the study's); ∞ for M = 0
   /// Rayleigh: ω² = 3EI/(l³(M + 33/140 ρAl)) (tip offset and rotary inertia neglected).
   double rayleigh_hz_y = 0.0, rayleigh_hz_z = 0.0;
   /// Torsion: ω² = (GJ/l)/(J_tip,xx + ρ(Iy+Iz) l/3), J_tip about the bar axis through the CG.
@@ -136,9 +141,10 @@ struct BarEstimates {
 };
 BarEstimates bar_estimates(const BarAbsorberSpec& spec);
 
-/// FE frequencies (Hz) of the bar clamped on a rigid base (a small dense modal solve), each
-/// mode identified as the one with the largest effective mass (inertia for torsion) in its
-/// direction of base motion.
+/// FE frequencies (Hz) of the bar clamped on a rigid base (all modes of the small dense
+/// problem, Eigen's generalised self-adjoint solver on M x = μ K x), each mode identified as
+/// the one with the largest effective mass (inertia for torsion) for base motion along bar
+/// y, z, x and rotation about the bar axis.
 struct BarFrequencies {
   double bending_y = 0.0, bending_z = 0.0, torsion = 0.0, axial = 0.0;
 };

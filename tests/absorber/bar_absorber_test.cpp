@@ -221,6 +221,7 @@ TEST(BarAbsorber, RootStressAtTipAmplitudeMatchesStaticClosedForm) {
   ue << u.segment<6>(fem::dof_index(nd.root, 0)), u.segment<6>(fem::dof_index(nd.nodes[1], 0));
   // σ = 3EIδc/(l²I) = 3Eδc/l² for the tip amplitude δ.
   const double closed = 3 * s.material.E * delta * 0.5 * s.b / (s.length * s.length);
+  EXPECT_NEAR(static_root_stress(s, 1, delta), closed, 1e-12 * closed);
   std::printf("sigma at delta = %.3e m: FE %.6e Pa, 3E delta c/l^2 %.6e (rel %.2e)\n", delta,
               -blk.stress_y.dot(ue), closed, -blk.stress_y.dot(ue) / closed - 1);
   EXPECT_NEAR(-blk.stress_y.dot(ue) / closed, 1.0, 2e-4);  // shear share ≈ 1e-4
