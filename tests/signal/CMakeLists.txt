@@ -1,1 +1,7 @@
-
+tmdfe_add_test(signal_tests
+  spectrum_test.cpp
+  butterworth_test.cpp
+  synthesis_test.cpp
+  evaluation_test.cpp
+  csv_reader_test.cpp
+  LIBS tmdfe::signal)
