@@ -25,20 +25,30 @@ Vector band_rms(const TimeHistory& th, const std::optional<SosFilter>& filter, b
   return rms;
 }
 
-std::vector<Peak> amplitude_at(const TimeHistory& th, double frequency, Index search_lines) {
+std::vector<Peak> amplitude_at(const TimeHistory& th, double frequency, double search_width) {
   const Spectrum s = amplitude_spectrum(th, WindowType::flat_top, Detrend::mean);
   const double df = th.sample_rate / th.n_samples();
   const Index last = s.n_lines() - 1;
-  const Index centre = static_cast<Index>(std::lround(frequency / df));
-  if (!(frequency > 0.0) || centre > last) {
-    throw InputError("amplitude_at: " + std::to_string(frequency) + " Hz; expected 0 < f ≤ fs/2");
+  if (!(frequency > 0.0) || frequency > 0.5 * th.sample_rate) {
+    throw InputError("amplitude_at: " + std::to_string(frequency) +
+                     " Hz; expected 0 < f ≤ fs/2 = " + std::to_string(0.5 * th.sample_rate));
   }
+  const Index centre = std::min(last, static_cast<Index>(std::lround(frequency / df)));
+  const Index half = std::max<Index>(1, static_cast<Index>(std::lround(search_width / df)));
+  const Index lo = std::max<Index>(0, centre - half), hi = std::min(last, centre + half);
   std::vector<Peak> out;
   for (Index c = 0; c < th.n_channels(); ++c) {
-    Index best = std::max<Index>(centre, 0);
-    for (Index k = std::max<Index>(0, centre - search_lines);
-         k <= std::min(last, centre + search_lines); ++k) {
-      if (std::abs(s.values(k, c)) > std::abs(s.values(best, c))) best = k;
+    auto mag = [&](Index k) { return std::abs(s.values(k, c)); };
+    Index best = lo;
+    for (Index k = lo; k <= hi; ++k) {
+      if (mag(k) > mag(best)) best = k;
+    }
+    const bool at_hi = (best == hi && hi > lo), at_lo = (best == lo && hi > lo);
+    for (int step = 0; at_hi && step < 5 && best < last && mag(best + 1) > mag(best); ++step) {
+      ++best;
+    }
+    for (int step = 0; at_lo && step < 5 && best > 0 && mag(best - 1) > mag(best); ++step) {
+      --best;
     }
     out.push_back(refine_peak(s, c, best));
   }

@@ -19,11 +19,13 @@ Vector band_rms(const TimeHistory& th, const std::optional<SosFilter>& filter,
                 bool zero_phase = false, double skip_seconds = 0.0);
 
 /// Complex amplitude per channel of the tone near `frequency` (Hz): flat-top spectrum of the
-/// mean-detrended record, the largest line within ±search_lines of the line nearest to
-/// frequency, refined by refine_peak (frequency and amplitude with phase). The flat-top
-/// keeps the amplitude within 0.2 % even unrefined, so a tone a little off the nominal
-/// running speed is still read correctly.
-std::vector<Peak> amplitude_at(const TimeHistory& th, double frequency, Index search_lines = 3);
+/// mean-detrended record, the largest line within ±search_width (Hz, at least ±1 line) of
+/// frequency, moved uphill to the local maximum if it lies on the edge of that range (at most
+/// 5 lines, the flat-top's main-lobe half width), then refined by refine_peak (frequency,
+/// amplitude and phase). The flat-top keeps the amplitude within 0.2 % even unrefined, so a
+/// tone a little off the nominal running speed is still read correctly.
+std::vector<Peak> amplitude_at(const TimeHistory& th, double frequency,
+                               double search_width = 1.0);
 
 /// Reduction 100·(1 − after/before) in % per entry. Throws InputError for mismatched sizes or
 /// a before value that is not positive.
