@@ -2,6 +2,7 @@
 /// reports line and column of each field, which the error messages need.
 #include "signal/csv_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -223,16 +224,21 @@ TimeHistory parse_time_history_csv(std::istream& in, const std::string& file_nam
                    " s; expected strictly increasing time");
       }
     }
-    const double dt = (*t.values[n - 1] - *t.values[0]) / (n - 1);
+    // Reference step: the median, so one skipped sample is blamed on its own row.
+    std::vector<double> steps;
+    for (Index i = 1; i < n; ++i) steps.push_back(*t.values[i] - *t.values[i - 1]);
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
     for (Index i = 1; i < n; ++i) {
-      const double step = *t.values[i] - *t.values[i - 1];
-      if (std::abs(step - dt) > o.time_step_tolerance * dt) {
+      if (std::abs(steps[i - 1] - median) > o.time_step_tolerance * median) {
         r.fail(t.line[i], t.col[i], t.name,
-               "time step " + show(step) + " s against the mean step " + show(dt) +
+               "time step " + show(steps[i - 1]) + " s against the median step " + show(median) +
                    " s; expected uniform sampling within a relative " +
                    show(o.time_step_tolerance) + " (time_step_tolerance)");
       }
     }
+    const double dt = (*t.values[n - 1] - *t.values[0]) / (n - 1);
     th.sample_rate = 1.0 / dt;
     th.start_time = *t.values[0];
   } else {

@@ -25,9 +25,10 @@ struct CsvReadOptions {
   double sample_rate = 0.0;  ///< Hz, used only without a time column
   /// Channels to read in this order; empty: every column except the time column, scale 1.
   std::vector<CsvChannel> channels;
-  /// Uniform sampling: every step Δtᵢ must satisfy |Δtᵢ − Δt̄| ≤ tol·Δt̄, with the mean step
-  /// Δt̄ = (t_last − t_first)/(N − 1). Default 1e-3 (0.1 %): loggers write time rounded to a
-  /// few digits, a skipped sample is a 100 % deviation.
+  /// Uniform sampling: every step Δtᵢ must satisfy |Δtᵢ − Δt_med| ≤ tol·Δt_med (median step,
+  /// so a skipped sample is reported on its own row). Default 1e-3 (0.1 %): loggers write
+  /// time rounded to a few digits, a skipped sample is a 100 % deviation. The sample rate is
+  /// then (N − 1)/(t_last − t_first).
   double time_step_tolerance = 1e-3;
   Index min_samples = 16;  ///< fewer samples per channel are an error
   char delimiter = ',';
