@@ -169,6 +169,19 @@ TEST(Butterworth, ZeroPhaseOfConstantIsExactWithSteadyStateStart) {
   EXPECT_LT((y.array() - 2.5).abs().maxCoeff(), 1e-12);
 }
 
+// A straight line is its own odd extension and passes a low-pass (unit DC gain, |H|² with
+// zero group delay) unchanged: with the edge padding and steady-state start the output is
+// the line up to the start-up transient, which has decayed within the padding.
+TEST(Butterworth, ZeroPhaseKeepsARampUpToTheEdges) {
+  const SosFilter lp = butterworth_low_pass(2, 200.0, 1000.0);
+  Vector x(400);
+  for (Index i = 0; i < x.size(); ++i) x[i] = 1.0 + 0.01 * i;
+  const Vector y = filter_zero_phase(lp, x);
+  const double err = (y - x).cwiseAbs().maxCoeff();
+  std::printf("filtfilt ramp: max error %.2e (ramp range 4)\n", err);
+  EXPECT_LT(err, 1e-4);
+}
+
 TEST(Butterworth, InvalidDesignIsInputError) {
   EXPECT_THROW(butterworth_low_pass(0, 10.0, 100.0), InputError);
   EXPECT_THROW(butterworth_low_pass(2, 50.0, 100.0), InputError);

@@ -178,6 +178,10 @@ TEST(Integration, AccelerationToDisplacementOfARecordPeriodicSine) {
   const double err = (x.samples - expected.samples).cwiseAbs().maxCoeff() / (A / (w * w));
   std::printf("acc->disp periodic sine: max error %.2e of amplitude\n", err);
   EXPECT_LT(err, 1e-9);
+  // Once: velocity A/ω sin(ωt + φ) = A/ω cos(ωt + φ − π/2) (odd powers fix the sign of iω).
+  const TimeHistory v = integrate(a, 1, 2.0);
+  const TimeHistory v_expected = cosine(fs, n, f, A / w, phase - kPi / 2);
+  EXPECT_LT((v.samples - v_expected.samples).cwiseAbs().maxCoeff(), 1e-9 * A / w);
   const TimeHistory back = differentiate(x, 2);
   EXPECT_LT((back.samples - a.samples).cwiseAbs().maxCoeff(), 1e-9 * A);
 }
