@@ -258,6 +258,15 @@ TimeHistory parse_time_history_csv(std::istream& in, const std::string& file_nam
   return th;
 }
 
+Index TimeHistory::channel(const std::string& name) const {
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<Index>(i);
+  }
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("channel '" + name + "' not in the record; expected one of: " + list);
+}
+
 TimeHistory read_time_history_csv(const std::filesystem::path& file, const CsvReadOptions& o) {
   std::ifstream in(file);
   if (!in) throw InputError(SourceLocation{file.string()}, "file", "cannot open for reading");

@@ -19,6 +19,8 @@ struct TimeHistory {
   Index n_samples() const { return static_cast<Index>(samples.rows()); }
   Index n_channels() const { return static_cast<Index>(samples.cols()); }
   double duration() const { return n_samples() / sample_rate; }  ///< s, N/fs
+  /// Column of the channel called name; throws InputError listing the names if absent.
+  Index channel(const std::string& name) const;
 };
 
 }  // namespace tmdfe::signal

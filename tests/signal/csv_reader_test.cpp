@@ -47,6 +47,8 @@ TEST(CsvReader, ReadsSelectedChannelsWithScaleAndTime) {
   EXPECT_DOUBLE_EQ(th.start_time, 0.5);
   EXPECT_DOUBLE_EQ(th.samples(2, 0), -0.6 * 9.80665);
   EXPECT_DOUBLE_EQ(th.samples(1, 1), 3.0);
+  EXPECT_EQ(th.channel("ax"), 1);
+  EXPECT_THROW(th.channel("ay"), InputError);
 }
 
 TEST(CsvReader, SampleRateWithoutTimeColumnReadsAllColumns) {

@@ -96,6 +96,22 @@ TEST(Spectrum, HannRefinedAmplitudeFrequencyAndPhase) {
   EXPECT_LT(worst_phase, 1e-5);
 }
 
+TEST(Spectrum, FindPeaksLargestFirstWithThreshold) {
+  TimeHistory th = cosine(1000.0, 5000, 47.13, 0.5, 0.0);
+  th.samples.col(0) += cosine(1000.0, 5000, 94.26, 1.5, 1.0).samples.col(0);
+  th.samples.col(0) += cosine(1000.0, 5000, 141.39, 0.05, 2.0).samples.col(0);
+  const Spectrum s = amplitude_spectrum(th, WindowType::hann);
+  const std::vector<Peak> all = find_peaks(s, 0, 0.01, 10);
+  ASSERT_EQ(all.size(), 3u);  // Hann side lobes stay below 0.01 here
+  EXPECT_NEAR(all[0].frequency, 94.26, 1e-5);
+  EXPECT_NEAR(std::abs(all[0].amplitude), 1.5, 1e-5);
+  EXPECT_NEAR(all[1].frequency, 47.13, 1e-5);
+  EXPECT_NEAR(all[2].frequency, 141.39, 1e-4);
+  EXPECT_NEAR(std::abs(all[2].amplitude), 0.05, 1e-5);
+  EXPECT_EQ(find_peaks(s, 0, 0.1, 10).size(), 2u);
+  EXPECT_EQ(find_peaks(s, 0, 0.01, 1).size(), 1u);
+}
+
 TEST(Spectrum, CosineOnALineReadsAmplitudeAndPhase) {
   for (WindowType t : {WindowType::rectangular, WindowType::hann, WindowType::flat_top}) {
     for (double phase : {0.0, 0.8, -2.5, kPi / 2}) {
