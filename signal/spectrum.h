@@ -75,7 +75,9 @@ struct Peak {
 /// |W(1 − δ)|/|W(δ)| = |Â_j|/|Â_k| (bisection on the exact kernel window_kernel, which is
 /// monotonic there); then f = (k ± δ)·fs/N and A e^{iφ} = Â_k W(0)/W(∓δ), which also corrects
 /// the phase. Exact for one tone apart from the leakage of its negative-frequency image and of
-/// other components (for rectangular this is Jain's two-line estimator, for Hann Grandke's).
+/// other components. For large N it reduces to the closed two-line formulas: Jain's
+/// δ = r/(1 + r) for rectangular, Grandke's δ = (2r − 1)/(1 + r) for Hann; the flat-top has
+/// none, hence the one numerical method for all. Hand-written (no library refines peaks).
 /// Lines 0 and N/2 are returned unrefined.
 Peak refine_peak(const Spectrum& spectrum, Index channel, Index line);
 

@@ -2,6 +2,7 @@
 #include "signal/synthesis.h"
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -62,6 +63,9 @@ TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
   if (o.noise_rms.size() != 0 && o.noise_rms.size() != n_ch) {
     fail("noise_rms", "expected one per channel (" + std::to_string(n_ch) + ") or none");
   }
+  if (!(o.transfer_step >= 0.0) || !std::isfinite(o.transfer_step)) {
+    fail("transfer_step", "expected ≥ 0 Hz (0: every line)");
+  }
   if (o.noise_rms.size() != 0 && !(o.noise_rms.array() >= 0.0).all()) {
     fail("noise_rms", "expected ≥ 0");
   }
@@ -117,6 +121,23 @@ TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
   // Random-phase multisine on the record's lines, one inverse FFT per channel. A line's
   // contribution Re(Y e^{iωt}) is X_m = Y/2 in the unnormalised c2r sum over ±m.
   Rng rng(o.seed);
+  std::map<long long, ComplexMatrix> grid;  // H at j·transfer_step, computed once each
+  auto random_h = [&](double f) -> ComplexMatrix {
+    if (!(o.transfer_step > 0.0)) return checked_h(h, f, n_ch, n_in);
+    const double g = f / o.transfer_step;
+    const long long j = static_cast<long long>(std::floor(g));
+    auto at = [&](long long i) -> const ComplexMatrix& {
+      auto it = grid.find(i);
+      if (it == grid.end()) {
+        it = grid.emplace(i, checked_h(h, static_cast<double>(i) * o.transfer_step, n_ch, n_in))
+                 .first;
+      }
+      return it->second;
+    };
+    const double t = g - static_cast<double>(j);
+    if (t < 1e-12) return at(j);
+    return (1.0 - t) * at(j) + t * at(j + 1);
+  };
   if (!o.random.empty()) {
     ComplexMatrix X = ComplexMatrix::Zero(n / 2 + 1, n_ch);
     for (Index m = 1; m <= (n - 1) / 2; ++m) {  // below Nyquist: no real-valued-line issues
@@ -130,7 +151,7 @@ TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
       for (Index j = 0; j < n_in; ++j) {
         u[j] = std::polar(std::sqrt(2.0 * psd[j] * df), 2.0 * kPi * rng.uniform());
       }
-      const ComplexVector y = checked_h(h, f, n_ch, n_in) * u;
+      const ComplexVector y = random_h(f) * u;
       for (Index c = 0; c < n_ch; ++c) X(m, c) = 0.5 * omega_power(f, c) * y[c];
     }
     for (Index c = 0; c < n_ch; ++c) th.samples.col(c) += inverse_real_fft(X.col(c), n);

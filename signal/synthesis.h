@@ -41,14 +41,21 @@ struct SynthesisOptions {
   std::uint64_t seed = 1;
   /// Move each tone to the nearest line k·fs/N (a record-periodic tone); off by default.
   bool snap_tones_to_lines = false;
+  /// Random part only: 0 evaluates H on every line in a band (one model solve per line, e.g.
+  /// 11 520 for 20–200 Hz over 64 s). A positive step (Hz) evaluates H on the grid j·step and
+  /// interpolates each entry linearly in between: choose step well below the half-power
+  /// bandwidth ζ·f of the sharpest resonance in the band. Tones always use the exact H(f).
+  double transfer_step = 0.0;
 };
 
-/// Frequency-domain synthesis. Tones: evaluated exactly at their frequency in the time domain,
+/// Frequency-domain synthesis. Tones: evaluated exactly at their frequency in the time domain
+/// (H called once per tone),
 /// \f$ y_c(t) = \mathrm{Re}[(i\omega)^{k_c} (H(f)F)_c e^{i\omega t}] \f$. Random part: on each
-/// line f_m = m·fs/N inside a band, input j gets the deterministic amplitude
+/// line f_m = m·fs/N inside a band (0 < m < N/2: DC and Nyquist carry no random part; PSDs
+/// of overlapping bands add), input j gets the deterministic amplitude
 /// \f$ \sqrt{2 S_j \Delta f} \f$ (Δf = fs/N) and a uniform random phase (a random-phase
-/// multisine, whose PSD is the requested level on every line without χ² scatter and whose
-/// samples are Gaussian by the central limit theorem); the outputs
+/// multisine: its whole-record spectrum has exactly the requested level on every line, without
+/// χ² scatter, and its samples are Gaussian by the central limit theorem); the outputs
 /// (iω)^k H(f_m)U_m are brought to time by one inverse FFT per channel (FFTW). Sensor noise:
 /// independent Gaussian samples of the given RMS. Random numbers come from std::mt19937_64
 /// (fully specified by the C++ standard) turned into uniform and Gaussian values by hand

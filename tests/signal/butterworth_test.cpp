@@ -29,8 +29,9 @@ double closed_form(char kind, int n, double fa, double fb, double fs, double f) 
 
 // Reference: tests/signal/butterworth_reference.py (polynomial substitution of the prototype
 // 1/(s³+2s²+2s+1), not poles; `python3 tests/signal/butterworth_reference.py`). scipy is not
-// installed here; the same numbers are what scipy.signal.butter(3, [25, 55], 'bandpass',
-// fs=1000) returns by its pole–zero route.
+// installed on this machine; scipy.signal.butter(3, [25, 55], 'bandpass', fs=1000) designs the
+// same filter (bilinear with prewarped edges) by its pole–zero route and could be used to
+// cross-check these numbers elsewhere.
 TEST(Butterworth, BandPassOrder3CoefficientsEqualReference) {
   const std::vector<double> b_ref = {0.00069934964990100545, 0, -0.0020980489497030162, 0,
                                      0.0020980489497030162, 0, -0.00069934964990100545};

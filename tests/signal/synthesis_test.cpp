@@ -118,6 +118,36 @@ TEST(Synthesis, RandomBandPsdLevelAndVariance) {
   EXPECT_LT(out_band, 1e-6);
 }
 
+// Interpolated H (transfer_step) against H on every line, for an oscillator with ζ = 2 % at
+// 45 Hz (half-power bandwidth 1.8 Hz): step 0.1 Hz. Linear interpolation of a resonance with
+// step h and bandwidth b errs by about (h/b)²/8 ≈ 0.04 % at the peak: tolerance 1 % of the
+// record's RMS, and the same seed gives the same phases in both.
+TEST(Synthesis, InterpolatedTransferFunctionAgreesWithEveryLine) {
+  SynthesisOptions o;
+  o.sample_rate = 512.0;
+  o.duration = 16.0;
+  o.names = {"a"};
+  o.quantities = {Quantity::acceleration};
+  o.random.push_back({20.0, 80.0, Vector::Constant(1, 4.0)});
+  int calls = 0;
+  auto h = [&](double f) {
+    ++calls;
+    const double m = 10.0, k = m * std::pow(2 * kPi * 45.0, 2), c = 2 * 0.02 * std::sqrt(k * m);
+    return ComplexMatrix::Constant(1, 1, sdof(f, m, k, c));
+  };
+  const TimeHistory exact = synthesize(h, o);
+  const int exact_calls = calls;
+  calls = 0;
+  o.transfer_step = 0.1;
+  const TimeHistory interp = synthesize(h, o);
+  std::printf("interpolated H: %d calls instead of %d, relative difference %.2e\n", calls,
+              exact_calls, (interp.samples - exact.samples).norm() / exact.samples.norm());
+  EXPECT_EQ(exact_calls, 961);  // lines 320 … 1280 at Δf = 1/16 Hz
+  EXPECT_EQ(calls, 601);        // grid points 200 … 800
+  EXPECT_LT((interp.samples - exact.samples).norm(), 0.01 * exact.samples.norm());
+  EXPECT_GT((interp.samples - exact.samples).norm(), 0.0);
+}
+
 // Sample RMS of N Gaussian samples has relative standard deviation 1/√(2N) = 0.22 % for
 // N = 102 400; tolerance 1.5 % (≈ 7σ).
 TEST(Synthesis, SensorNoiseRms) {
