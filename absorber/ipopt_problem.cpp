@@ -1,0 +1,242 @@
+#include "absorber/ipopt_problem.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <exception>
+
+namespace tmdfe::absorber {
+
+namespace {
+
+using Ipopt::Number;
+using IpIndex = Ipopt::Index;
+
+constexpr double kInf = 2e19;  // Ipopt treats |bound| ≥ 1e19 as none
+
+double ipopt_bound(double b) { return std::max(-kInf, std::min(kInf, b)); }
+
+/// Collects Ipopt output in a string (derivative checker, progress) instead of the console.
+class StringJournal : public Ipopt::Journal {
+ public:
+  StringJournal(Ipopt::EJournalLevel level, std::string& sink)
+      : Ipopt::Journal("tmdfe_capture", level), sink_(sink) {}
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    sink_ += str;
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* pformat,
+                  va_list ap) override {
+    char buf[4096];
+    std::vsnprintf(buf, sizeof buf, pformat, ap);
+    sink_ += buf;
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  std::string& sink_;
+};
+
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(DesignProblem& problem, const IpoptOptions& options, DesignResult& result)
+      : problem_(problem), options_(options), result_(result) {}
+
+  std::exception_ptr error;
+  Ipopt::SolverReturn solver_status = Ipopt::INTERNAL_ERROR;
+  Vector final_x;
+
+  bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = problem_.n_variables();
+    m = problem_.n_constraints();
+    nnz_jac = n * m;  // dense Jacobian: few variables
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex m, Number* gl,
+                       Number* gu) override {
+    for (IpIndex i = 0; i < n; ++i) {
+      xl[i] = ipopt_bound(problem_.x_lower()[i]);
+      xu[i] = ipopt_bound(problem_.x_upper()[i]);
+    }
+    for (IpIndex i = 0; i < m; ++i) {
+      gl[i] = ipopt_bound(problem_.g_lower()[i]);
+      gu[i] = ipopt_bound(problem_.g_upper()[i]);
+    }
+    return true;
+  }
+
+  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                          IpIndex, bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (IpIndex i = 0; i < n; ++i) x[i] = problem_.start()[i];
+    return true;
+  }
+
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, IpIndex n,
+                              Number* x_scaling, bool& use_g_scaling, IpIndex m,
+                              Number* g_scaling) override {
+    obj_scaling = 1.0 / problem_.f_typical();
+    use_x_scaling = true;
+    for (IpIndex i = 0; i < n; ++i) x_scaling[i] = 1.0 / problem_.x_typical()[i];
+    use_g_scaling = true;
+    for (IpIndex i = 0; i < m; ++i) g_scaling[i] = 1.0 / problem_.g_typical()[i];
+    return true;
+  }
+
+  bool eval_f(IpIndex n, const Number* x, bool, Number& f) override {
+    return guarded([&] { f = problem_.f(map(x, n)); });
+  }
+  bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override {
+    return guarded([&] { Eigen::Map<Vector>(grad, n) = problem_.grad_f(map(x, n)); });
+  }
+  bool eval_g(IpIndex n, const Number* x, bool, IpIndex m, Number* g) override {
+    return guarded([&] { Eigen::Map<Vector>(g, m) = problem_.g(map(x, n)); });
+  }
+  bool eval_jac_g(IpIndex n, const Number* x, bool, IpIndex m, IpIndex, IpIndex* irow,
+                  IpIndex* jcol, Number* values) override {
+    return guarded([&] {
+      if (values == nullptr) {
+        for (IpIndex r = 0, k = 0; r < m; ++r) {
+          for (IpIndex c = 0; c < n; ++c, ++k) {
+            irow[k] = r;
+            jcol[k] = c;
+          }
+        }
+        return;
+      }
+      const Matrix jac = problem_.jac_g(map(x, n));
+      for (IpIndex r = 0, k = 0; r < m; ++r) {
+        for (IpIndex c = 0; c < n; ++c, ++k) values[k] = jac(r, c);
+      }
+    });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value,
+                             Number inf_pr, Number, Number, Number, Number, Number, Number,
+                             IpIndex, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    result_.history.push_back({iter, obj_value, inf_pr});
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, IpIndex n, const Number* x,
+                         const Number*, const Number*, IpIndex, const Number*, const Number*,
+                         Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solver_status = status;
+    final_x = map(x, n);
+  }
+
+ private:
+  static Vector map(const Number* x, IpIndex n) { return Eigen::Map<const Vector>(x, n); }
+
+  template <class F>
+  bool guarded(F&& body) {
+    if (error) return false;
+    try {
+      body();
+      return true;
+    } catch (...) {
+      error = std::current_exception();
+      return false;
+    }
+  }
+
+  DesignProblem& problem_;
+  const IpoptOptions& options_;
+  DesignResult& result_;
+};
+
+const char* status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: converged to a locally infeasible point";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction too small";
+    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverging";
+    case Ipopt::User_Requested_Stop: return "Ipopt: stopped by callback";
+    case Ipopt::Feasible_Point_Found: return "Ipopt: feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
+    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
+    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Ipopt: maximum CPU time exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
+    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
+    case Ipopt::Invalid_Number_Detected: return "Ipopt: invalid number (NaN/Inf) in a callback";
+    default: return "Ipopt: failed";
+  }
+}
+
+}  // namespace
+
+DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DesignResult result;
+  const int values0 = problem.n_value_evaluations();
+  const int grads0 = problem.n_gradient_evaluations();
+  Ipopt::SmartPtr<Adapter> nlp = new Adapter(problem, options, result);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  if (options.capture_output) {
+    Ipopt::SmartPtr<Ipopt::Journal> j =
+        new StringJournal(static_cast<Ipopt::EJournalLevel>(options.capture_level), result.log);
+    app->Jnlst()->AddJournal(j);
+  }
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");
+  o.SetStringValue("hessian_approximation", "limited-memory");
+  o.SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
+  o.SetNumericValue("tol", options.tol);
+  o.SetIntegerValue("max_iter", options.max_iter);
+  o.SetStringValue("nlp_scaling_method", options.scaling == IpoptScaling::user ? "user-scaling"
+                                         : options.scaling == IpoptScaling::gradient_based
+                                             ? "gradient-based"
+                                             : "none");
+  o.SetStringValue("mu_strategy", "adaptive");
+  if (options.derivative_test) {
+    o.SetStringValue("derivative_test", "first-order");
+    o.SetNumericValue("derivative_test_tol", options.derivative_test_tol);
+    o.SetNumericValue("derivative_test_perturbation", 1e-7);
+  }
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
+  if (nlp->error) std::rethrow_exception(nlp->error);
+
+  result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
+  result.n_objective_evaluations = problem.n_value_evaluations() - values0;
+  result.n_gradient_evaluations = problem.n_gradient_evaluations() - grads0;
+  result.message = status_text(status);
+  result.last_iterate = nlp->final_x.size() ? nlp->final_x : problem.start();
+  const Vector& x = result.last_iterate;
+  const double violation = describe_constraints(problem, x, options.active_tol, result);
+
+  if (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) {
+    result.status = DesignStatus::solved;
+    result.design = problem.design(x);
+    result.objective = problem.objective_at(result.design);
+  } else {
+    result.status = status == Ipopt::Infeasible_Problem_Detected ? DesignStatus::infeasible
+                                                                 : DesignStatus::failed;
+    result.objective = problem.objective_at(problem.design(x));
+    std::string names;
+    for (const std::string& n : result.active_constraints) names += (names.empty() ? "" : ", ") + n;
+    for (const std::string& n : result.active_bounds) names += (names.empty() ? "" : ", ") + n;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "; max scaled violation %.3g", violation);
+    result.message += std::string(buf) + "; binding: " + (names.empty() ? "none" : names);
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tmdfe::absorber

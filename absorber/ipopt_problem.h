@@ -1,0 +1,38 @@
+#pragma once
+/// \file Ipopt adapter for a DesignProblem: exact first derivatives, limited-memory Hessian,
+/// scaling, warm start from the problem's start design, iteration history, and no exception
+/// ever crossing Ipopt (callbacks catch, store, return false; rethrown after the solve).
+/// The only place Ipopt is used; no physics inside.
+#include "absorber/design_result.h"
+#include "absorber/objective.h"
+
+namespace tmdfe::absorber {
+
+enum class IpoptScaling {
+  user,            ///< x by 1/typical, f by 1/f_typical, g by 1/g_typical (DesignProblem)
+  gradient_based,  ///< Ipopt's: f, g scaled so the largest start gradient entry is ≤ 100
+  none,
+};
+
+struct IpoptOptions {
+  int print_level = 0;     ///< 0 quiet; 5 Ipopt's progress lines on stdout
+  double tol = 1e-9;       ///< Ipopt tol (scaled problem)
+  int max_iter = 500;
+  IpoptScaling scaling = IpoptScaling::user;
+  int limited_memory_max_history = 10;
+  /// Run Ipopt's first-order derivative checker at the start point (output in result.log).
+  bool derivative_test = false;
+  double derivative_test_tol = 1e-4;
+  /// Capture Ipopt's output (at capture_level, Ipopt's J_* scale 0–12) into result.log.
+  bool capture_output = false;
+  int capture_level = 4;
+  /// A constraint is reported active when within this of its bound (relative to g_typical).
+  double active_tol = 1e-6;
+};
+
+/// Solves the problem with Ipopt (MUMPS). Never returns a design that is not a solution:
+/// infeasible or failed runs come back with status and message (require_design() throws).
+/// Rethrows an exception raised inside a callback (e.g. an InputError from the model).
+DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options = {});
+
+}  // namespace tmdfe::absorber

@@ -1,0 +1,121 @@
+#include "absorber/nelder_mead.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+namespace tmdfe::absorber {
+
+namespace {
+
+struct Context {
+  DesignProblem* problem;
+  const NelderMeadOptions* options;
+  Vector typical;
+  std::exception_ptr error;
+  int evaluations = 0;
+  DesignResult* result;
+};
+
+double objective(unsigned n, const double* z, double*, void* data) {
+  auto* c = static_cast<Context*>(data);
+  try {
+    // p = z ∘ typical (NM works on scaled variables of order 1).
+    const Vector p = Eigen::Map<const Vector>(z, n).cwiseProduct(c->typical);
+    const double f = c->problem->penalised(p, c->options->penalty);
+    ++c->evaluations;
+    c->result->history.push_back({c->evaluations, f, 0.0});
+    return f;
+  } catch (...) {
+    c->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+const char* nlopt_text(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "NLopt Nelder–Mead: success";
+    case nlopt::STOPVAL_REACHED: return "NLopt Nelder–Mead: stop value reached";
+    case nlopt::FTOL_REACHED: return "NLopt Nelder–Mead: ftol reached";
+    case nlopt::XTOL_REACHED: return "NLopt Nelder–Mead: xtol reached";
+    case nlopt::MAXEVAL_REACHED: return "NLopt Nelder–Mead: evaluation limit reached";
+    case nlopt::MAXTIME_REACHED: return "NLopt Nelder–Mead: time limit reached";
+    case nlopt::ROUNDOFF_LIMITED: return "NLopt Nelder–Mead: roundoff limited";
+    case nlopt::FORCED_STOP: return "NLopt Nelder–Mead: forced stop";
+    default: return "NLopt Nelder–Mead: failed";
+  }
+}
+
+}  // namespace
+
+DesignResult optimise_nelder_mead(DesignProblem& problem, const NelderMeadOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DesignResult result;
+  const Index np = problem.n_parameters();
+  const unsigned n = static_cast<unsigned>(np);
+  Context ctx{&problem, &options, problem.x_typical().head(np), nullptr, 0, &result};
+
+  nlopt::opt opt(nlopt::LN_NELDERMEAD, n);
+  std::vector<double> lb(n), ub(n), z(n), step(n);
+  for (unsigned i = 0; i < n; ++i) {
+    const double s = ctx.typical[i];
+    lb[i] = problem.x_lower()[i] / s;
+    ub[i] = problem.x_upper()[i] / s;
+    z[i] = problem.start()[i] / s;
+    // A step of initial_step·|z| (or of the bound range for z = 0), kept inside the bounds.
+    double h = options.initial_step * (z[i] != 0 ? std::abs(z[i]) : (ub[i] - lb[i]));
+    if (z[i] + h > ub[i] && z[i] - h >= lb[i]) h = -h;
+    step[i] = h;
+  }
+  opt.set_lower_bounds(lb);
+  opt.set_upper_bounds(ub);
+  opt.set_initial_step(step);
+  opt.set_min_objective(objective, &ctx);
+  opt.set_xtol_rel(options.xtol_rel);
+  opt.set_ftol_rel(options.ftol_rel);
+  opt.set_maxeval(options.max_evaluations);
+
+  double fmin = 0;
+  nlopt::result r = nlopt::FAILURE;
+  try {
+    r = opt.optimize(z, fmin);
+  } catch (const nlopt::forced_stop&) {
+    r = nlopt::FORCED_STOP;
+  } catch (const std::exception&) {
+    r = nlopt::FAILURE;
+  }
+  if (ctx.error) std::rethrow_exception(ctx.error);
+
+  const Vector p = Eigen::Map<const Vector>(z.data(), np).cwiseProduct(ctx.typical);
+  Vector x = Vector::Zero(problem.n_variables());
+  x.head(np) = p;
+  result.objective = problem.objective_at(p);
+  if (problem.epigraph()) x[np] = result.objective;
+  result.last_iterate = x;
+  result.iterations = ctx.evaluations;
+  result.n_objective_evaluations = ctx.evaluations;
+  result.n_gradient_evaluations = 0;
+  result.message = nlopt_text(r);
+  const double violation = describe_constraints(problem, x, options.feasibility_tol, result);
+  const bool converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED ||
+                         r == nlopt::XTOL_REACHED || r == nlopt::ROUNDOFF_LIMITED;
+  if (converged && violation <= options.feasibility_tol) {
+    result.status = DesignStatus::solved;
+    result.design = p;
+  } else {
+    result.status = converged ? DesignStatus::infeasible : DesignStatus::failed;
+    std::string names;
+    for (const std::string& s : result.active_constraints) names += (names.empty() ? "" : ", ") + s;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "; max scaled violation %.3g", violation);
+    result.message += std::string(buf) + "; binding: " + (names.empty() ? "none" : names);
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tmdfe::absorber

@@ -1,0 +1,1 @@
+tmdfe_add_test(design_lumped_test design_lumped_test.cpp LIBS tmdfe::absorber)
