@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
+
 #include "common/error.h"
 
 namespace tmdfe::absorber {
@@ -97,7 +99,16 @@ double h2_response(const DesignModel& model, const Vector& p, const WhiteNoiseLo
   }
   const Matrix minv = mllt.solve(Matrix::Identity(n, n));
   const StateSpace s = state_space(minv, K, C, load.forces);
-  const Matrix P = lyapunov_solve(s.A, s.B * s.B.transpose());
+  // Solve in the balanced state S x (S = diag(√M_ii, √M_ii)): the lower blocks become
+  // ≈ M^{-1/2} K M^{-1/2}, and the Schur form of bodies with very different masses and
+  // inertias keeps its accuracy. P = S⁻¹ P̃ S⁻¹ with Ã = S A S⁻¹, B̃ = S B.
+  Vector sd(2 * n);
+  for (Index i = 0; i < n; ++i) sd[i] = sd[n + i] = std::sqrt(M(i, i));
+  const Vector si = sd.cwiseInverse();
+  const Matrix a_bal = sd.asDiagonal() * s.A * si.asDiagonal();
+  const Matrix b_bal = sd.asDiagonal() * s.B;
+  const Matrix P =
+      si.asDiagonal() * lyapunov_solve(a_bal, b_bal * b_bal.transpose()) * si.asDiagonal();
 
   // Output weight on the state: Σ w_k c_kᵀc_k with c_k = [ℓ_kᵀ, 0].
   Matrix Wo = Matrix::Zero(2 * n, 2 * n);
@@ -112,7 +123,10 @@ double h2_response(const DesignModel& model, const Vector& p, const WhiteNoiseLo
   const double J = (Wo.cwiseProduct(P)).sum();  // Σ w_k c_k P c_kᵀ = tr(Wo P)
   if (grad == nullptr) return J;
 
-  const Matrix Q = lyapunov_solve(s.A.transpose(), Wo);
+  // Aᵀ Q + Q A + Wo = 0 balanced the same way: Q = S Q̃ S, Ãᵀ Q̃ + Q̃ Ã + S⁻¹ Wo S⁻¹ = 0.
+  const Matrix Q = sd.asDiagonal() *
+                   lyapunov_solve(a_bal.transpose(), si.asDiagonal() * Wo * si.asDiagonal()) *
+                   sd.asDiagonal();
   const Index np = model.n_parameters();
   grad->resize(np);
   for (Index i = 0; i < np; ++i) {

@@ -1,1 +1,2 @@
 tmdfe_add_test(design_lumped_test design_lumped_test.cpp LIBS tmdfe::absorber)
+tmdfe_add_test(design_gradient_test design_gradient_test.cpp LIBS tmdfe::absorber)
