@@ -3,7 +3,9 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <exception>
@@ -44,7 +46,12 @@ class StringJournal : public Ipopt::Journal {
 class Adapter : public Ipopt::TNLP {
  public:
   Adapter(DesignProblem& problem, const IpoptOptions& options, DesignResult& result)
-      : problem_(problem), options_(options), result_(result) {}
+      : problem_(problem), options_(options), result_(result) {
+    const bool scale = options.scaling != IpoptScaling::none;
+    sx_ = scale ? problem.x_typical() : Vector(Vector::Ones(problem.n_variables()));
+    sg_ = scale ? problem.g_typical() : Vector(Vector::Ones(problem.n_constraints()));
+    sf_ = scale ? problem.f_typical() : 1.0;
+  }
 
   std::exception_ptr error;
   Ipopt::SolverReturn solver_status = Ipopt::INTERNAL_ERROR;
@@ -63,12 +70,12 @@ class Adapter : public Ipopt::TNLP {
   bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex m, Number* gl,
                        Number* gu) override {
     for (IpIndex i = 0; i < n; ++i) {
-      xl[i] = ipopt_bound(problem_.x_lower()[i]);
-      xu[i] = ipopt_bound(problem_.x_upper()[i]);
+      xl[i] = scaled_bound(problem_.x_lower()[i], sx_[i]);
+      xu[i] = scaled_bound(problem_.x_upper()[i], sx_[i]);
     }
     for (IpIndex i = 0; i < m; ++i) {
-      gl[i] = ipopt_bound(problem_.g_lower()[i]);
-      gu[i] = ipopt_bound(problem_.g_upper()[i]);
+      gl[i] = scaled_bound(problem_.g_lower()[i], sg_[i]);
+      gu[i] = scaled_bound(problem_.g_upper()[i], sg_[i]);
     }
     return true;
   }
@@ -76,29 +83,24 @@ class Adapter : public Ipopt::TNLP {
   bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*,
                           IpIndex, bool init_lambda, Number*) override {
     if (!init_x || init_z || init_lambda) return false;
-    for (IpIndex i = 0; i < n; ++i) x[i] = problem_.start()[i];
+    for (IpIndex i = 0; i < n; ++i) x[i] = problem_.start()[i] / sx_[i];
     return true;
   }
 
-  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, IpIndex n,
-                              Number* x_scaling, bool& use_g_scaling, IpIndex m,
-                              Number* g_scaling) override {
-    obj_scaling = 1.0 / problem_.f_typical();
-    use_x_scaling = true;
-    for (IpIndex i = 0; i < n; ++i) x_scaling[i] = 1.0 / problem_.x_typical()[i];
-    use_g_scaling = true;
-    for (IpIndex i = 0; i < m; ++i) g_scaling[i] = 1.0 / problem_.g_typical()[i];
-    return true;
-  }
-
+  // Ipopt sees x̂ = x / x_typ, f̂ = f / f_typ, ĝ = g / g_typ: every quantity O(1), so that
+  // its tolerances and its derivative checker (which compares against max(1, |∂|)) work in
+  // SI units of any size (displacements of 1e-7 m, stiffnesses of 1e5 N/m).
   bool eval_f(IpIndex n, const Number* x, bool, Number& f) override {
-    return guarded([&] { f = problem_.f(map(x, n)); });
+    return guarded([&] { f = problem_.f(unscale(x, n)) / sf_; });
   }
   bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override {
-    return guarded([&] { Eigen::Map<Vector>(grad, n) = problem_.grad_f(map(x, n)); });
+    return guarded([&] {
+      Eigen::Map<Vector>(grad, n) = problem_.grad_f(unscale(x, n)).cwiseProduct(sx_) / sf_;
+    });
   }
   bool eval_g(IpIndex n, const Number* x, bool, IpIndex m, Number* g) override {
-    return guarded([&] { Eigen::Map<Vector>(g, m) = problem_.g(map(x, n)); });
+    return guarded(
+        [&] { Eigen::Map<Vector>(g, m) = problem_.g(unscale(x, n)).cwiseQuotient(sg_); });
   }
   bool eval_jac_g(IpIndex n, const Number* x, bool, IpIndex m, IpIndex, IpIndex* irow,
                   IpIndex* jcol, Number* values) override {
@@ -112,9 +114,9 @@ class Adapter : public Ipopt::TNLP {
         }
         return;
       }
-      const Matrix jac = problem_.jac_g(map(x, n));
+      const Matrix jac = problem_.jac_g(unscale(x, n));
       for (IpIndex r = 0, k = 0; r < m; ++r) {
-        for (IpIndex c = 0; c < n; ++c, ++k) values[k] = jac(r, c);
+        for (IpIndex c = 0; c < n; ++c, ++k) values[k] = jac(r, c) * sx_[c] / sg_[r];
       }
     });
   }
@@ -123,7 +125,7 @@ class Adapter : public Ipopt::TNLP {
                              Number inf_pr, Number, Number, Number, Number, Number, Number,
                              IpIndex, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    result_.history.push_back({iter, obj_value, inf_pr});
+    result_.history.push_back({iter, obj_value * sf_, inf_pr});
     return true;
   }
 
@@ -132,11 +134,16 @@ class Adapter : public Ipopt::TNLP {
                          Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solver_status = status;
-    final_x = map(x, n);
+    final_x = unscale(x, n);
   }
 
  private:
-  static Vector map(const Number* x, IpIndex n) { return Eigen::Map<const Vector>(x, n); }
+  Vector unscale(const Number* x, IpIndex n) const {
+    return Eigen::Map<const Vector>(x, n).cwiseProduct(sx_);
+  }
+  static double scaled_bound(double b, double s) {
+    return std::abs(b) >= 1e19 ? ipopt_bound(b) : ipopt_bound(b / s);
+  }
 
   template <class F>
   bool guarded(F&& body) {
@@ -153,6 +160,8 @@ class Adapter : public Ipopt::TNLP {
   DesignProblem& problem_;
   const IpoptOptions& options_;
   DesignResult& result_;
+  Vector sx_, sg_;
+  double sf_ = 1;
 };
 
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
@@ -197,10 +206,9 @@ DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options)
   o.SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
   o.SetNumericValue("tol", options.tol);
   o.SetIntegerValue("max_iter", options.max_iter);
-  o.SetStringValue("nlp_scaling_method", options.scaling == IpoptScaling::user ? "user-scaling"
-                                         : options.scaling == IpoptScaling::gradient_based
-                                             ? "gradient-based"
-                                             : "none");
+  o.SetStringValue("nlp_scaling_method",
+                   options.scaling == IpoptScaling::typical_and_gradient ? "gradient-based"
+                                                                         : "none");
   o.SetStringValue("mu_strategy", "adaptive");
   if (options.derivative_test) {
     o.SetStringValue("derivative_test", "first-order");

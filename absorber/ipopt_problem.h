@@ -8,17 +8,21 @@
 
 namespace tmdfe::absorber {
 
+/// Scaling. The adapter itself poses x̂ = x/x_typical, f̂ = f/f_typical, ĝ = g/g_typical
+/// (DesignProblem's typical magnitudes: the model's parameter typicals, f and g at the start);
+/// Ipopt's gradient-based scaling (f̂, ĝ scaled down where a start gradient entry exceeds 100)
+/// may act on top.
 enum class IpoptScaling {
-  user,            ///< x by 1/typical, f by 1/f_typical, g by 1/g_typical (DesignProblem)
-  gradient_based,  ///< Ipopt's: f, g scaled so the largest start gradient entry is ≤ 100
-  none,
+  typical_and_gradient,  ///< typical magnitudes, then Ipopt's gradient-based scaling
+  typical,               ///< typical magnitudes only
+  none,                  ///< SI values as they are (tests of the scaling)
 };
 
 struct IpoptOptions {
   int print_level = 0;     ///< 0 quiet; 5 Ipopt's progress lines on stdout
-  double tol = 1e-9;       ///< Ipopt tol (scaled problem)
+  double tol = 1e-9;       ///< Ipopt tol (on the scaled problem)
   int max_iter = 500;
-  IpoptScaling scaling = IpoptScaling::user;
+  IpoptScaling scaling = IpoptScaling::typical_and_gradient;
   int limited_memory_max_history = 10;
   /// Run Ipopt's first-order derivative checker at the start point (output in result.log).
   bool derivative_test = false;
