@@ -1,7 +1,7 @@
 # Absorber design core: lumped absorbers, harmonic/H2 objectives with adjoint gradients,
 # the Ipopt adapter (the only Ipopt user) and the NLopt Nelder–Mead baseline.
 add_library(tmdfe_absorber
-  design_model.h design_result.h design_result.cpp
+  design_model.h design_result.h design_result.cpp classical_tuning.h
   lumped_absorber.cpp lumped_absorber.h
   adjoint.cpp adjoint.h
   h2_response.cpp h2_response.h

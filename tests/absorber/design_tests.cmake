@@ -1,2 +1,3 @@
 tmdfe_add_test(design_lumped_test design_lumped_test.cpp LIBS tmdfe::absorber)
 tmdfe_add_test(design_gradient_test design_gradient_test.cpp LIBS tmdfe::absorber)
+tmdfe_add_test(design_optimum_test design_optimum_test.cpp LIBS tmdfe::absorber)
