@@ -37,8 +37,8 @@ struct DesignResult {
   Vector last_iterate;    ///< diagnostics only: where the optimiser stopped
   std::vector<IterationRecord> history;
   int iterations = 0;
-  int n_objective_evaluations = 0;  ///< objective/response evaluations
-  int n_gradient_evaluations = 0;
+  int n_objective_evaluations = 0;  ///< value-only response evaluations (NM: all calls)
+  int n_gradient_evaluations = 0;   ///< evaluations with adjoint gradient (values included)
   double wall_seconds = 0;
   std::string log;  ///< captured optimiser output (IpoptOptions::capture_output)
 

@@ -177,8 +177,17 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     x_names_.push_back("peak_squared");
     have_values_ = false;
   }
-  evaluate(start_, false);
-  f_typical_ = epigraph() ? x_typical_[np] : (j_ > 0 ? j_ : 1.0);
+  // f_typ: for the epigraph form the start peak; otherwise the change of f when every
+  // variable moves by its typical magnitude, ‖∇f(x₀) ∘ x_typ‖∞ (gradient-based: a flat
+  // objective, e.g. a band RMS the absorbers change by 1 %, otherwise leaves L-BFGS creeping
+  // with tiny steps), falling back to |f(x₀)|.
+  evaluate(start_, !epigraph());
+  if (epigraph()) {
+    f_typical_ = x_typical_[np];
+  } else {
+    const double slope = dj_.cwiseProduct(x_typical_.head(np)).lpNorm<Eigen::Infinity>();
+    f_typical_ = slope > 1e-8 * std::abs(j_) ? slope : (j_ != 0 ? std::abs(j_) : 1.0);
+  }
   g_typical_.resize(m);
   for (Index i = 0; i < m; ++i) {
     if (i < n_epigraph_) {
@@ -243,7 +252,7 @@ void DesignProblem::evaluate(const Vector& x, bool gradient) {
   }
   cached_x_ = x;
   have_values_ = true;
-  ++n_values_;
+  if (!gradient) ++n_values_;
   if (gradient) {
     cached_grad_x_ = x;
     have_gradients_ = true;

@@ -83,7 +83,9 @@ class DesignProblem {
   const Vector& x_upper() const { return x_upper_; }
   const Vector& g_lower() const { return g_lower_; }
   const Vector& g_upper() const { return g_upper_; }
-  /// Typical magnitudes (x: from the model, t: its start value; f, g: at the start point).
+  /// Typical magnitudes: x from the model (t: its start value); f: the start peak (epigraph)
+  /// or ‖∇f(x₀) ∘ x_typ‖∞ (else |f(x₀)|); g: 1 for amplitude constraints (posed as ratios),
+  /// the start peak for epigraph rows, the bound or start magnitude for explicit ones.
   const Vector& x_typical() const { return x_typical_; }
   double f_typical() const { return f_typical_; }
   const Vector& g_typical() const { return g_typical_; }
@@ -107,6 +109,8 @@ class DesignProblem {
   /// The objective with t eliminated (rms: J, peak: max |y|², h2: J).
   double objective_at(const Vector& p);
 
+  /// Response evaluations without gradient (forward solves only) and with gradient
+  /// (forward + adjoint solves, values included).
   int n_value_evaluations() const { return n_values_; }
   int n_gradient_evaluations() const { return n_gradients_; }
 

@@ -189,5 +189,65 @@ TEST(DesignOptimum, StudyRigIpoptAndNelderMeadReachTheSameOptimum) {
   EXPECT_LT(ip.objective, prob.objective_at(d.initial_design()));
 }
 
+/// A DesignModel that throws InputError once its stiffness leaves a range: the exception
+/// crosses neither Ipopt nor NLopt; both rethrow it after stopping.
+class ThrowingDesign : public DesignModel {
+ public:
+  explicit ThrowingDesign(const LumpedAbsorberDesign& d) : d_(d) {}
+  Index n_dofs() const override { return d_.n_dofs(); }
+  const std::vector<ParameterInfo>& parameters() const override { return d_.parameters(); }
+  void assemble(const Vector& p, solver::DynamicSystem& s) const override {
+    if (p[0] > 1.01 * first_) throw InputError(SourceLocation{}, "k", "deliberate");
+    d_.assemble(p, s);
+  }
+  void derivative(const Vector& p, Index i, solver::DynamicSystem& s) const override {
+    d_.derivative(p, i, s);
+  }
+  double first_ = 0;
+
+ private:
+  const LumpedAbsorberDesign& d_;
+};
+
+TEST(DesignOptimum, CallbackExceptionIsRethrownAfterTheSolve) {
+  const double m = 0.05;
+  const AbsorberTuning start = tuning(m, 1.0, 0.8, 0.1);  // mistuned low: k must grow
+  const LumpedAbsorberDesign d = test::sdof_with_tmd(1, 1, m, start.k, start.c, 0.3, 3.0);
+  ThrowingDesign t(d);
+  t.first_ = start.k;
+  Objective obj;
+  obj.response = {band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20),
+                              test::unit(2, 0).cast<Complex>()),
+                  {{"x1", test::unit(2, 0)}}};
+  DesignProblem prob(t, obj, {}, d.initial_design());
+  EXPECT_THROW(optimise_ipopt(prob), InputError);
+  EXPECT_THROW(optimise_nelder_mead(prob), InputError);
+}
+
+/// An iteration limit is a failure with Ipopt's reason, not a design; the history has one
+/// record per iteration (0..max_iter) with the physical objective.
+TEST(DesignOptimum, IterationLimitIsAFailureNotADesign) {
+  const double m = 0.05;
+  const AbsorberTuning start = tuning(m, 1.0, 0.8, 0.1);
+  const LumpedAbsorberDesign d = test::sdof_with_tmd(1, 1, m, start.k, start.c, 0.3, 3.0);
+  Objective obj;
+  obj.response = {band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20),
+                              test::unit(2, 0).cast<Complex>()),
+                  {{"x1", test::unit(2, 0)}}};
+  DesignProblem prob(d, obj, {}, d.initial_design());
+  IpoptOptions o;
+  o.max_iter = 2;
+  const DesignResult r = optimise_ipopt(prob, o);
+  EXPECT_EQ(r.status, DesignStatus::failed);
+  EXPECT_NE(r.message.find("maximum number of iterations"), std::string::npos) << r.message;
+  EXPECT_EQ(r.design.size(), 0);
+  ASSERT_EQ(r.history.size(), 3u);
+  EXPECT_NEAR(r.history[0].objective, prob.objective_at(d.initial_design()),
+              1e-12 * r.history[0].objective);
+  NelderMeadOptions no;
+  no.max_evaluations = 5;
+  EXPECT_EQ(optimise_nelder_mead(prob, no).status, DesignStatus::failed);
+}
+
 }  // namespace
 }  // namespace tmdfe::absorber
