@@ -274,10 +274,12 @@ TEST(DesignGradient, ProblemJacobianWithEpigraphAndAmplitudeConstraints) {
 TEST(DesignGradient, H2MatchesFiniteDifferencesWithGyroscopics) {
   const SpringForceDesign m = h2_model();
   WhiteNoiseLoad load;
-  load.forces = Matrix::Zero(m.n_dofs(), 2);
+  // Third input on the first absorber's DOF: makes ∂B/∂mass ≠ 0, so that term is checked.
+  load.forces = Matrix::Zero(m.n_dofs(), 3);
   load.forces(0, 0) = 1.0;
   load.forces(2, 1) = 0.5;
   load.forces(5, 1) = 0.1;
+  load.forces(m.lumped().first_dof(0), 2) = 0.05;
   load.spin = 2.0;
   std::vector<Output> outs = pump_outputs(m);
   outs.pop_back();  // the p-dependent output is not allowed for H2
