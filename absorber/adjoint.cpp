@@ -58,7 +58,8 @@ class PointSolver {
     if (!dense_) {
       sparse_ = std::make_unique<solver::DirectHarmonicSolver>(sys);
       // Dᵀ = D unless G is present (skew: Gᵀ = −G); then a second factorisation of Dᵀ.
-      if (present(sys.G)) sparse_t_ = std::make_unique<solver::DirectHarmonicSolver>(transposed(sys));
+      if (present(sys.G))
+        sparse_t_ = std::make_unique<solver::DirectHarmonicSolver>(transposed(sys));
     }
   }
 
@@ -142,8 +143,8 @@ HarmonicOutputs harmonic_outputs(const DesignModel& model, const Vector& p,
     for (Index i = 0; i < np; ++i) model.derivative(p, i, dsys[static_cast<size_t>(i)]);
   }
 
-  const bool dense = algebra == LinearAlgebra::dense ||
-                     (algebra == LinearAlgebra::automatic && n <= dense_limit);
+  const bool dense =
+      algebra == LinearAlgebra::dense || (algebra == LinearAlgebra::automatic && n <= dense_limit);
   PointSolver solver(sys, dense);
   const ComplexMatrix ell_c = ell.cast<Complex>();
 

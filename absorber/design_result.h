@@ -30,11 +30,11 @@ struct DesignResult {
   std::string message;  ///< optimiser's own status text + named binding constraints
   /// The design p: filled only when status == solved (never a failed or infeasible point).
   Vector design;
-  double objective = 0;   ///< objective at design (t eliminated): rms m, peak m², h2 m²
-  Vector constraints;     ///< g at design (or at the last iterate when not solved)
+  double objective = 0;  ///< objective at design (t eliminated): rms m, peak m², h2 m²
+  Vector constraints;    ///< g at design (or at the last iterate when not solved)
   std::vector<std::string> active_constraints;  ///< within tolerance of a bound (or violated)
   std::vector<std::string> active_bounds;       ///< parameters at a bound ("<name>=lower")
-  Vector last_iterate;    ///< diagnostics only: where the optimiser stopped
+  Vector last_iterate;                          ///< diagnostics only: where the optimiser stopped
   std::vector<IterationRecord> history;
   int iterations = 0;
   int n_objective_evaluations = 0;  ///< value-only response evaluations (NM: all calls)

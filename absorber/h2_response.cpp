@@ -1,7 +1,6 @@
 #include "absorber/h2_response.h"
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 
 #include "common/error.h"
@@ -94,8 +93,9 @@ double h2_response(const DesignModel& model, const Vector& p, const WhiteNoiseLo
   const Matrix C = dense_or_zero(sys.C, n) + load.spin * dense_or_zero(sys.G, n);
   const Eigen::LLT<Matrix> mllt(M);
   if (mllt.info() != Eigen::Success) {
-    throw NumericalError("H2 response: M is not positive definite (a massless DOF); condense "
-                         "it out first");
+    throw NumericalError(
+        "H2 response: M is not positive definite (a massless DOF); condense "
+        "it out first");
   }
   const Matrix minv = mllt.solve(Matrix::Identity(n, n));
   const StateSpace s = state_space(minv, K, C, load.forces);
@@ -142,8 +142,8 @@ double h2_response(const DesignModel& model, const Vector& p, const WhiteNoiseLo
     dB.bottomRows(n) = -minv * (dM * (minv * load.forces));
     // tr(Q ∂A P) = Σ (Q ∘ (∂A P)ᵀ); tr(Bᵀ Q ∂B) = Σ (Q B) ∘ ∂B.
     const Matrix dAP = dA * P;
-    (*grad)[i] = 2.0 * Q.cwiseProduct(dAP.transpose()).sum() +
-                 2.0 * (Q * s.B).cwiseProduct(dB).sum();
+    (*grad)[i] =
+        2.0 * Q.cwiseProduct(dAP.transpose()).sum() + 2.0 * (Q * s.B).cwiseProduct(dB).sum();
   }
   return J;
 }

@@ -2,7 +2,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -80,8 +79,8 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                          IpIndex, bool init_lambda, Number*) override {
+  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*, IpIndex,
+                          bool init_lambda, Number*) override {
     if (!init_x || init_z || init_lambda) return false;
     for (IpIndex i = 0; i < n; ++i) x[i] = problem_.start()[i] / sx_[i];
     return true;
@@ -121,18 +120,16 @@ class Adapter : public Ipopt::TNLP {
     });
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value,
-                             Number inf_pr, Number, Number, Number, Number, Number, Number,
-                             IpIndex, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value, Number inf_pr,
+                             Number, Number, Number, Number, Number, Number, IpIndex,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.history.push_back({iter, obj_value * sf_, inf_pr});
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, IpIndex n, const Number* x,
-                         const Number*, const Number*, IpIndex, const Number*, const Number*,
-                         Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn status, IpIndex n, const Number* x, const Number*,
+                         const Number*, IpIndex, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     solver_status = status;
     final_x = unscale(x, n);
   }
@@ -166,22 +163,38 @@ class Adapter : public Ipopt::TNLP {
 
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
-    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: converged to a locally infeasible point";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction too small";
-    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverging";
-    case Ipopt::User_Requested_Stop: return "Ipopt: stopped by callback";
-    case Ipopt::Feasible_Point_Found: return "Ipopt: feasible point found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
-    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
-    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Ipopt: maximum CPU time exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
-    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
-    case Ipopt::Invalid_Number_Detected: return "Ipopt: invalid number (NaN/Inf) in a callback";
-    default: return "Ipopt: failed";
+    case Ipopt::Solve_Succeeded:
+      return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Ipopt: solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Ipopt: converged to a locally infeasible point";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Ipopt: search direction too small";
+    case Ipopt::Diverging_Iterates:
+      return "Ipopt: iterates diverging";
+    case Ipopt::User_Requested_Stop:
+      return "Ipopt: stopped by callback";
+    case Ipopt::Feasible_Point_Found:
+      return "Ipopt: feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Ipopt: maximum number of iterations exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Ipopt: restoration phase failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Ipopt: error in step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Ipopt: maximum CPU time exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Ipopt: not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Ipopt: invalid problem definition";
+    case Ipopt::Invalid_Option:
+      return "Ipopt: invalid option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Ipopt: invalid number (NaN/Inf) in a callback";
+    default:
+      return "Ipopt: failed";
   }
 }
 
@@ -206,9 +219,9 @@ DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options)
   o.SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
   o.SetNumericValue("tol", options.tol);
   o.SetIntegerValue("max_iter", options.max_iter);
-  o.SetStringValue("nlp_scaling_method",
-                   options.scaling == IpoptScaling::typical_and_gradient ? "gradient-based"
-                                                                         : "none");
+  o.SetStringValue("nlp_scaling_method", options.scaling == IpoptScaling::typical_and_gradient
+                                             ? "gradient-based"
+                                             : "none");
   o.SetStringValue("mu_strategy", "adaptive");
   if (options.derivative_test) {
     o.SetStringValue("derivative_test", "first-order");

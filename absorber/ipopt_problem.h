@@ -19,8 +19,8 @@ enum class IpoptScaling {
 };
 
 struct IpoptOptions {
-  int print_level = 0;     ///< 0 quiet; 5 Ipopt's progress lines on stdout
-  double tol = 1e-9;       ///< Ipopt tol (on the scaled problem)
+  int print_level = 0;  ///< 0 quiet; 5 Ipopt's progress lines on stdout
+  double tol = 1e-9;    ///< Ipopt tol (on the scaled problem)
   int max_iter = 500;
   IpoptScaling scaling = IpoptScaling::typical_and_gradient;
   int limited_memory_max_history = 10;

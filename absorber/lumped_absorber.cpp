@@ -103,8 +103,9 @@ LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
     }
     if (!(a.mass > 0) || Eigen::LLT<Matrix>(a.unit_mass_matrix).info() != Eigen::Success) {
       throw InputError(SourceLocation{}, a.name + ".mass",
-                       std::to_string(a.mass) + "; expected a positive mass and a positive "
-                                                "definite mass matrix");
+                       std::to_string(a.mass) +
+                           "; expected a positive mass and a positive "
+                           "definite mass matrix");
     }
     for (const AbsorberDirection& d : a.directions) {
       if (d.attachment.size() != n) {
@@ -128,13 +129,13 @@ LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
       const bool rotational = dir.label.size() == 2 && dir.label[0] == 'r';
       if (dir.k_choice.design) {
         k_param_.back()[static_cast<size_t>(d)] = static_cast<Index>(info_.size());
-        info_.push_back(make_info(a.name + ".k_" + dir.label, rotational ? "N·m/rad" : "N/m",
-                                  dir.k, dir.k_choice));
+        info_.push_back(make_info(a.name + ".k_" + dir.label, rotational ? "N·m/rad" : "N/m", dir.k,
+                                  dir.k_choice));
       }
       if (dir.c_choice.design) {
         c_param_.back()[static_cast<size_t>(d)] = static_cast<Index>(info_.size());
-        info_.push_back(make_info(a.name + ".c_" + dir.label,
-                                  rotational ? "N·m·s/rad" : "N·s/m", dir.c, dir.c_choice));
+        info_.push_back(make_info(a.name + ".c_" + dir.label, rotational ? "N·m·s/rad" : "N·s/m",
+                                  dir.c, dir.c_choice));
       }
     }
   }
@@ -178,8 +179,8 @@ double LumpedAbsorberDesign::value(const Vector& p, Index j, Index d, Kind kind)
 void LumpedAbsorberDesign::add_direction(Index j, Index d, double s,
                                          std::vector<Triplet>& t) const {
   // T_d = [a_dᵀ, −e_uᵀ] over (base, absorber DOF u); s·T_dᵀT_d, zeros kept for the pattern.
-  const Vector& a = absorbers_[static_cast<size_t>(j)].directions[static_cast<size_t>(d)]
-                        .attachment;
+  const Vector& a =
+      absorbers_[static_cast<size_t>(j)].directions[static_cast<size_t>(d)].attachment;
   const Index u = first_dof(j) + d;
   std::vector<std::pair<Index, double>> entries;
   for (Index r = 0; r < a.size(); ++r) {

@@ -101,7 +101,7 @@ class LumpedAbsorberDesign : public DesignModel {
   Index n_dofs_ = 0;
   std::vector<ParameterInfo> info_;
   std::vector<Slot> slots_;
-  std::vector<Index> mass_param_;               ///< [absorber] → parameter index or -1
+  std::vector<Index> mass_param_;                      ///< [absorber] → parameter index or -1
   std::vector<std::vector<Index>> k_param_, c_param_;  ///< [absorber][direction] → idem
 };
 

@@ -1,11 +1,10 @@
 #include "absorber/nelder_mead.h"
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <nlopt.hpp>
 
 namespace tmdfe::absorber {
 
@@ -37,15 +36,24 @@ double objective(unsigned n, const double* z, double*, void* data) {
 
 const char* nlopt_text(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "NLopt Nelder–Mead: success";
-    case nlopt::STOPVAL_REACHED: return "NLopt Nelder–Mead: stop value reached";
-    case nlopt::FTOL_REACHED: return "NLopt Nelder–Mead: ftol reached";
-    case nlopt::XTOL_REACHED: return "NLopt Nelder–Mead: xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "NLopt Nelder–Mead: evaluation limit reached";
-    case nlopt::MAXTIME_REACHED: return "NLopt Nelder–Mead: time limit reached";
-    case nlopt::ROUNDOFF_LIMITED: return "NLopt Nelder–Mead: roundoff limited";
-    case nlopt::FORCED_STOP: return "NLopt Nelder–Mead: forced stop";
-    default: return "NLopt Nelder–Mead: failed";
+    case nlopt::SUCCESS:
+      return "NLopt Nelder–Mead: success";
+    case nlopt::STOPVAL_REACHED:
+      return "NLopt Nelder–Mead: stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "NLopt Nelder–Mead: ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "NLopt Nelder–Mead: xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "NLopt Nelder–Mead: evaluation limit reached";
+    case nlopt::MAXTIME_REACHED:
+      return "NLopt Nelder–Mead: time limit reached";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "NLopt Nelder–Mead: roundoff limited";
+    case nlopt::FORCED_STOP:
+      return "NLopt Nelder–Mead: forced stop";
+    default:
+      return "NLopt Nelder–Mead: failed";
   }
 }
 

@@ -9,10 +9,10 @@
 namespace tmdfe::absorber {
 
 struct NelderMeadOptions {
-  double xtol_rel = 1e-9;   ///< on the scaled variables p / typical
+  double xtol_rel = 1e-9;  ///< on the scaled variables p / typical
   double ftol_rel = 1e-12;
   int max_evaluations = 20000;
-  double penalty = 1e4;     ///< ρ of the quadratic penalty
+  double penalty = 1e4;  ///< ρ of the quadratic penalty
   /// Initial simplex step, relative to each start value (scaled variables).
   double initial_step = 0.1;
   /// A final point whose scaled constraint violation exceeds this is reported infeasible.

@@ -40,8 +40,7 @@ std::vector<ResponsePoint> band_points(const std::vector<double>& frequencies_hz
 }
 
 std::vector<ResponsePoint> speed_range_points(const std::vector<double>& speeds_hz,
-                                              const ComplexVector& unbalance,
-                                              bool spin_follows) {
+                                              const ComplexVector& unbalance, bool spin_follows) {
   std::vector<ResponsePoint> pts;
   const double w = 1.0 / static_cast<double>(std::max<size_t>(speeds_hz.size(), 1));
   for (double f : speeds_hz) {
@@ -62,8 +61,8 @@ std::vector<ResponsePoint> spectrum_points(const std::vector<double>& frequencie
   return pts;
 }
 
-double rms_response(const DesignModel& model, const Vector& p, const ResponseSet& set,
-                    Vector* grad, LinearAlgebra algebra) {
+double rms_response(const DesignModel& model, const Vector& p, const ResponseSet& set, Vector* grad,
+                    LinearAlgebra algebra) {
   const HarmonicOutputs h =
       harmonic_outputs(model, p, set.points, set.outputs, grad != nullptr, algebra);
   // MS = Σ_j v_j Σ_k w_k |y|²; d|y|²/dp = 2 Re(conj(y) dy/dp); dJ/dp = dMS/dp / (2J).
@@ -75,7 +74,8 @@ double rms_response(const DesignModel& model, const Vector& p, const ResponseSet
       const double w = v * set.outputs[k].weight;
       const Complex y = h.y(static_cast<Index>(k), static_cast<Index>(j));
       ms += w * std::norm(y);
-      if (grad) dms += 2.0 * w * (std::conj(y) * h.dy[j].row(static_cast<Index>(k))).real().transpose();
+      if (grad)
+        dms += 2.0 * w * (std::conj(y) * h.dy[j].row(static_cast<Index>(k))).real().transpose();
     }
   }
   const double J = std::sqrt(ms);
@@ -95,7 +95,8 @@ Vector squared_amplitudes(const DesignModel& model, const Vector& p, const Respo
     for (Index k = 0; k < no; ++k) {
       const Complex y = h.y(k, j);
       a[j * no + k] = std::norm(y);
-      if (jac) jac->row(j * no + k) = 2.0 * (std::conj(y) * h.dy[static_cast<size_t>(j)].row(k)).real();
+      if (jac)
+        jac->row(j * no + k) = 2.0 * (std::conj(y) * h.dy[static_cast<size_t>(j)].row(k)).real();
     }
   }
   return a;
@@ -128,8 +129,8 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
 
   // Constraint layout.
   if (epigraph()) {
-    n_epigraph_ = static_cast<Index>(objective_.response.points.size() *
-                                     objective_.response.outputs.size());
+    n_epigraph_ =
+        static_cast<Index>(objective_.response.points.size() * objective_.response.outputs.size());
     for (const ResponsePoint& pt : objective_.response.points) {
       for (const Output& o : objective_.response.outputs) {
         g_names_.push_back("peak[" + o.name + "@" + hz_label(pt.omega) + " Hz]");
@@ -216,8 +217,7 @@ void DesignProblem::evaluate(const Vector& x, bool gradient) {
   if (objective_.kind == ObjectiveKind::rms) {
     j_ = rms_response(model_, p, objective_.response, gradient ? &dj_ : nullptr, algebra_);
   } else if (objective_.kind == ObjectiveKind::h2) {
-    j_ = h2_response(model_, p, objective_.noise, objective_.h2_outputs,
-                     gradient ? &dj_ : nullptr);
+    j_ = h2_response(model_, p, objective_.noise, objective_.h2_outputs, gradient ? &dj_ : nullptr);
   } else {
     // Epigraph rows |y_kj|² − t.
     Matrix jac;

@@ -37,8 +37,7 @@ double rms_response(const DesignModel& model, const Vector& p, const ResponseSet
 /// |y_kj|² for every (point j, output k), k fastest (size n_outputs·n_points), and, if jac,
 /// its Jacobian (rows as the values, columns = parameters).
 Vector squared_amplitudes(const DesignModel& model, const Vector& p, const ResponseSet& set,
-                          Matrix* jac = nullptr,
-                          LinearAlgebra algebra = LinearAlgebra::automatic);
+                          Matrix* jac = nullptr, LinearAlgebra algebra = LinearAlgebra::automatic);
 
 enum class ObjectiveKind {
   rms,   ///< rms_response over `response` (m)
@@ -48,8 +47,8 @@ enum class ObjectiveKind {
 
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::rms;
-  ResponseSet response;   ///< rms, peak
-  WhiteNoiseLoad noise;   ///< h2
+  ResponseSet response;  ///< rms, peak
+  WhiteNoiseLoad noise;  ///< h2
   std::vector<Output> h2_outputs;
 };
 
@@ -129,10 +128,10 @@ class DesignProblem {
   // Cache: objective part (with t eliminated: J or |y|²), constraints, derivatives.
   Vector cached_x_, cached_grad_x_;
   bool have_values_ = false, have_gradients_ = false;
-  double j_ = 0;        ///< rms / h2 value
-  Vector g_;            ///< constraint values
-  Vector dj_;           ///< dJ/dp
-  Matrix dg_;           ///< dg/dx
+  double j_ = 0;  ///< rms / h2 value
+  Vector g_;      ///< constraint values
+  Vector dj_;     ///< dJ/dp
+  Matrix dg_;     ///< dg/dx
   int n_values_ = 0, n_gradients_ = 0;
 };
 

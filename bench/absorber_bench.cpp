@@ -53,9 +53,8 @@ solver::DynamicSystem pump_on_mounts() {
 }
 
 void print(const char* method, const DesignResult& r, const DesignProblem& p) {
-  std::printf("%-12s %-10s %6d %8d %8d %10.3f  %.9e\n", method, to_string(r.status),
-              r.iterations, r.n_objective_evaluations, r.n_gradient_evaluations,
-              r.wall_seconds, r.objective);
+  std::printf("%-12s %-10s %6d %8d %8d %10.3f  %.9e\n", method, to_string(r.status), r.iterations,
+              r.n_objective_evaluations, r.n_gradient_evaluations, r.wall_seconds, r.objective);
   if (!r.ok()) {
     std::printf("  %s\n", r.message.c_str());
     return;
@@ -108,7 +107,8 @@ int main(int argc, char** argv) {
   std::printf("%-12s %-10s %6s %8s %8s %10s  %s\n", "method", "status", "iter", "f evals",
               "g evals", "wall s", "RMS (m)");
   IpoptOptions io;
-  if (std::getenv("TMDFE_IPOPT_PRINT")) io.print_level = std::atoi(std::getenv("TMDFE_IPOPT_PRINT"));
+  if (std::getenv("TMDFE_IPOPT_PRINT"))
+    io.print_level = std::atoi(std::getenv("TMDFE_IPOPT_PRINT"));
   const DesignResult ip = optimise_ipopt(p_ip, io);
   print("Ipopt", ip, p_ip);
   DesignProblem p_nm(design, obj, {}, design.initial_design());

@@ -99,8 +99,8 @@ SpringForceDesign h2_model() {
   a.directions[0].k_choice = {true, 1e-3, 1, 0.045};
   a.directions[0].c_choice = {true, 1e-4, 0.1, 0.01};
   Matrix a3 = test::point_map(Vec3(-0.1, 0.1, 0.3));
-  LumpedAbsorber t = three_direction_absorber("tri", a3, 0.05, Vec3(0.05, 0.07, 0.09),
-                                              Vec3(0.01, 0.012, 0.014));
+  LumpedAbsorber t =
+      three_direction_absorber("tri", a3, 0.05, Vec3(0.05, 0.07, 0.09), Vec3(0.01, 0.012, 0.014));
   t.directions[1].k_choice = {true, 1e-3, 1, 0.07};
   t.directions[2].c_choice = {true, 1e-4, 0.1, 0.014};
   Mat6 body = Mat6::Zero();
@@ -230,8 +230,8 @@ TEST(DesignGradient, SquaredAmplitudesForPeakConstraintsMatchFiniteDifferences) 
     const Vector p = random_design(m, m.lumped().initial_design(), seed);
     Matrix jac;
     squared_amplitudes(m, p, set, &jac);
-    const Matrix fd = central_jacobian(
-        [&](const Vector& x) { return squared_amplitudes(m, x, set); }, p);
+    const Matrix fd =
+        central_jacobian([&](const Vector& x) { return squared_amplitudes(m, x, set); }, p);
     double worst = 0;
     for (Index r = 0; r < jac.rows(); ++r) {
       worst = std::max(worst, rel(jac.row(r).transpose(), fd.row(r).transpose()));
@@ -249,11 +249,12 @@ TEST(DesignGradient, ProblemJacobianWithEpigraphAndAmplitudeConstraints) {
   Objective obj;
   obj.kind = ObjectiveKind::peak;
   obj.response = {band_points(grid(40, 55, 6), pump_force(n)), {pump_outputs(m)[0]}};
-  AmplitudeConstraint force_limit{"spring", {band_points({47.0}, pump_force(n)),
-                                             {{"spring_force", Vector(), 0, 1.0}}}, 5.0};
-  AmplitudeConstraint abs_limit{"clearance", {band_points({45.0, 47.0}, pump_force(n)),
-                                              {{"absorber", m.lumped().absorber_dof(1, 2)}}},
-                                1e-4};
+  AmplitudeConstraint force_limit{
+      "spring", {band_points({47.0}, pump_force(n)), {{"spring_force", Vector(), 0, 1.0}}}, 5.0};
+  AmplitudeConstraint abs_limit{
+      "clearance",
+      {band_points({45.0, 47.0}, pump_force(n)), {{"absorber", m.lumped().absorber_dof(1, 2)}}},
+      1e-4};
   DesignProblem prob(m, obj, {force_limit, abs_limit}, m.lumped().initial_design());
   ASSERT_EQ(prob.n_variables(), m.n_parameters() + 1);
   ASSERT_EQ(prob.n_constraints(), 6 + 1 + 2);
@@ -293,8 +294,7 @@ TEST(DesignGradient, H2MatchesFiniteDifferencesWithGyroscopics) {
     EXPECT_LT(e, 1e-6) << seed;
     std::printf("[ measured ] H2 gradient seed %u: rel. error %.2e\n", seed, e);
   }
-  EXPECT_THROW(h2_response(test_model(true), m.lumped().initial_design(), load, outs),
-               InputError);
+  EXPECT_THROW(h2_response(test_model(true), m.lumped().initial_design(), load, outs), InputError);
 }
 
 TEST(Lyapunov, BartelsStewartMatchesKroneckerForm) {
@@ -367,8 +367,8 @@ TEST(DesignGradient, IpoptDerivativeCheckerReportsNoErrors) {
   const Index n = m.n_dofs();
   Objective rms;
   rms.response = {band_points(grid(30, 60, 16), pump_force(n)), pump_outputs(m)};
-  AmplitudeConstraint limit{"spring", {band_points({47.0}, pump_force(n)),
-                                       {{"spring_force", Vector(), 0, 1.0}}}, 5.0};
+  AmplitudeConstraint limit{
+      "spring", {band_points({47.0}, pump_force(n)), {{"spring_force", Vector(), 0, 1.0}}}, 5.0};
   Objective peak;
   peak.kind = ObjectiveKind::peak;
   peak.response = {band_points(grid(40, 55, 8), pump_force(n)), {pump_outputs(m)[0]}};
@@ -380,8 +380,7 @@ TEST(DesignGradient, IpoptDerivativeCheckerReportsNoErrors) {
     o.max_iter = 0;
     const DesignResult r = optimise_ipopt(prob, o);
     EXPECT_NE(r.log.find("Starting derivative checker"), std::string::npos) << r.log;
-    EXPECT_NE(r.log.find("No errors detected by derivative checker."), std::string::npos)
-        << r.log;
+    EXPECT_NE(r.log.find("No errors detected by derivative checker."), std::string::npos) << r.log;
   }
 }
 

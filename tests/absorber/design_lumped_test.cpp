@@ -36,8 +36,8 @@ TEST(LumpedAbsorber, DerivativesEqualDifferencesForEveryParameterKind) {
   a6.setIdentity();
   Mat6 body = Mat6::Zero();
   body.diagonal() << 0.65, 0.65, 0.65, 1e-3, 2e-3, 3e-3;
-  LumpedAbsorber rb = rigid_body_absorber("body", a6, body, Vec6::Constant(1e4),
-                                          Vec6::Constant(5.0));
+  LumpedAbsorber rb =
+      rigid_body_absorber("body", a6, body, Vec6::Constant(1e4), Vec6::Constant(5.0));
   rb.mass_choice = {true, 0.1, 2.0, 0.65};
   for (int dd : {0, 4}) {
     rb.directions[static_cast<size_t>(dd)].k_choice = {true, 1e2, 1e6, 1e4};
@@ -72,8 +72,9 @@ TEST(LumpedAbsorber, DerivativesEqualDifferencesForEveryParameterKind) {
     EXPECT_LT(diff(s1.K, s0.K, di.K), 1e-9) << i;
     EXPECT_LT(diff(s1.M, s0.M, di.M), 1e-9) << i;
     EXPECT_LT(diff(s1.C, s0.C, di.C), 1e-9) << i;
-    EXPECT_GT(Matrix(di.K).norm() + Matrix(di.M).norm() +
-                  (di.C.rows() ? Matrix(di.C).norm() : 0.0), 0.0) << i;
+    EXPECT_GT(Matrix(di.K).norm() + Matrix(di.M).norm() + (di.C.rows() ? Matrix(di.C).norm() : 0.0),
+              0.0)
+        << i;
   }
 }
 

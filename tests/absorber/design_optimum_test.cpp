@@ -48,10 +48,11 @@ TEST(DesignOptimum, PeakOfUndampedPrimaryGivesDenHartogWithinOnePercent) {
   ASSERT_TRUE(r.ok()) << r.message;
   const Tuning t = tuning_of(r.design, m);
   const double f_dh = 1 / (1 + mu), z_dh = std::sqrt(3 * mu / (8 * (1 + mu)));
-  std::printf("[ measured ] H-inf: f = %.6f (Den Hartog %.6f, %+.3f %%), zeta_a = %.6f "
-              "(%.6f, %+.3f %%), peak %.4f, %d iterations\n",
-              t.f, f_dh, 100 * (t.f / f_dh - 1), t.zeta, z_dh, 100 * (t.zeta / z_dh - 1),
-              std::sqrt(r.objective), r.iterations);
+  std::printf(
+      "[ measured ] H-inf: f = %.6f (Den Hartog %.6f, %+.3f %%), zeta_a = %.6f "
+      "(%.6f, %+.3f %%), peak %.4f, %d iterations\n",
+      t.f, f_dh, 100 * (t.f / f_dh - 1), t.zeta, z_dh, 100 * (t.zeta / z_dh - 1),
+      std::sqrt(r.objective), r.iterations);
   EXPECT_NEAR(t.f, f_dh, 0.01 * f_dh);
   EXPECT_NEAR(t.zeta, z_dh, 0.01 * z_dh);
   // The true minimax peak (benchmarks.md: 6.408; Den Hartog's estimate √(1 + 2/μ) = 6.403).
@@ -122,9 +123,9 @@ TEST(DesignOptimum, ContradictoryLimitIsReportedInfeasibleWithConstraintNamed) {
   const std::vector<ResponsePoint> tone =
       band_points({w0 / two_pi()}, test::unit(2, 0).cast<Complex>());
   Objective obj;
-  obj.response = {band_points(grid(0.8 / two_pi(), 1.5 / two_pi(), 30),
-                              test::unit(2, 0).cast<Complex>()),
-                  {{"x1", test::unit(2, 0)}}};
+  obj.response = {
+      band_points(grid(0.8 / two_pi(), 1.5 / two_pi(), 30), test::unit(2, 0).cast<Complex>()),
+      {{"x1", test::unit(2, 0)}}};
   // Within the bounds |x₁(ω₀)| ≥ ~0.1; the limit asks for 1e-3.
   AmplitudeConstraint clearance{"clearance", {tone, {{"x1", test::unit(2, 0)}}}, 1e-3};
   DesignProblem prob(d, obj, {clearance}, d.initial_design());
@@ -153,8 +154,8 @@ TEST(DesignOptimum, StudyRigIpoptAndNelderMeadReachTheSameOptimum) {
   const char* label[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
     const AbsorberTuning t = tuning(m, w, 1.0, 0.05);
-    LumpedAbsorber a = single_absorber(std::string("tmd_") + label[d], label[d],
-                                       test::unit(6, d), m, t.k, t.c);
+    LumpedAbsorber a =
+        single_absorber(std::string("tmd_") + label[d], label[d], test::unit(6, d), m, t.k, t.c);
     a.directions[0].k_choice = {true, 0.2 * t.k, 5 * t.k, t.k};
     a.directions[0].c_choice = {true, 0.01 * t.c, 50 * t.c, t.c};
     abs.push_back(a);
@@ -174,11 +175,12 @@ TEST(DesignOptimum, StudyRigIpoptAndNelderMeadReachTheSameOptimum) {
   ASSERT_TRUE(ip.ok()) << ip.message;
   const DesignResult nm = optimise_nelder_mead(prob);
   ASSERT_TRUE(nm.ok()) << nm.message;
-  std::printf("[ measured ] study rig: Ipopt %.9e m (%d it, %d f, %d grad), NM %.9e m (%d "
-              "evals), rel. diff %.2e\n",
-              ip.objective, ip.iterations, ip.n_objective_evaluations,
-              ip.n_gradient_evaluations, nm.objective, nm.n_objective_evaluations,
-              std::abs(ip.objective - nm.objective) / ip.objective);
+  std::printf(
+      "[ measured ] study rig: Ipopt %.9e m (%d it, %d f, %d grad), NM %.9e m (%d "
+      "evals), rel. diff %.2e\n",
+      ip.objective, ip.iterations, ip.n_objective_evaluations, ip.n_gradient_evaluations,
+      nm.objective, nm.n_objective_evaluations,
+      std::abs(ip.objective - nm.objective) / ip.objective);
   for (Index i = 0; i < 6; ++i) {
     std::printf("[ measured ]   %s: Ipopt %.6g, NM %.6g\n", prob.variable_names()[i].c_str(),
                 ip.design[i], nm.design[i]);
@@ -216,9 +218,9 @@ TEST(DesignOptimum, CallbackExceptionIsRethrownAfterTheSolve) {
   ThrowingDesign t(d);
   t.first_ = start.k;
   Objective obj;
-  obj.response = {band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20),
-                              test::unit(2, 0).cast<Complex>()),
-                  {{"x1", test::unit(2, 0)}}};
+  obj.response = {
+      band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20), test::unit(2, 0).cast<Complex>()),
+      {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(t, obj, {}, d.initial_design());
   EXPECT_THROW(optimise_ipopt(prob), InputError);
   EXPECT_THROW(optimise_nelder_mead(prob), InputError);
@@ -231,9 +233,9 @@ TEST(DesignOptimum, IterationLimitIsAFailureNotADesign) {
   const AbsorberTuning start = tuning(m, 1.0, 0.8, 0.1);
   const LumpedAbsorberDesign d = test::sdof_with_tmd(1, 1, m, start.k, start.c, 0.3, 3.0);
   Objective obj;
-  obj.response = {band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20),
-                              test::unit(2, 0).cast<Complex>()),
-                  {{"x1", test::unit(2, 0)}}};
+  obj.response = {
+      band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20), test::unit(2, 0).cast<Complex>()),
+      {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(d, obj, {}, d.initial_design());
   IpoptOptions o;
   o.max_iter = 2;
