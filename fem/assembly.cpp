@@ -1,7 +1,11 @@
 #include "fem/assembly.h"
 
+#include <algorithm>
+#include <span>
+
 #include "fem/beam_element.h"
 #include "fem/mass_element.h"
+#include "fem/shell_element.h"
 #include "fem/spring_element.h"
 
 namespace tmdfe::fem {
@@ -10,53 +14,167 @@ namespace {
 
 enum Which { kK, kM, kC, kKh, kG, kCount };
 
-/// Triplet lists of the five global matrices. Every element adds every entry of its block to
-/// all five lists (0 where a matrix has none), so the assembled matrices share one pattern.
-struct Triplets {
-  std::array<std::vector<Triplet>, kCount> t;
+/// Calls fn(nodes) for the node list of every element, spring, mass and rotor.
+template <typename F>
+void for_each_node_list(const Model& model, F&& fn) {
+  for (const Beam& e : model.beams) fn(std::array<Index, 2>{e.n1, e.n2});
+  for (const Shell& s : model.shells) {
+    fn(std::span<const Index>(s.nodes.data(), static_cast<std::size_t>(s.n_nodes())));
+  }
+  for (const PointMass& p : model.masses) fn(std::array<Index, 1>{p.node});
+  for (const Rotor& r : model.rotors) fn(std::array<Index, 1>{r.node});
+  for (const Spring& s : model.springs) {
+    if (s.n2 < 0) {
+      fn(std::array<Index, 1>{s.n1});
+    } else {
+      fn(std::array<Index, 2>{s.n1, s.n2});
+    }
+  }
+}
 
+/// The five global matrices on one pattern, built once from the node graph (every pair of
+/// nodes sharing an element gets a full 6×6 block, explicit zeros included), then element
+/// blocks are scattered straight into the value arrays. Memory is the five matrices plus the
+/// node adjacency, with no triplet lists (which cost 5 × 24 bytes per element entry).
+class Scatter {
+ public:
+  explicit Scatter(const Model& model) : n_nodes_(model.mesh.n_nodes()), adj_(n_nodes_) {
+    for_each_node_list(model, [&](const auto& nodes) {
+      for (Index a : nodes) {
+        for (Index b : nodes) adj_[b].push_back(a);
+      }
+    });
+    Index nnz = 0;
+    for (auto& a : adj_) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+      nnz += kDofsPerNode * kDofsPerNode * static_cast<Index>(a.size());
+    }
+    const Index n = kDofsPerNode * n_nodes_;
+    std::vector<Index> outer(n + 1), inner(nnz);
+    std::vector<double> zeros(nnz, 0.0);
+    Index pos = 0;
+    for (Index j = 0; j < n_nodes_; ++j) {
+      for (int c = 0; c < kDofsPerNode; ++c) {
+        outer[kDofsPerNode * j + c] = pos;
+        for (Index i : adj_[j]) {
+          for (int r = 0; r < kDofsPerNode; ++r) inner[pos++] = dof_index(i, r);
+        }
+      }
+    }
+    outer[n] = pos;
+    const Eigen::Map<const SparseMatrix> pattern(n, n, nnz, outer.data(), inner.data(),
+                                                 zeros.data());
+    for (auto& m : mats_) m = pattern;
+  }
+
+  /// Adds the element blocks (nullptr: nothing for that matrix) for the given nodes.
   template <int N>
   void add(const std::array<Index, N / kDofsPerNode>& nodes,
            const std::array<const Eigen::Matrix<double, N, N>*, kCount>& blocks) {
-    for (int a = 0; a < N; ++a) {
-      const Index ga = dof_index(nodes[a / kDofsPerNode], a % kDofsPerNode);
-      for (int b = 0; b < N; ++b) {
-        const Index gb = dof_index(nodes[b / kDofsPerNode], b % kDofsPerNode);
-        for (int w = 0; w < kCount; ++w) t[w].emplace_back(ga, gb, blocks[w] ? (*blocks[w])(a, b) : 0.0);
+    constexpr int nn = N / kDofsPerNode;
+    for (int b = 0; b < nn; ++b) {
+      const std::vector<Index>& col_nodes = adj_[nodes[b]];
+      for (int a = 0; a < nn; ++a) {
+        const Index rank = static_cast<Index>(
+            std::lower_bound(col_nodes.begin(), col_nodes.end(), nodes[a]) - col_nodes.begin());
+        for (int cb = 0; cb < kDofsPerNode; ++cb) {
+          const Index col = dof_index(nodes[b], cb);
+          const Index base = mats_[0].outerIndexPtr()[col] + kDofsPerNode * rank;
+          for (int w = 0; w < kCount; ++w) {
+            if (!blocks[w]) continue;
+            double* v = mats_[w].valuePtr() + base;
+            for (int ca = 0; ca < kDofsPerNode; ++ca) {
+              v[ca] += (*blocks[w])(kDofsPerNode * a + ca, kDofsPerNode * b + cb);
+            }
+          }
+        }
       }
     }
   }
+
+  GlobalMatrices release() {
+    return {std::move(mats_[kK]), std::move(mats_[kM]), std::move(mats_[kC]),
+            std::move(mats_[kKh]), std::move(mats_[kG])};
+  }
+
+ private:
+  Index n_nodes_;
+  std::vector<std::vector<Index>> adj_;  ///< sorted neighbour nodes (itself included)
+  std::array<SparseMatrix, kCount> mats_;
 };
+
+/// A ← Tᵀ A T for rigid arms from the nodes to the beam ends: per node T = [I, −skew(o); 0, I]
+/// (u_end = u + θ × o).
+void apply_beam_offsets(const Vec3& o1, const Vec3& o2, Mat12& A) {
+  Mat12 T = Mat12::Identity();
+  T.block<3, 3>(0, 3) = -skew(o1);
+  T.block<3, 3>(6, 9) = -skew(o2);
+  A = T.transpose() * A * T;
+}
+
+/// Adds a shell's K, M, C, K_h (Rayleigh α M + β K, loss factor η K) through the scatter.
+template <int N>
+void add_shell(const Model& model, const Shell& s, Scatter& sc) {
+  using Mat = Eigen::Matrix<double, 6 * N, 6 * N>;
+  std::array<Vec3, N> x;
+  std::array<Index, N> nodes;
+  for (int i = 0; i < N; ++i) {
+    nodes[i] = s.nodes[i];
+    x[i] = model.mesh.x(s.nodes[i]);
+  }
+  Mat ke, me, ce, he;
+  if constexpr (N == 4) {
+    shell_quad_stiffness(x, s.thickness, s.material, s.offset, ke);
+    shell_quad_mass(x, s.thickness, s.material, s.offset, me);
+  } else {
+    shell_tri_stiffness(x, s.thickness, s.material, s.offset, ke);
+    shell_tri_mass(x, s.thickness, s.material, s.offset, me);
+  }
+  const bool damped = s.rayleigh_alpha != 0 || s.rayleigh_beta != 0;
+  if (damped) ce = s.rayleigh_alpha * me + s.rayleigh_beta * ke;
+  if (s.loss_factor != 0) he = s.loss_factor * ke;
+  sc.add<6 * N>(nodes, {&ke, &me, damped ? &ce : nullptr, s.loss_factor != 0 ? &he : nullptr,
+                        nullptr});
+}
 
 }  // namespace
 
 GlobalMatrices assemble(const Model& model) {
-  const Index n = model.n_dofs();
-  Triplets tr;
-  const std::size_t estimate = 144 * (model.beams.size() + model.springs.size()) +
-                               36 * (model.masses.size() + model.rotors.size());
-  for (auto& t : tr.t) t.reserve(estimate);
+  Scatter sc(model);
 
   Mat12 ke, me, ce, he;
   for (const Beam& e : model.beams) {
-    const Vec3& x1 = model.mesh.x(e.n1);
-    const Vec3& x2 = model.mesh.x(e.n2);
+    const bool eccentric = (e.offset1.array() != 0.0).any() || (e.offset2.array() != 0.0).any();
+    const Vec3 x1 = model.mesh.x(e.n1) + e.offset1;
+    const Vec3 x2 = model.mesh.x(e.n2) + e.offset2;
     beam_stiffness(x1, x2, e.up, e.section, e.material, ke);
     beam_mass(x1, x2, e.up, e.section, e.material, me);
+    if (eccentric) {
+      apply_beam_offsets(e.offset1, e.offset2, ke);
+      apply_beam_offsets(e.offset1, e.offset2, me);
+    }
     const bool damped = e.rayleigh_alpha != 0 || e.rayleigh_beta != 0;
     if (damped) ce = e.rayleigh_alpha * me + e.rayleigh_beta * ke;
     if (e.loss_factor != 0) he = e.loss_factor * ke;
-    tr.add<12>({e.n1, e.n2}, {&ke, &me, damped ? &ce : nullptr,
+    sc.add<12>({e.n1, e.n2}, {&ke, &me, damped ? &ce : nullptr,
                               e.loss_factor != 0 ? &he : nullptr, nullptr});
+  }
+  for (const Shell& s : model.shells) {
+    if (s.is_triangle()) {
+      add_shell<3>(model, s, sc);
+    } else {
+      add_shell<4>(model, s, sc);
+    }
   }
   for (const PointMass& p : model.masses) {
     const Mat6 m6 = mass_matrix(p.mass, p.inertia, p.offset);
-    tr.add<6>({p.node}, {nullptr, &m6, nullptr, nullptr, nullptr});
+    sc.add<6>({p.node}, {nullptr, &m6, nullptr, nullptr, nullptr});
   }
   for (const Rotor& r : model.rotors) {
     Mat6 g6 = Mat6::Zero();
     g6.block<3, 3>(3, 3) = -r.polar_inertia * skew(r.axis);
-    tr.add<6>({r.node}, {nullptr, nullptr, nullptr, nullptr, &g6});
+    sc.add<6>({r.node}, {nullptr, nullptr, nullptr, nullptr, &g6});
   }
   for (const Spring& s : model.springs) {
     if (s.n2 < 0) {
@@ -64,24 +182,17 @@ GlobalMatrices assemble(const Model& model) {
       ground_spring_matrix(model.mesh.x(s.n1), s.location, s.frame, s.k, k6);
       ground_spring_matrix(model.mesh.x(s.n1), s.location, s.frame, s.c, c6);
       h6 = s.loss_factor * k6;
-      tr.add<6>({s.n1}, {&k6, nullptr, &c6, &h6, nullptr});
+      sc.add<6>({s.n1}, {&k6, nullptr, &c6, &h6, nullptr});
     } else {
       const Vec3& x1 = model.mesh.x(s.n1);
       const Vec3& x2 = model.mesh.x(s.n2);
       spring_matrix(x1, x2, s.location, s.frame, s.k, ke);
       spring_matrix(x1, x2, s.location, s.frame, s.c, ce);
       he = s.loss_factor * ke;
-      tr.add<12>({s.n1, s.n2}, {&ke, nullptr, &ce, &he, nullptr});
+      sc.add<12>({s.n1, s.n2}, {&ke, nullptr, &ce, &he, nullptr});
     }
   }
-
-  GlobalMatrices g;
-  std::array<SparseMatrix*, kCount> out = {&g.K, &g.M, &g.C, &g.Kh, &g.G};
-  for (int w = 0; w < kCount; ++w) {
-    out[w]->resize(n, n);
-    out[w]->setFromTriplets(tr.t[w].begin(), tr.t[w].end());
-  }
-  return g;
+  return sc.release();
 }
 
 }  // namespace tmdfe::fem
