@@ -25,6 +25,9 @@ Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
 
   std::vector<char> used(n_nodes, 0);
   for (const Beam& e : model.beams) used[e.n1] = used[e.n2] = 1;
+  for (const Shell& s : model.shells) {
+    for (int i = 0; i < s.n_nodes(); ++i) used[s.nodes[i]] = 1;
+  }
   for (const PointMass& p : model.masses) used[p.node] = 1;
   for (const Spring& s : model.springs) {
     used[s.n1] = 1;

@@ -2,6 +2,7 @@
 /// Hand-written: no maintained C++ library offers shell element matrices on their own.
 #include "fem/shell_element.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fem/mass_element.h"
@@ -247,6 +248,9 @@ Point<3> tri_point(const TriGeom& g, const std::array<double, 3>& L) {
   return p;
 }
 
+/// Shear stabilisation constant α of the triangle (see shell_tri_stiffness).
+constexpr double kTriShearAlpha = 0.1;
+
 /// The edge-midpoint rule (exact for quadratics), weights A/3.
 constexpr std::array<std::array<double, 3>, 3> kTriPoints = {
     {{0.5, 0.5, 0.0}, {0.0, 0.5, 0.5}, {0.5, 0.0, 0.5}}};
@@ -378,8 +382,17 @@ void shell_tri_stiffness(const std::array<Vec3, 3>& x, double t, const Material&
                          double offset, Mat18& K, const ShellOptions& opts) {
   const Flat<3> f = flatten<3>(x, offset);
   const TriGeom g = tri_geom(f);
-  const Rigidities r = rigidities(mat, t, opts);
+  Rigidities r = rigidities(mat, t, opts);
   const Eigen::Matrix<double, 3, 18> A = mitc3_alpha(f, g);
+  // Stabilised shear (Lyly, Stenberg & Vihinen 1993; Pitkäranta 1988): κGt · t²/(t² + α h²)
+  // with h the longest edge. Linear rotations with the MITC3 shear field alone still lock
+  // partly in the thin limit; the factor removes that and tends to 1 for thick plates.
+  double h2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int b = (k + 1) % 3;
+    h2 = std::max(h2, std::pow(f.x[b] - f.x[k], 2) + std::pow(f.y[b] - f.y[k], 2));
+  }
+  if (opts.mitc_shear) r.ds *= t * t / (t * t + kTriShearAlpha * h2);
   // Membrane and bending strains are constant; shear and drilling take the 3-point rule.
   const Point<3> c = tri_point(g, {1.0 / 3, 1.0 / 3, 1.0 / 3});
   const Row3<3> Bm = membrane_b<3>(c), Bb = bending_b<3>(c);

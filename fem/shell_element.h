@@ -11,7 +11,9 @@
 ///   with the same points as the membrane so that no spurious zero-energy mode appears;
 /// - transverse shear with shear correction 5/6: MITC4 (Bathe & Dvorkin 1986) tying of the
 ///   covariant shear strains at the edge midpoints; MITC3 (Lee & Bathe 2004) = constant
-///   tangential shear along each edge (the lowest-order rotated Raviart–Thomas field);
+///   tangential shear along each edge (the lowest-order rotated Raviart–Thomas field), with
+///   the triangle's shear rigidity stabilised by t²/(t² + 0.1 h²) (Lyly, Stenberg & Vihinen
+///   1993), h its longest edge: without it the triangle still locks partly when thin;
 /// - warped quads: the element is built flat on the mean plane (normal (x₃−x₁)×(x₄−x₂)) and
 ///   each node is joined to its projection by a rigid link of length −zᵢ along n, so rigid
 ///   motions of the warped element stay stress-free (MacNeal's rigid-link warping correction);
