@@ -31,9 +31,10 @@ double unit_uniform(std::mt19937& gen) { return 2.0 * (gen() / 4294967295.0) - 1
 
 }  // namespace
 
-StructuredGrid rectangular_plate(Mesh& mesh, const Vec3& origin, const Vec3& edge_a,
+StructuredGrid rectangular_plate(Mesh& mesh, const Vec3& origin_in, const Vec3& edge_a,
                                  const Vec3& edge_b, int nx, int ny, const PlateOptions& opts) {
   TMDFE_ASSERT(nx >= 1 && ny >= 1);
+  const Vec3 origin = origin_in;  // may refer to a mesh coordinate (see beam_line)
   StructuredGrid g;
   g.nx = nx;
   g.ny = ny;
@@ -71,8 +72,11 @@ StructuredGrid cylindrical_panel(Mesh& mesh, double radius, double x0, double le
   return g;
 }
 
-LineMesh beam_line(Mesh& mesh, const Vec3& a, const Vec3& b, int n, Index first, Index last) {
+LineMesh beam_line(Mesh& mesh, const Vec3& a_in, const Vec3& b_in, int n, Index first,
+                   Index last) {
   TMDFE_ASSERT(n >= 1);
+  // Copies: a and b may be references into the mesh's own coordinates, which add_node moves.
+  const Vec3 a = a_in, b = b_in;
   LineMesh l;
   for (int i = 0; i <= n; ++i) {
     if (i == 0 && first >= 0) {
