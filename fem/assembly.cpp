@@ -38,7 +38,9 @@ void for_each_node_list(const Model& model, F&& fn) {
 /// node adjacency, with no triplet lists (which cost 5 × 24 bytes per element entry).
 class Scatter {
  public:
-  explicit Scatter(const Model& model) : n_nodes_(model.mesh.n_nodes()), adj_(n_nodes_) {
+  /// Builds the pattern into the caller's matrices (filled in place: no copy on return).
+  Scatter(const Model& model, GlobalMatrices& g)
+      : n_nodes_(model.mesh.n_nodes()), adj_(n_nodes_), mats_{&g.K, &g.M, &g.C, &g.Kh, &g.G} {
     for_each_node_list(model, [&](const auto& nodes) {
       for (Index a : nodes) {
         for (Index b : nodes) adj_[b].push_back(a);
@@ -65,7 +67,7 @@ class Scatter {
     outer[n] = pos;
     const Eigen::Map<const SparseMatrix> pattern(n, n, nnz, outer.data(), inner.data(),
                                                  zeros.data());
-    for (auto& m : mats_) m = pattern;
+    for (SparseMatrix* m : mats_) *m = pattern;
   }
 
   /// Adds the element blocks (nullptr: nothing for that matrix) for the given nodes.
@@ -80,10 +82,10 @@ class Scatter {
             std::lower_bound(col_nodes.begin(), col_nodes.end(), nodes[a]) - col_nodes.begin());
         for (int cb = 0; cb < kDofsPerNode; ++cb) {
           const Index col = dof_index(nodes[b], cb);
-          const Index base = mats_[0].outerIndexPtr()[col] + kDofsPerNode * rank;
+          const Index base = mats_[0]->outerIndexPtr()[col] + kDofsPerNode * rank;
           for (int w = 0; w < kCount; ++w) {
             if (!blocks[w]) continue;
-            double* v = mats_[w].valuePtr() + base;
+            double* v = mats_[w]->valuePtr() + base;
             for (int ca = 0; ca < kDofsPerNode; ++ca) {
               v[ca] += (*blocks[w])(kDofsPerNode * a + ca, kDofsPerNode * b + cb);
             }
@@ -93,15 +95,10 @@ class Scatter {
     }
   }
 
-  GlobalMatrices release() {
-    return {std::move(mats_[kK]), std::move(mats_[kM]), std::move(mats_[kC]),
-            std::move(mats_[kKh]), std::move(mats_[kG])};
-  }
-
  private:
   Index n_nodes_;
   std::vector<std::vector<Index>> adj_;  ///< sorted neighbour nodes (itself included)
-  std::array<SparseMatrix, kCount> mats_;
+  std::array<SparseMatrix*, kCount> mats_;
 };
 
 /// A ← Tᵀ A T for rigid arms from the nodes to the beam ends: per node T = [I, −skew(o); 0, I]
@@ -141,7 +138,8 @@ void add_shell(const Model& model, const Shell& s, Scatter& sc) {
 }  // namespace
 
 GlobalMatrices assemble(const Model& model) {
-  Scatter sc(model);
+  GlobalMatrices g;
+  Scatter sc(model, g);
 
   Mat12 ke, me, ce, he;
   for (const Beam& e : model.beams) {
@@ -192,7 +190,7 @@ GlobalMatrices assemble(const Model& model) {
       sc.add<12>({s.n1, s.n2}, {&ke, nullptr, &ce, &he, nullptr});
     }
   }
-  return sc.release();
+  return g;
 }
 
 }  // namespace tmdfe::fem
