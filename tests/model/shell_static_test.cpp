@@ -199,7 +199,7 @@ TEST(Loads, GravityResultantIsTotalWeightAndPressureIsPA) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(R.col(k).dot(f), mass * acc(k), 1e-9 * mass * 10);
   const Vector fp = fem::pressure_load(p.model, std::vector<double>(p.model.shells.size(), 250.0));
   EXPECT_NEAR(R.col(2).dot(fp), 250.0 * 3.0, 1e-9);
-  EXPECT_NEAR(R.col(0).norm() * 0 + R.col(0).dot(fp), 0.0, 1e-9);
+  EXPECT_NEAR(R.col(0).dot(fp), 0.0, 1e-9);  // no in-plane resultant
   // Moment about x of a uniform pressure on [0,2]×[0,1.5]: ∫ y p dA = p · A · 0.75.
   EXPECT_NEAR(R.col(3).dot(fp), 250.0 * 3.0 * 0.75, 1e-9);
 }
