@@ -417,6 +417,12 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
 
 ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& opts) {
   TMDFE_ASSERT(K.rows() == K.cols() && M.rows() == K.rows() && M.cols() == K.cols());
+  if (K.rows() == 0) {
+    ModalResult res;
+    res.status = ModalStatus::factorization_failed;
+    res.message = "the system has no degrees of freedom";
+    return res;
+  }
   // Small models: the whole spectrum densely (Lanczos needs nev < n; this costs microseconds).
   if (K.rows() <= opts.dense_limit) return solve_modes_dense(K, M, opts);
   TMDFE_ASSERT(K.rows() >= 2);

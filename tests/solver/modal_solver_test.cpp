@@ -494,3 +494,11 @@ TEST(ParticipationFactors, RigidModeCarriesTheWholeMass) {
 
 }  // namespace
 }  // namespace tmdfe::solver
+
+namespace tmdfe::solver::test {
+TEST(ModalSolverEmpty, EmptySystemIsReportedNotCrashed) {
+  const ModalResult r = solve_modes(SparseMatrix(0, 0), SparseMatrix(0, 0), ModalOptions{});
+  EXPECT_EQ(r.status, ModalStatus::factorization_failed);
+  EXPECT_EQ(r.message, "the system has no degrees of freedom");
+}
+}  // namespace tmdfe::solver::test
