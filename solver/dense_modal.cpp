@@ -84,10 +84,11 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
   res.relative_residuals.resize(m);
   const Matrix Ld = llt.matrixL();
   for (Index j = 0; j < m; ++j) {
-    const double theta = es.eigenvalues()(pick[j]);
-    const double lambda = sigma + 1.0 / theta;
     Vector phi = Ld.transpose().triangularView<Eigen::Upper>().solve(es.eigenvectors().col(pick[j]));
     phi /= std::sqrt(phi.dot(M * phi));
+    // The Rayleigh quotient φᵀKφ (φᵀMφ = 1), not σ + 1/θ: the latter loses the digits of λ
+    // that 1/θ shares with σ when |σ| ≪ λ (a light bar under a heavy tip: 2e-5 relative).
+    const double lambda = phi.dot(K * phi);
     Index big = 0;
     phi.cwiseAbs().maxCoeff(&big);
     if (phi(big) < 0) phi = -phi;

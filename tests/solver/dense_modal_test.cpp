@@ -9,6 +9,23 @@
 namespace tmdfe::solver {
 namespace {
 
+TEST(DenseModes, LightSpringHeavyTipKeepsAllDigitsOfTheLowMode) {
+  // Two DOFs: a stiff, nearly massless spring element (k1, m1) in series with a soft spring
+  // (k2) carrying a heavy tip mass m2: the automatic shift scales with k1/m1, far above λ₁.
+  const double k1 = 1e7, m1 = 1e-6, k2 = 2e4, m2 = 0.65;
+  const SparseMatrix K = test::from_triplets(2, {{0, 0, k1 + k2}, {0, 1, -k2}, {1, 0, -k2}, {1, 1, k2}});
+  const SparseMatrix M = test::from_triplets(2, {{0, 0, m1}, {1, 1, m2}});
+  ModalOptions opt;
+  opt.n_modes = 2;
+  const ModalResult r = solve_modes(K, M, opt);
+  ASSERT_EQ(r.status, ModalStatus::success);
+  // det(K − λM) = 0: m1 m2 λ² − (m1 k2 + m2 (k1 + k2)) λ + k1 k2 = 0; the small root by the
+  // cancellation-free form 2c / (b + √(b² − 4ac)).
+  const double a = m1 * m2, b = m1 * k2 + m2 * (k1 + k2), c = k1 * k2;
+  const double lambda1 = 2 * c / (b + std::sqrt(b * b - 4 * a * c));
+  EXPECT_NEAR(r.eigenvalues(0), lambda1, 1e-12 * lambda1);
+}
+
 TEST(DenseModes, AgreesWithLanczosOnAGrid) {
   const auto [K, M] = test::grid_problem(12, 12, 0.1, 0.12, 7u);  // 144 DOF
   ModalOptions dense, lanczos;
