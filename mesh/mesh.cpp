@@ -26,6 +26,13 @@ std::optional<Index> Mesh::find(const std::string& name) const {
   return it->second;
 }
 
+void Mesh::add_alias(const std::string& name, Index node) {
+  TMDFE_ASSERT(node >= 0 && node < n_nodes());
+  TMDFE_ASSERT(!name.empty() && !by_name_.count(name));
+  by_name_[name] = node;
+  if (names_[node].empty()) names_[node] = name;
+}
+
 void Mesh::add_set(const std::string& name, std::vector<Index> nodes) {
   sets_[name] = std::move(nodes);
 }

@@ -20,6 +20,9 @@ class Mesh {
   /// Name of a node: its given name, or "#<index>" for generated nodes.
   std::string node_label(Index node) const;
   std::optional<Index> find(const std::string& name) const;
+  /// Gives an existing node one more name (found by `find`); a node without a name takes it
+  /// as its label too. The name must be new.
+  void add_alias(const std::string& name, Index node);
 
   void add_set(const std::string& name, std::vector<Index> nodes);
   const std::vector<Index>* find_set(const std::string& name) const;

@@ -6,7 +6,7 @@
 
 namespace tmdfe::study {
 
-namespace {
+namespace detail {
 
 fem::SectionProperties section_properties(const SectionDef& s, double nu) {
   switch (s.shape) {
@@ -19,6 +19,12 @@ fem::SectionProperties section_properties(const SectionDef& s, double nu) {
   }
   return {};
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::section_properties;
 
 std::string member_label(const MemberDef& m, std::size_t i) {
   return m.name.empty() ? "members[" + std::to_string(i) + "]" : m.name;
@@ -42,6 +48,9 @@ BuiltModel build_model(const Case& c) {
   };
 
   for (const auto& [name, node] : c.nodes) add_node(node.x, name, node.where, "nodes." + name);
+  detail::add_platforms_and_meshes(c, out);
+  detail::add_nearest_nodes(c, out);
+  const Index n_before_bodies = mesh.n_nodes();
   for (const auto& [name, body] : c.bodies) {
     const Index ref = add_node(body.cg, name, body.where, "bodies." + name);
     model.masses.push_back({ref, body.mass, body.inertia, Vec3::Zero()});
@@ -53,6 +62,7 @@ BuiltModel build_model(const Case& c) {
     }
   }
 
+  const std::size_t body_nodes = static_cast<std::size_t>(mesh.n_nodes() - n_before_bodies);
   for (std::size_t i = 0; i < c.members.size(); ++i) {
     const MemberDef& m = c.members[i];
     const MaterialDef& mdef = c.materials.at(m.material);
@@ -94,6 +104,17 @@ BuiltModel build_model(const Case& c) {
     s.loss_factor = d.loss_factor;
     model.springs.push_back(s);
   }
+
+  // Geometric selections see the structure: every node but those of the bodies.
+  std::vector<Index> structural;
+  std::vector<char> of_body(mesh.n_nodes(), 0);
+  for (Index n = n_before_bodies; n < n_before_bodies + static_cast<Index>(body_nodes); ++n) {
+    of_body[n] = 1;
+  }
+  for (Index n = 0; n < mesh.n_nodes(); ++n) {
+    if (!of_body[n]) structural.push_back(n);
+  }
+  detail::add_node_selections(c, out, structural);
 
   for (const auto& [name, refs] : c.node_sets) {
     std::vector<Index> nodes;

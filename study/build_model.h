@@ -1,6 +1,7 @@
 #pragma once
 /// \file Case (validated structs) → fem::Model: nodes, subdivided members, bodies with
 /// their attachment points as rigidly tied nodes, point masses, mounts and supports.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct BuiltModel {
   std::vector<NodeOrigin> origins;  ///< per mesh node
   /// Beam element index ranges per case member, [first, last).
   std::vector<std::pair<Index, Index>> member_elements;
+  /// Shell element indices per platform and mesh name (model.shells).
+  std::map<std::string, std::vector<Index>> shell_regions;
 };
 
 /// Builds the model. Throws InputError for problems only visible once geometry is
@@ -31,5 +34,20 @@ BuiltModel build_model(const Case& c);
 /// Resolves a node reference ("A", "pump", "pump.m1") to a mesh node (throws InputError
 /// at the reference when unknown).
 Index resolve_node(const BuiltModel& m, const PointRef& ref);
+
+/// The shells a pressure load acts on: all shells of a platform or mesh, or the shells whose
+/// nodes all lie in a node set. InputError at the reference when there are none.
+std::vector<Index> resolve_shells(const BuiltModel& m, const PointRef& ref);
+
+namespace detail {
+/// Fills the model from `platforms` and `meshes` (build_model_shells.cpp).
+void add_platforms_and_meshes(const Case& c, BuiltModel& out);
+/// Names the nodes of `nodes: NAME: {nearest: ...}` (aliases of existing nodes).
+void add_nearest_nodes(const Case& c, BuiltModel& out);
+/// Adds the node sets given by geometry; `structural` = the candidate nodes.
+void add_node_selections(const Case& c, BuiltModel& out, const std::vector<Index>& structural);
+/// Section properties of a case section (material's ν for the shear areas).
+fem::SectionProperties section_properties(const SectionDef& s, double nu);
+}  // namespace detail
 
 }  // namespace tmdfe::study

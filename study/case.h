@@ -3,12 +3,15 @@
 /// study::read_case; every name reference in here has been checked to exist.
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/error.h"
 #include "common/types.h"
+#include "mesh/gmsh_reader.h"
+#include "mesh/platform.h"
 
 namespace tmdfe::study {
 
@@ -32,6 +35,20 @@ struct SectionDef {
   SectionShape shape = SectionShape::rectangle;
   double b = 0, h = 0, d = 0, t = 0, tw = 0, tf = 0;
   double A = 0, Iy = 0, Iz = 0, J = 0, Asy = 0, Asz = 0;
+  /// Optional depth (m) of a general section: only used (and then required) where the
+  /// section's depth matters, i.e. for the eccentricity of platform beams. 0 = not given.
+  double depth = 0;
+};
+
+/// A shell section (`shell_sections`): thickness and material of flat shell elements.
+struct ShellSectionDef {
+  SourceLocation where;
+  double thickness = 0;  ///< m, > 0
+  std::string material;
+  /// Mid-surface offset along the element normal from the nodes' plane (m); adds to the
+  /// offset a platform's node_plane implies.
+  double offset = 0;
+  std::optional<RayleighDef> rayleigh;  ///< element Rayleigh damping (adds to the global one)
 };
 
 /// A point reference as written in the case: "A" (a node), "pump" (a body's reference node,
@@ -56,6 +73,60 @@ struct MemberDef {
   Vec3 up = Vec3(0, 0, 1);             ///< section z (height) direction; not parallel to member
   bool up_given = false;
   std::optional<RayleighDef> rayleigh;  ///< per-member Rayleigh damping (adds to the global one)
+};
+
+/// Node selection by geometry for `node_sets` (evaluated by build_model over the structure's
+/// nodes: case nodes, member, platform and mesh nodes; body points excluded). An empty
+/// selection is an InputError at `where`.
+struct NodeSelectionDef {
+  SourceLocation where;
+  std::string key_path;  ///< "node_sets.NAME"
+  enum class Kind { box, plane } kind = Kind::box;
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();  ///< box corners (m), min <= max
+  Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ();  ///< plane through point, normal (≠ 0)
+  double tolerance = 1e-6;  ///< m, >= 0
+};
+
+/// `nodes: NAME: {nearest: [x, y, z], max_distance: m}`: a second name (alias) for the
+/// existing structural node (case node, platform or mesh node) nearest to `point`.
+struct NearestNodeDef {
+  SourceLocation where;
+  Vec3 point = Vec3::Zero();
+  std::optional<double> max_distance;  ///< m; unset = any distance
+};
+
+/// A generated cantilevered platform (`platforms`, mesh::make_platform). `params` is in the
+/// platform frame (the global frame translated by `origin`, the root-edge centre); beam
+/// depths are already filled in from the sections.
+struct PlatformDef {
+  SourceLocation where;
+  Vec3 origin = Vec3::Zero();
+  std::string shell;  ///< shell section of the deck (its thickness is params.thickness)
+  mesh::PlatformParams params;
+  /// Platform beam and brace member name ("edge_beam_neg_y", a stiffener, ...) → section,
+  /// material.
+  std::map<std::string, std::pair<std::string, std::string>> beam_sections;
+  /// Generated once by read_case (platform frame); build_model translates it by origin.
+  std::shared_ptr<const mesh::Platform> generated;
+};
+
+/// A Gmsh mesh (`meshes`): physical groups turned into shells and beams.
+struct MeshDef {
+  SourceLocation where;
+  std::string file;  ///< path as resolved (relative to the case file's folder)
+  struct Shells {
+    SourceLocation where;
+    std::string group, section;  ///< physical surface group, shell section
+  };
+  struct Members {
+    SourceLocation where;
+    std::string group, section, material;  ///< physical curve group, beam section, material
+    Vec3 up = Vec3::UnitZ();               ///< section z direction (not parallel to any line)
+    Vec3 offset = Vec3::Zero();            ///< m, node → beam centroid (global), both ends
+  };
+  std::vector<Shells> shells;
+  std::vector<Members> members;
+  std::shared_ptr<const mesh::GmshMesh> gmsh;  ///< read once by read_case
 };
 
 /// DOF mask ux uy uz rx ry rz.
@@ -105,8 +176,13 @@ struct MountDef {
 /// Re{F e^{iωt}} with phase in degrees.
 struct LoadDef {
   SourceLocation where;
-  enum class Kind { force, unbalance, spectrum } kind = Kind::force;
-  PointRef at;
+  enum class Kind { force, unbalance, spectrum, pressure } kind = Kind::force;
+  PointRef at;  ///< unused by pressure loads
+  // pressure: uniform pressure (Pa, along each shell's normal) on the shells of `on` (a
+  // platform or mesh name: all its shells; or a node set: the shells with all nodes in it);
+  // harmonic phase in `phase_deg`.
+  PointRef on;
+  double pressure = 0;
   // force: force (N) and moment (N·m) amplitudes per global component, with phases.
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   Vec3 force_phase_deg = Vec3::Zero(), moment_phase_deg = Vec3::Zero();
@@ -178,9 +254,14 @@ struct Case {
   std::string title;
   std::map<std::string, MaterialDef> materials;
   std::map<std::string, SectionDef> sections;
+  std::map<std::string, ShellSectionDef> shell_sections;
+  std::vector<std::pair<std::string, PlatformDef>> platforms;  ///< in file order
+  std::vector<std::pair<std::string, MeshDef>> meshes;         ///< in file order
   std::vector<std::pair<std::string, NodeDef>> nodes;  ///< in file order
+  std::vector<std::pair<std::string, NearestNodeDef>> nearest_nodes;  ///< aliases, file order
   std::vector<MemberDef> members;
   std::map<std::string, std::vector<PointRef>> node_sets;
+  std::map<std::string, NodeSelectionDef> node_selections;  ///< node sets given by geometry
   std::vector<SupportDef> supports;
   std::vector<std::pair<std::string, BodyDef>> bodies;  ///< in file order
   std::vector<PointMassDef> point_masses;

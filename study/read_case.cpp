@@ -17,7 +17,7 @@ using detail::Field;
 using detail::MapField;
 
 constexpr const char* kTopKeys =
-    "format, title, materials, sections, nodes, bodies, node_sets, members, supports, "
+    "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, node_sets, members, supports, "
     "point_masses, mounts, damping, loads, analyses";
 
 std::string load_text(const std::string& path) {
@@ -72,7 +72,8 @@ Case read_case(const std::string& path) {
               "; expected a mapping with the top-level keys " + kTopKeys);
   }
   const MapField top(root, "a mapping");
-  top.allow_only({"format", "title", "materials", "sections", "nodes", "bodies", "node_sets",
+  top.allow_only({"format", "title", "materials", "sections", "shell_sections", "platforms",
+                  "meshes", "nodes", "bodies", "node_sets",
                   "members", "supports", "point_masses", "mounts", "damping", "loads", "analyses"});
 
   if (auto f = top.find("format")) {
@@ -86,12 +87,15 @@ Case read_case(const std::string& path) {
   };
   read("materials", detail::read_materials);
   read("sections", detail::read_sections);
+  read("shell_sections", detail::read_shell_sections);
+  read("platforms", detail::read_platforms);
+  read("meshes", detail::read_meshes);
   read("nodes", detail::read_nodes);
   read("bodies", detail::read_bodies);
-  if (c.nodes.empty() && c.bodies.empty()) {
+  if (c.nodes.empty() && c.bodies.empty() && c.platforms.empty() && c.meshes.empty()) {
     const auto nodes = top.find("nodes");
     Field(c.file, YAML::Node(), "nodes", nodes ? nodes->where() : root.where())
-        .fail("the case defines no nodes and no bodies; expected at least one of either");
+        .fail("the case defines no nodes, bodies, platforms or meshes; expected at least one");
   }
   read("node_sets", detail::read_node_sets);
   read("members", detail::read_members);

@@ -170,12 +170,16 @@ void read_static(const MapField& m, StaticAnalysisDef& d, const CaseReader& r) {
     const std::vector<Field> sets = lf->items("");
     for (std::size_t i = 0; i < d.loads.size(); ++i) {
       for (const LoadDef& l : r.c.loads.at(d.loads[i])) {
-        const bool phased = l.force_phase_deg != Vec3::Zero() || l.moment_phase_deg != Vec3::Zero();
-        if (l.kind != LoadDef::Kind::force || phased) {
+        const bool phased = l.force_phase_deg != Vec3::Zero() ||
+                            l.moment_phase_deg != Vec3::Zero() ||
+                            (l.kind == LoadDef::Kind::pressure && l.phase_deg != 0);
+        const bool is_static = l.kind == LoadDef::Kind::force || l.kind == LoadDef::Kind::pressure;
+        if (!is_static || phased) {
           sets[i].fail("'" + d.loads[i] + "' holds a load (line " + std::to_string(l.where.line) + ", column " +
                        std::to_string(l.where.column) + ")" +
-                       " that is not a static force; expected load sets of type: force with "
-                       "zero phases (unbalance and spectrum loads are harmonic only)");
+                       " that is not a static force; expected load sets of type: force or "
+                       "pressure with zero phases (unbalance and spectrum loads are harmonic "
+                       "only)");
         }
       }
     }

@@ -52,7 +52,7 @@ void read_section(const MapField& m, SectionDef& s) {
     }
     if (!(s.tw <= s.b)) m.require("tw").fail_expected("tw <= b = " + fmt(s.b) + " m");
   } else if (shape == "general") {
-    m.allow_only({"shape", "A", "Iy", "Iz", "J", "Asy", "Asz"});
+    m.allow_only({"shape", "A", "Iy", "Iz", "J", "Asy", "Asz", "depth"});
     s.shape = SectionShape::general;
     s.A = positive(m.require("A"), "A", "m^2");
     s.Iy = positive(m.require("Iy"), "Iy", "m^4");
@@ -60,6 +60,7 @@ void read_section(const MapField& m, SectionDef& s) {
     s.J = positive(m.require("J"), "J", "m^4");
     if (auto f = m.find("Asy")) s.Asy = non_negative(*f, "Asy", "m^2");
     if (auto f = m.find("Asz")) s.Asz = non_negative(*f, "Asz", "m^2");
+    if (auto f = m.find("depth")) s.depth = positive(*f, "depth", "m");
   } else {
     const std::vector<std::string> shapes = {"rectangle",   "circle",    "tube",
                                              "rect_hollow", "i_section", "general"};
@@ -107,6 +108,18 @@ void read_nodes(const Field& f, CaseReader& r) {
   const MapField all(f, "a mapping of node names to [x, y, z]", true);
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "node");
+    if (e.value.is_map()) {
+      // A name for the existing node nearest to a point (resolved by build_model).
+      const MapField m(e.value, "{nearest: [x, y, z], max_distance: m}");
+      m.allow_only({"nearest", "max_distance"});
+      NearestNodeDef d;
+      d.where = e.key_where;
+      d.point = vec3(m.require("nearest"), "the point [x, y, z]", "m");
+      if (auto mf = m.find("max_distance")) d.max_distance = non_negative(*mf, "max_distance", "m");
+      r.names.add(e.key, {NameKind::node, d.point, "", e.key_where, all.path_of(e.key)});
+      r.c.nearest_nodes.emplace_back(e.key, d);
+      continue;
+    }
     NodeDef n;
     n.where = e.key_where;
     n.x = vec3(e.value, "node coordinates [x, y, z]", "m");

@@ -52,6 +52,44 @@ Mat3 read_frame(const Field& f) {
   return frame;
 }
 
+/// {box: {min, max, tolerance}} or {plane: {point, normal, tolerance}} (m).
+NodeSelectionDef read_selection(const Field& f) {
+  const MapField m(f, "a node selection {box: {min, max, tolerance}} or "
+                      "{plane: {point, normal, tolerance}}");
+  m.allow_only({"box", "plane"});
+  if (m.entries().size() != 1) {
+    m.field().fail("expected exactly one of box: {min, max, tolerance} or "
+                   "plane: {point, normal, tolerance}");
+  }
+  NodeSelectionDef d;
+  d.where = f.where();
+  d.key_path = f.path();
+  const auto tolerance = [&](const MapField& s) {
+    if (auto tf = s.find("tolerance")) d.tolerance = non_negative(*tf, "tolerance", "m");
+  };
+  if (auto bf = m.find("box")) {
+    const MapField b(*bf, "a box {min: [x, y, z], max: [x, y, z], tolerance: m}");
+    b.allow_only({"min", "max", "tolerance"});
+    d.kind = NodeSelectionDef::Kind::box;
+    d.min = vec3(b.require("min"), "the lower corner [x, y, z]", "m");
+    const Field maxf = b.require("max");
+    d.max = vec3(maxf, "the upper corner [x, y, z]", "m");
+    if (!(d.min.array() <= d.max.array()).all()) {
+      maxf.fail(fmt(d.max) + " is below min " + fmt(d.min) +
+                " in some coordinate; expected max >= min in x, y and z");
+    }
+    tolerance(b);
+  } else {
+    const MapField p(*m.find("plane"), "a plane {point: [x, y, z], normal: [x, y, z], tolerance: m}");
+    p.allow_only({"point", "normal", "tolerance"});
+    d.kind = NodeSelectionDef::Kind::plane;
+    d.point = vec3(p.require("point"), "a point of the plane [x, y, z]", "m");
+    d.normal = direction(p.require("normal"), "the plane normal [x, y, z]").normalized();
+    tolerance(p);
+  }
+  return d;
+}
+
 }  // namespace
 
 void read_node_sets(const Field& f, CaseReader& r) {
@@ -62,6 +100,10 @@ void read_node_sets(const Field& f, CaseReader& r) {
     r.names.add(e.key, {NameKind::node_set, Vec3::Zero(), "", e.key_where, all.path_of(e.key)});
   }
   for (const auto& e : all.entries()) {
+    if (e.value.is_map()) {
+      r.c.node_selections.emplace(e.key, read_selection(e.value));
+      continue;
+    }
     const std::vector<Field> items =
         e.value.items("a list of node, body or body point names, e.g. [A, pump.m1]");
     if (items.empty()) e.value.fail("an empty list; expected at least one node");

@@ -13,6 +13,7 @@ const KeysByType& load_keys() {
       {"force", {"type", "at", "force", "force_phase_deg", "moment", "moment_phase_deg"}},
       {"unbalance", {"type", "at", "mass_eccentricity", "axis", "phase_deg"}},
       {"spectrum", {"type", "at", "file"}},
+      {"pressure", {"type", "on", "pressure", "phase_deg"}},
   };
   return keys;
 }
@@ -51,16 +52,28 @@ void read_force(const MapField& m, LoadDef& d) {
 }
 
 LoadDef read_load(const Field& item, const CaseReader& r) {
-  const MapField m(item, "a load {type: force | unbalance | spectrum, at: POINT, ...}");
+  const MapField m(item,
+                   "a load {type: force | unbalance | spectrum, at: POINT, ...} or "
+                   "{type: pressure, on: REGION, pressure: Pa}");
   LoadDef d;
   d.where = item.where();
   const Field type = m.require("type");
   const std::string t = text(type, "a load type");
-  const std::vector<std::string> types = {"force", "unbalance", "spectrum"};
+  const std::vector<std::string> types = {"force", "unbalance", "spectrum", "pressure"};
   if (std::find(types.begin(), types.end(), t) == types.end()) {
-    type.fail("'" + t + "'; expected one of: force, unbalance, spectrum." + did_you_mean(t, types));
+    type.fail("'" + t + "'; expected one of: force, unbalance, spectrum, pressure." +
+              did_you_mean(t, types));
   }
   allow_only_for_type(m, t, load_keys());
+  if (t == "pressure") {
+    d.kind = LoadDef::Kind::pressure;
+    r.names.resolve(m.require("on"), RefUse::shells, d.on);
+    const Field pf = m.require("pressure");
+    d.pressure = number(pf, "Pa");
+    if (d.pressure == 0) pf.fail("0; expected a non-zero pressure (Pa; a zero load excites nothing)");
+    if (auto ph = m.find("phase_deg")) d.phase_deg = number(*ph, "deg");
+    return d;
+  }
   r.names.resolve(m.require("at"), RefUse::load, d.at);
   if (t == "force") {
     d.kind = LoadDef::Kind::force;

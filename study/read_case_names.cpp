@@ -16,6 +16,8 @@ std::string kind_name(NameKind k) {
       return "body point";
     case NameKind::node_set:
       return "node set";
+    case NameKind::region:
+      return "platform or mesh";
   }
   return "name";
 }
@@ -26,6 +28,8 @@ std::string expected_kinds(RefUse use) {
       return "node, body, body point or node set";
     case RefUse::mount:
       return "node, body, body point or 'ground'";
+    case RefUse::shells:
+      return "platform, mesh or node set";
     default:
       return "node, body or body point";
   }
@@ -91,14 +95,39 @@ const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bo
            expected_kinds(use));
   }
 
+  // Platform and mesh names ("deck.m1", "plat.root") contain a dot too: a name defined
+  // whole takes precedence over the body.point reading.
+  const NameInfo* whole = find(name);
+  if (use == RefUse::shells) {
+    if (whole && (whole->kind == NameKind::region || whole->kind == NameKind::node_set)) {
+      return whole;
+    }
+    f.fail("'" + name + "' is not a known " + expected_kinds(use) +
+           known_list(name, names_of({NameKind::region, NameKind::node_set}), "known",
+                      "the case defines none"));
+  }
+  if (whole && whole->kind == NameKind::region) {
+    f.fail("'" + name + "' is a platform or mesh; expected a " + expected_kinds(use) +
+           " (a platform's or mesh's points are written NAME.POINT)");
+  }
   const std::size_t dot = name.find('.');
-  if (dot != std::string::npos) {
+  if (dot != std::string::npos && !(whole && whole->kind != NameKind::body_point)) {
     const std::string body = name.substr(0, dot), point = name.substr(dot + 1);
     if (point.find('.') != std::string::npos || body.empty() || point.empty()) {
       f.fail("'" + name + "'; expected a " + expected_kinds(use) +
              " name (a body point is written body.point)");
     }
     const NameInfo* b = find(body);
+    if (b && b->kind == NameKind::region) {
+      std::vector<std::string> names;
+      for (const std::string& n : order_) {
+        if (n.rfind(body + ".", 0) == 0 && table_.at(n).kind != NameKind::body_point) {
+          names.push_back(n);
+        }
+      }
+      f.fail("'" + name + "': " + kind_name(b->kind) + " '" + body + "' defines no node or set '" +
+             point + "'" + known_list(name, names, "its names", "it defines none"));
+    }
     if (!b || b->kind != NameKind::body) {
       const std::string what =
           b ? " is a " + kind_name(b->kind) + ", not a body" : " is not a known body";

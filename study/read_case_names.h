@@ -11,7 +11,8 @@
 
 namespace tmdfe::study::detail {
 
-enum class NameKind { node, body, body_point, node_set };
+/// region: a platform or a Gmsh mesh (a group of shells, for pressure loads).
+enum class NameKind { node, body, body_point, node_set, region };
 
 struct NameInfo {
   NameKind kind = NameKind::node;
@@ -22,7 +23,7 @@ struct NameInfo {
 };
 
 /// Where a reference is used; decides which kinds it may name.
-enum class RefUse { member_end, point_mass, mount, support, set_entry, load, output };
+enum class RefUse { member_end, point_mass, mount, support, set_entry, load, output, shells };
 
 class NameTable {
  public:

@@ -18,6 +18,9 @@ struct CaseReader {
 
 void read_materials(const Field& f, CaseReader& r);
 void read_sections(const Field& f, CaseReader& r);
+void read_shell_sections(const Field& f, CaseReader& r);
+void read_platforms(const Field& f, CaseReader& r);
+void read_meshes(const Field& f, CaseReader& r);
 void read_nodes(const Field& f, CaseReader& r);
 void read_bodies(const Field& f, CaseReader& r);
 void read_node_sets(const Field& f, CaseReader& r);
