@@ -1,5 +1,5 @@
 include(read_case_sources.cmake)
-add_library(tmdfe_study ${TMDFE_READ_CASE_SOURCES} build_model.cpp run_case.cpp run_harmonic.cpp run_static.cpp write_results.cpp)
+add_library(tmdfe_study ${TMDFE_READ_CASE_SOURCES} build_model.cpp build_model_shells.cpp run_case.cpp run_harmonic.cpp run_static.cpp write_results.cpp)
 add_library(tmdfe::study ALIAS tmdfe_study)
 target_include_directories(tmdfe_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tmdfe_study PUBLIC tmdfe::fem tmdfe::meshgen tmdfe::solver

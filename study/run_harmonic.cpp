@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "fem/loads.h"
 #include "fem/mass_element.h"
 #include "solver/complex_modes.h"
 #include "solver/frequency_grid.h"
@@ -122,6 +123,13 @@ Eigen::VectorXcd load_vector(const Case& c, const std::vector<std::string>& sets
   const double f_hz = omega / kTwoPi;
   for (const std::string& name : sets) {
     for (const LoadDef& l : c.loads.at(name)) {
+      if (l.kind == LoadDef::Kind::pressure) {
+        // Uniform pressure phasor p e^{iφ} on the region's shells (consistent nodal loads).
+        std::vector<double> p(m.model.shells.size(), 0.0);
+        for (Index s : resolve_shells(m, l.on)) p[s] = l.pressure;
+        f += phasor(1.0, l.phase_deg) * fem::pressure_load(m.model, p).cast<Complex>();
+        continue;
+      }
       const Index node = resolve_node(m, l.at);
       auto add = [&](int comp, Complex v) { f(fem::dof_index(node, comp)) += v; };
       switch (l.kind) {
@@ -143,6 +151,7 @@ Eigen::VectorXcd load_vector(const Case& c, const std::vector<std::string>& sets
           for (int k = 0; k < 6; ++k) add(k, v[k]);
           break;
         }
+        case LoadDef::Kind::pressure: break;  // handled above
       }
     }
   }
