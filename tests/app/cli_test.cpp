@@ -212,4 +212,76 @@ TEST(Cli, MissingFileIsAnInputError) {
   EXPECT_THAT(r.err, HasSubstr("nope.yaml"));
 }
 
+// ---- shell cases ----------------------------------------------------------------------
+
+/// Steel density and gravity used by the shell cases.
+constexpr double kRho = 7850, kG = 9.81;
+
+double rhs_area(double b, double h, double t) { return b * h - (b - 2 * t) * (h - 2 * t); }
+
+TEST(Cli, PlatformCaseReactionIsTheTotalWeight) {
+  const auto dir = scratch("platform_modal");
+  const auto j = run_case("platform_modal.yaml", dir);
+  EXPECT_EQ(j["model"]["shell_elements"].get<int>(), 450);
+  EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
+  // Weight by hand from the case's dimensions: deck 2.4 x 1.6 x 0.006; edge beams RHS
+  // 120x60x4 and stiffeners 80x10 along 2.4 m; cross beams RHS 100x50x4 along 1.6 m; two
+  // tube 60x4 braces from (0, y, -1) to the edge-beam centroid (1.2, y, -0.06); the pump.
+  const double brace = std::hypot(1.2, 1.0 - 0.06);
+  const double tube = M_PI / 4 * (0.06 * 0.06 - 0.052 * 0.052);
+  const double mass = kRho * (2.4 * 1.6 * 0.006 + 2 * 2.4 * rhs_area(0.06, 0.12, 0.004) +
+                              2 * 2.4 * 0.08 * 0.01 + 2 * 1.6 * rhs_area(0.05, 0.10, 0.004) +
+                              2 * brace * tube) +
+                      65.0;
+  EXPECT_NEAR(j["model"]["total_mass"].get<double>() / mass, 1.0, 1e-12);
+  const auto& st = j["dead_weight"];
+  EXPECT_NEAR(st["applied_resultant"]["force"][2].get<double>() / (-mass * kG), 1.0, 1e-12);
+  EXPECT_NEAR(st["reaction_resultant"]["force"][2].get<double>() / (mass * kG), 1.0, 1e-9);
+  EXPECT_LT(st["equilibrium_error"].get<double>(), 1e-9);
+  // The pump sinks more than the deck under it (the mounts compress) and the tip goes down.
+  EXPECT_LT(st["outputs"][0]["value"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "unbalance_frf.csv"));
+}
+
+TEST(Cli, PlatformFrequenciesConvergeWithElementSize) {
+  // The same platform at half the element size (modal only): the lowest six frequencies
+  // move by less than 1 % (measured: at most 0.6 %), so 0.1 m is converged for them.
+  const auto dir = scratch("platform_fine");
+  fs::create_directories(dir / "coarse");
+  const auto coarse = run_case("platform_modal.yaml", dir / "coarse");
+  std::string text = slurp(case_path("platform_modal.yaml"));
+  const auto size = text.find("element_size: 0.1\n");
+  ASSERT_NE(size, std::string::npos);
+  text.replace(size, 18, "element_size: 0.05\n");
+  text = text.substr(0, text.find("\nanalyses:")) + "\nanalyses: [{type: modal, modes: 6}]\n";
+  std::ofstream(dir / "fine.yaml") << text;
+  const CmdResult r = tmdfe("run -q " + (dir / "fine.yaml").string() + " -o " +
+                                (dir / "fine").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto fine = nlohmann::json::parse(slurp(dir / "fine" / "results.json"));
+  EXPECT_GT(fine["model"]["shell_elements"].get<int>(), 3 * 450);
+  for (int i = 0; i < 6; ++i) {
+    const double fc = coarse["modal"]["modes"][i]["frequency_hz"].get<double>();
+    const double ff = fine["modal"]["modes"][i]["frequency_hz"].get<double>();
+    EXPECT_NEAR(fc / ff, 1.0, 0.01) << "mode " << i + 1;
+  }
+}
+
+TEST(Cli, GmshPlatformWeightAndPressureResultants) {
+  const auto dir = scratch("gmsh_platform");
+  const auto j = run_case("gmsh_platform.yaml", dir);
+  EXPECT_EQ(j["model"]["shell_elements"].get<int>(), 400);
+  EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
+  const double area = 6.0 * 3.0 - 1.0 * 0.8;  // outline minus hatch (platform.geo)
+  const double weight = (kRho * 0.05 * area + 65.0) * kG;
+  EXPECT_NEAR(j["dead_weight"]["reaction_resultant"]["force"][2].get<double>() / weight, 1.0,
+              1e-9);
+  // 2 kPa downward on the deck: the wall carries p·A upward.
+  EXPECT_NEAR(j["crowd"]["applied_resultant"]["force"][2].get<double>() / (-2000 * area), 1.0,
+              1e-12);
+  EXPECT_NEAR(j["crowd"]["reaction_resultant"]["force"][2].get<double>() / (2000 * area), 1.0,
+              1e-9);
+  EXPECT_LT(j["crowd"]["outputs"][0]["value"].get<double>(), 0.0);
+}
+
 }  // namespace
