@@ -95,7 +95,8 @@ Case read_case(const std::string& path) {
   if (c.nodes.empty() && c.bodies.empty() && c.platforms.empty() && c.meshes.empty()) {
     const auto nodes = top.find("nodes");
     Field(c.file, YAML::Node(), "nodes", nodes ? nodes->where() : root.where())
-        .fail("the case defines no nodes, bodies, platforms or meshes; expected at least one");
+        .fail("the case defines no nodes and no bodies (nor platforms or meshes); expected at "
+              "least one of them");
   }
   read("node_sets", detail::read_node_sets);
   read("members", detail::read_members);
