@@ -31,10 +31,12 @@ double cpu_seconds() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+/// Wall and CPU time from construction to stop().
 struct Clock {
   double wall = now(), cpu = cpu_seconds();
+  void stop() { wall = now() - wall, cpu = cpu_seconds() - cpu; }
   void print(const char* what) const {
-    std::printf("  %-22s %8.3f s wall, %8.3f s CPU\n", what, now() - wall, cpu_seconds() - cpu);
+    std::printf("  %-22s %8.3f s wall, %8.3f s CPU\n", what, wall, cpu);
   }
 };
 
@@ -86,10 +88,12 @@ int main(int argc, char** argv) {
 
   Clock c_build;
   const fem::Model m = platform_model(nx, ny);
+  c_build.stop();
   Clock c_asm;
   const fem::GlobalMatrices g = fem::assemble(m);
   const fem::Constraints con(m);
   const SparseMatrix K = con.reduce(g.K), M = con.reduce(g.M);
+  c_asm.stop();
   std::printf("shell_bench: stiffened platform, %d nodes, %zu shells, %zu beams\n",
               static_cast<int>(m.mesh.n_nodes()), m.shells.size(), m.beams.size());
   c_build.print("mesh generation");
@@ -101,9 +105,11 @@ int main(int argc, char** argv) {
   solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
   Clock c_an;
   chol.analyze_pattern(K);
+  c_an.stop();
   c_an.print("analyse (ordering)");
   Clock c_fac;
   const auto st = chol.factorize(K);
+  c_fac.stop();
   c_fac.print(st == solver::FactorStatus::success ? "factorise K (ok)" : "factorise K (FAILED)");
   std::printf("  factor non-zeros       %.0f (fill %.1f x nnz(triu K))\n", chol.factor_nnz(),
               chol.factor_nnz() / ((K.nonZeros() + K.rows()) / 2.0));
@@ -112,6 +118,7 @@ int main(int argc, char** argv) {
   opt.n_modes = n_modes;
   Clock c_eig;
   const solver::ModalResult r = solver::solve_modes(K, M, opt);
+  c_eig.stop();
   c_eig.print("eigen (incl. Sturm)");
   std::printf("  eigen: %d modes, %d factorisations, status %s\n", n_modes, r.n_factorizations,
               r.status == solver::ModalStatus::success ? "ok" : r.message.c_str());
