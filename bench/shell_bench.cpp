@@ -50,7 +50,8 @@ fem::Model platform_model(int nx, int ny) {
   for (int k = -1; k <= 1; ++k) {
     p.stiffeners.push_back({"stiffener_" + std::to_string(k + 1), k * width / 3, 0.2, 0.0});
   }
-  for (int k = 1; k <= 6; ++k) p.cross_beams.push_back({"cross_" + std::to_string(k), 2.0 * k, 0.25, 0.0});
+  for (int k = 1; k <= 6; ++k)
+    p.cross_beams.push_back({"cross_" + std::to_string(k), 2.0 * k, 0.25, 0.0});
   const mesh::Platform plat = mesh::make_platform(p);
 
   fem::Model m;
@@ -64,7 +65,9 @@ fem::Model platform_model(int nx, int ny) {
     m.shells.push_back(s);
   }
   for (const auto& b : plat.beams) {
-    const double depth = b.name.rfind("edge", 0) == 0 ? 0.3 : b.name.rfind("cross", 0) == 0 ? 0.25 : 0.2;
+    const double depth = b.name.rfind("edge", 0) == 0    ? 0.3
+                         : b.name.rfind("cross", 0) == 0 ? 0.25
+                                                         : 0.2;
     const auto sec = fem::i_section(0.15, depth, 0.008, 0.012, steel.nu);
     for (const auto& e : b.elements) {
       fem::Beam fb;

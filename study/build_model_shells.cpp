@@ -163,8 +163,7 @@ void add_nearest_nodes(const Case& c, BuiltModel& out) {
   for (const auto& [name, d] : c.nearest_nodes) {
     mesh::NearestOptions opt;
     opt.max_distance = d.max_distance;
-    const mesh::NearestNode n =
-        mesh::nearest_node(mesh, d.point, opt, {d.where, "nodes." + name});
+    const mesh::NearestNode n = mesh::nearest_node(mesh, d.point, opt, {d.where, "nodes." + name});
     mesh.add_alias(name, n.node);
   }
 }

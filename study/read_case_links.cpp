@@ -80,7 +80,8 @@ NodeSelectionDef read_selection(const Field& f) {
     }
     tolerance(b);
   } else {
-    const MapField p(*m.find("plane"), "a plane {point: [x, y, z], normal: [x, y, z], tolerance: m}");
+    const MapField p(*m.find("plane"),
+                     "a plane {point: [x, y, z], normal: [x, y, z], tolerance: m}");
     p.allow_only({"point", "normal", "tolerance"});
     d.kind = NodeSelectionDef::Kind::plane;
     d.point = vec3(p.require("point"), "a point of the plane [x, y, z]", "m");

@@ -70,7 +70,9 @@ LoadDef read_load(const Field& item, const CaseReader& r) {
     r.names.resolve(m.require("on"), RefUse::shells, d.on);
     const Field pf = m.require("pressure");
     d.pressure = number(pf, "Pa");
-    if (d.pressure == 0) pf.fail("0; expected a non-zero pressure (Pa; a zero load excites nothing)");
+    if (d.pressure == 0) {
+      pf.fail("0; expected a non-zero pressure (Pa; a zero load excites nothing)");
+    }
     if (auto ph = m.find("phase_deg")) d.phase_deg = number(*ph, "deg");
     return d;
   }

@@ -28,10 +28,13 @@ double beam_depth(const Field& f, const CaseReader& r, const std::string& sectio
   switch (s.shape) {
     case SectionShape::rectangle:
     case SectionShape::rect_hollow:
-    case SectionShape::i_section: return s.h;
+    case SectionShape::i_section:
+      return s.h;
     case SectionShape::circle:
-    case SectionShape::tube: return s.d;
-    case SectionShape::general: break;
+    case SectionShape::tube:
+      return s.d;
+    case SectionShape::general:
+      break;
   }
   if (s.depth > 0) return s.depth;
   f.fail("'" + section +
@@ -102,8 +105,8 @@ void read_platform(const std::string& name, const MapField& m, CaseReader& r, Pl
                               std::vector<mesh::PlatformBeam>& out) {
     const auto f = m.find(key);
     if (!f) return;
-    for (const Field& item : f->items(std::string("a list of {name, ") + coord +
-                                      ", section, material}")) {
+    for (const Field& item :
+         f->items(std::string("a list of {name, ") + coord + ", section, material}")) {
       const MapField b(item, std::string("a beam {name, ") + coord + ", section, material}");
       b.allow_only({"name", coord, "section", "material"});
       mesh::PlatformBeam pb;
@@ -114,7 +117,8 @@ void read_platform(const std::string& name, const MapField& m, CaseReader& r, Pl
       const auto sm = beam_section(b, r);
       pb.depth = beam_depth(b.require("section"), r, sm.first);
       if (d.beam_sections.count(pb.name)) {
-        nf.fail("'" + pb.name + "' is already the name of a beam of this platform; expected "
+        nf.fail("'" + pb.name +
+                "' is already the name of a beam of this platform; expected "
                 "unique beam names");
       }
       d.beam_sections[pb.name] = sm;
@@ -136,19 +140,22 @@ void read_platform(const std::string& name, const MapField& m, CaseReader& r, Pl
       const Field wf = b.require("wall_point");
       pb.wall_point = vec3(wf, "the wall end [0, y, z] (platform frame)", "m");
       if (pb.wall_point.x() != 0.0 || !(pb.wall_point.z() < 0.0)) {
-        wf.fail(fmt(pb.wall_point) + "; expected a point on the wall below the deck: x = 0, "
+        wf.fail(fmt(pb.wall_point) +
+                "; expected a point on the wall below the deck: x = 0, "
                 "z < 0 (platform frame)");
       }
       const Field xf = b.require("x");
       pb.x = in_range(xf, 0.0, p.length);
-      if (!(pb.x > 0)) xf.fail_expected("a value in (0, " + fmt(p.length) + "] (m; not on the wall)");
+      if (!(pb.x > 0))
+        xf.fail_expected("a value in (0, " + fmt(p.length) + "] (m; not on the wall)");
       pb.y = in_range(b.require("y"), -half, half);
       if (auto ef = b.find("elements")) {
         pb.divisions = integer(*ef);
         if (pb.divisions < 1) ef->fail_expected("an integer >= 1");
       }
       if (d.beam_sections.count(pb.name)) {
-        nf.fail("'" + pb.name + "' is already the name of a beam of this platform; expected "
+        nf.fail("'" + pb.name +
+                "' is already the name of a beam of this platform; expected "
                 "unique beam and brace names");
       }
       d.beam_sections[pb.name] = beam_section(b, r);
@@ -206,10 +213,9 @@ void read_mesh(const std::string& name, const MapField& m, CaseReader& r, MeshDe
   m.allow_only({"file", "shells", "members"});
   const Field ff = m.require("file");
   const std::string given = text(ff, "a .msh file path");
-  const std::filesystem::path path =
-      std::filesystem::path(given).is_absolute()
-          ? std::filesystem::path(given)
-          : std::filesystem::path(r.c.file).parent_path() / given;
+  const std::filesystem::path path = std::filesystem::path(given).is_absolute()
+                                         ? std::filesystem::path(given)
+                                         : std::filesystem::path(r.c.file).parent_path() / given;
   d.file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -253,18 +259,19 @@ void read_mesh(const std::string& name, const MapField& m, CaseReader& r, MeshDe
         if (el.type != mesh::GmshElementType::line) continue;
         const Vec3 axis = (g.mesh.x(el.nodes[1]) - g.mesh.x(el.nodes[0])).normalized();
         if (md.up.cross(axis).norm() < kParallel) {
-          (uf ? *uf : gf).fail(fmt(md.up) + " is parallel to element " +
-                               std::to_string(el.tag) + " of group '" + md.group +
-                               "' (line " + std::to_string(el.line) + " of " + given +
-                               "); expected an up direction not parallel to any of its lines");
+          (uf ? *uf : gf)
+              .fail(fmt(md.up) + " is parallel to element " + std::to_string(el.tag) +
+                    " of group '" + md.group + "' (line " + std::to_string(el.line) + " of " +
+                    given + "); expected an up direction not parallel to any of its lines");
         }
       }
       d.members.push_back(md);
     }
   }
   if (d.shells.empty() && d.members.empty()) {
-    m.field().fail("a mesh without shells or members; expected at least one of shells: "
-                   "[{group, section}] or members: [{group, section, material}]");
+    m.field().fail(
+        "a mesh without shells or members; expected at least one of shells: "
+        "[{group, section}] or members: [{group, section, material}]");
   }
   (void)name;
 }

@@ -25,17 +25,17 @@ const std::string kModal = "analyses: [{type: modal, modes: 4}]\n";
 
 // A 2 m x 1 m deck (line 4 onwards), edge beams and a stiffener, root clamped.
 const std::string kPlatform =
-    "platforms:\n"                                                          // 4
-    "  deck:\n"                                                             // 5
-    "    length: 2\n"                                                       // 6
-    "    width: 1\n"                                                        // 7
-    "    origin: [1, 2, 3]\n"                                               // 8
-    "    shell: plate\n"                                                    // 9
-    "    divisions: [8, 4]\n"                                               // 10
-    "    node_plane: underside\n"                                           // 11
-    "    edge_beams: {section: rhs, material: steel}\n"                     // 12
-    "    stiffeners: [{name: s0, y: 0, section: rhs, material: steel}]\n"   // 13
-    "    points: {m1: [1, 0.25], tip: [2, 0]}\n";                           // 14
+    "platforms:\n"                                                         // 4
+    "  deck:\n"                                                            // 5
+    "    length: 2\n"                                                      // 6
+    "    width: 1\n"                                                       // 7
+    "    origin: [1, 2, 3]\n"                                              // 8
+    "    shell: plate\n"                                                   // 9
+    "    divisions: [8, 4]\n"                                              // 10
+    "    node_plane: underside\n"                                          // 11
+    "    edge_beams: {section: rhs, material: steel}\n"                    // 12
+    "    stiffeners: [{name: s0, y: 0, section: rhs, material: steel}]\n"  // 13
+    "    points: {m1: [1, 0.25], tip: [2, 0]}\n";                          // 14
 
 mesh::PlatformParams code_params() {
   mesh::PlatformParams p;
@@ -148,8 +148,9 @@ TEST_F(ReadCase, PressureResultantIsPressureTimesArea) {
 }
 
 TEST_F(ReadCase, HarmonicPressureIsAPhasor) {
-  const std::string text = kShellBase + kPlatform + kModal +
-                           "loads: {p: [{type: pressure, on: deck, pressure: 100, phase_deg: 90}]}\n";
+  const std::string text =
+      kShellBase + kPlatform + kModal +
+      "loads: {p: [{type: pressure, on: deck, pressure: 100, phase_deg: 90}]}\n";
   const Case c = read_case(write(text));
   const BuiltModel m = build_model(c);
   const Eigen::VectorXcd f = load_vector(c, {"p"}, m, 10.0);
@@ -191,8 +192,8 @@ TEST_F(ReadCase, EmptySelectionIsAnErrorAtItsKey) {
 }
 
 TEST_F(ReadCase, NearestBeyondMaxDistanceIsAnError) {
-  const std::string text = kShellBase + kPlatform + kModal +
-                           "nodes: {far: {nearest: [9, 9, 9], max_distance: 0.1}}\n";
+  const std::string text =
+      kShellBase + kPlatform + kModal + "nodes: {far: {nearest: [9, 9, 9], max_distance: 0.1}}\n";
   try {
     build_model(read_case(write(text)));
     ADD_FAILURE() << "a far nearest node was accepted";
@@ -275,8 +276,7 @@ TEST_F(ReadCase, PlatformErrorsNameTheKey) {
     std::string from, to, expected;
   };
   const std::vector<Case_> cases = {
-      {"    shell: plate\n", "    shell: plat\n",
-       "case.yaml:9:12: platforms.deck.shell: 'plat'"},
+      {"    shell: plate\n", "    shell: plat\n", "case.yaml:9:12: platforms.deck.shell: 'plat'"},
       {"    divisions: [8, 4]\n", "    divisions: [8, 4]\n    element_size: 0.1\n",
        "case.yaml:10:16: platforms.deck.divisions: given with element_size; expected one of "
        "the two"},
@@ -294,8 +294,7 @@ TEST_F(ReadCase, PlatformErrorsNameTheKey) {
       {"edge_beams: {section: rhs,", "edge_beams: {section: gen,",
        "case.yaml:12:27: platforms.deck.edge_beams.section: 'gen' is a general section "
        "without depth"},
-      {"    points: {m1: [1, 0.25], tip: [2, 0]}\n",
-       "    points: {m1: [1, 0.25], tip: [2.5, 0]}\n",
+      {"    points: {m1: [1, 0.25], tip: [2, 0]}\n", "    points: {m1: [1, 0.25], tip: [2.5, 0]}\n",
        "case.yaml:14:35: platforms.deck.points.tip[0]: 2.5; expected a value in [0, 2] (m)"},
       {"    node_plane: underside\n",
        "    node_plane: underside\n    braces: [{name: b, wall_point: [0, 0, 1], x: 1, y: 0, "
@@ -347,7 +346,8 @@ TEST_F(ReadCase, BoxWithMaxBelowMinIsRejected) {
 TEST_F(ReadCase, MissingMeshFileIsAnErrorAtTheKey) {
   const std::string msg = error_of(kShellBase +
                                    "meshes: {g: {file: nope.msh, shells: [{group: deck, "
-                                   "section: plate}]}}\n" + kModal);
+                                   "section: plate}]}}\n" +
+                                   kModal);
   EXPECT_THAT(msg, HasSubstr("case.yaml:4:20: meshes.g.file: 'nope.msh': no such file"));
 }
 
@@ -364,7 +364,8 @@ TEST_F(ReadCase, ErrorInsideTheMshKeepsItsLine) {
   std::ofstream(dir_ / "bad.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 x\n";
   const std::string msg = error_of(kShellBase +
                                    "meshes: {g: {file: bad.msh, shells: [{group: deck, "
-                                   "section: plate}]}}\n" + kModal);
+                                   "section: plate}]}}\n" +
+                                   kModal);
   EXPECT_THAT(msg, HasSubstr("bad.msh:4:1: $Nodes: found before $Entities"));
 }
 
