@@ -247,6 +247,53 @@ TEST_F(ReadCase, GmshFileIsRelativeToTheCaseFile) {
   EXPECT_EQ(c.meshes[0].second.file, (dir_ / "copy.msh").string());
 }
 
+TEST_F(ReadCase, PlatformRootPointsAndTriangles) {
+  std::string text = kShellBase + kPlatform + kModal;
+  text.replace(text.find("    node_plane: underside\n"), 25,
+               "    node_plane: mid_surface\n    root: {y: [-0.5, 0.5]}\n    triangles: true\n");
+  const Case c = read_case(write(text));
+  EXPECT_EQ(c.platforms[0].second.params.root_points, (std::vector<double>{-0.5, 0.5}));
+  const BuiltModel m = build_model(c);
+  EXPECT_EQ(m.model.fixed.size(), 12u);  // two root points, six DOFs each
+  EXPECT_EQ(m.model.shells.size(), 2u * 8 * 4);
+  for (const auto& s : m.model.shells) {
+    EXPECT_TRUE(s.is_triangle());
+    EXPECT_EQ(s.offset, 0.0);  // mid-surface nodes
+  }
+  // Beams hang half a deck thickness plus half their depth below mid-surface nodes.
+  EXPECT_EQ(m.model.beams.front().offset1, Vec3(0, 0, -(0.004 + 0.05)));
+}
+
+TEST_F(ReadCase, GmshMemberGroupBecomesOffsetBeams) {
+  const std::string text = kShellBase + "meshes: {g: {file: " + kMsh +
+                           ", members: [{group: root, section: rhs, material: steel, "
+                           "up: [0, 0, 2], offset: [0, 0, -0.05]}]}}\n" +
+                           kModal;
+  const Case c = read_case(write(text));
+  const MeshDef::Members& md = c.meshes[0].second.members.at(0);
+  EXPECT_EQ(md.up, Vec3(0, 0, 1));
+  EXPECT_EQ(md.offset, Vec3(0, 0, -0.05));
+  const BuiltModel m = build_model(c);
+  EXPECT_EQ(m.model.beams.size(), c.meshes[0].second.gmsh->element_groups.at("root").size());
+  EXPECT_TRUE(m.model.shells.empty());
+  double length = 0;
+  for (const auto& b : m.model.beams) {
+    EXPECT_EQ(b.offset1, Vec3(0, 0, -0.05));
+    EXPECT_EQ(b.offset2, Vec3(0, 0, -0.05));
+    length += (m.model.mesh.x(b.n2) - m.model.mesh.x(b.n1)).norm();
+  }
+  EXPECT_NEAR(length, 3.0, 1e-12);  // the root edge of platform.geo
+}
+
+TEST_F(ReadCase, GmshMemberUpParallelToALineIsRejected) {
+  const std::string msg = error_of(kShellBase + "meshes: {g: {file: " + kMsh +
+                                   ", members: [{group: root, section: rhs, material: steel, "
+                                   "up: [0, 1, 0]}]}}\n" +
+                                   kModal);
+  EXPECT_THAT(msg, HasSubstr("meshes.g.members[0].up: [0, 1, 0] is parallel to element"));
+  EXPECT_THAT(msg, HasSubstr("expected an up direction not parallel to any of its lines"));
+}
+
 // ---- errors ----------------------------------------------------------------------------
 
 TEST_F(ReadCase, ShellThicknessMustBePositive) {
