@@ -85,6 +85,7 @@ fem::Model platform_model(int nx, int ny) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress visible while a long run goes on
   int nx = 182, ny = 91, n_modes = 20;
   if (argc >= 3) nx = std::atoi(argv[1]), ny = std::atoi(argv[2]);
   if (argc >= 4) n_modes = std::atoi(argv[3]);
