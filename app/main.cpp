@@ -1,7 +1,9 @@
 // tmdfe command-line interface: thin layer over study/. Exit codes: 0 ok, 1 bad input,
 // 2 numerical failure, 3 internal error.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +20,7 @@ using namespace tmdfe;
 
 void print_harmonic(const study::HarmonicRun& h);
 void print_static(const study::StaticRun& st);
+void print_measure(const study::RunResults& r);
 
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
 
@@ -48,6 +51,49 @@ void print_summary(const study::Case& c, const study::BuiltModel& m, const study
   }
   for (const auto& h : r.harmonic) print_harmonic(h);
   for (const auto& st : r.statics) print_static(st);
+  print_measure(r);
+}
+
+void print_measure(const study::RunResults& r) {
+  for (const auto& sim : r.simulations) {
+    std::printf("  %s: simulated %d samples × %d channels at %.6g Hz (%.6g s)\n", sim.name.c_str(),
+                static_cast<int>(sim.record.n_samples()), static_cast<int>(sim.record.n_channels()),
+                sim.record.sample_rate, sim.record.duration());
+  }
+  for (const auto& id : r.identifications) {
+    int exact = 0, ls = 0, reg = 0;
+    double cmax = 0;
+    for (const auto& l : id.spectrum.lines) {
+      exact += l.solve == absorber::LineSolve::exact;
+      ls += l.solve == absorber::LineSolve::least_squares;
+      reg += l.solve == absorber::LineSolve::regularised;
+      cmax = std::max(cmax, l.condition);
+    }
+    std::printf("  %s: %d lines from %d channels, method %s (%d exact, %d least squares, %d "
+                "regularised; max condition %.3g)\n",
+                id.name.c_str(), static_cast<int>(id.spectrum.n_lines()),
+                static_cast<int>(id.n_channels), id.method.c_str(), exact, ls, reg, cmax);
+    std::printf("    component   frequency_hz    amplitude   phase_deg\n");
+    for (const auto& t : id.tones) {
+      std::printf("    %-10s %13.4f %12.5g %11.2f\n",
+                  study::direction_name(id.directions[static_cast<std::size_t>(t.input)]),
+                  t.frequency_hz, t.amplitude, t.phase * 180.0 / M_PI);
+    }
+  }
+  for (const auto& ev : r.evaluations) {
+    std::printf("  %s: %s → %s, band %.4g–%.4g Hz (Butterworth order %d, %s), running %.4g Hz\n",
+                ev.name.c_str(), ev.before.c_str(), ev.after.c_str(), ev.f_low_hz, ev.f_high_hz,
+                ev.order, ev.zero_phase ? "zero phase" : "forward", ev.running_hz);
+    std::printf("    channel                          band RMS before      after  reduction"
+                "   at running before      after  reduction\n");
+    for (std::size_t i = 0; i < ev.labels.size(); ++i) {
+      const Index c = static_cast<Index>(i);
+      std::printf("    %-30s %12.4e %10.4e %8.1f %%  %15.4e %10.4e %8.1f %%\n",
+                  ev.labels[i].c_str(), ev.rms_before(c), ev.rms_after(c),
+                  ev.rms_reduction_percent(c), ev.tone_before(c), ev.tone_after(c),
+                  ev.tone_reduction_percent(c));
+    }
+  }
 }
 
 void print_static(const study::StaticRun& st) {
@@ -111,7 +157,38 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Validate a case file and its model, solve nothing");
   check->add_option("CASE", check_path, "case file")->required();
 
+  std::string sim_path, sim_dir;
+  bool sim_quiet = false;
+  auto* simulate = app.add_subcommand(
+      "simulate", "Run the simulate analyses of a case and write their records (CSV)");
+  simulate->add_option("CASE", sim_path, "case file")->required();
+  simulate->add_option("-o,--output", sim_dir,
+                       "folder for the records (default: each measurement's file, relative to "
+                       "the case file)");
+  simulate->add_flag("-q,--quiet", sim_quiet, "no progress messages");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*simulate) {
+    return run_guarded([&] {
+      const study::Case c = study::read_case(sim_path);
+      study::Log log;
+      if (!sim_quiet) log = log_line;
+      const study::BuiltModel m = study::build_model(c);
+      const study::System s = study::build_system(c, m);
+      const auto runs = study::run_simulations(c, m, s, log);
+      if (runs.empty()) {
+        throw InputError(sim_path + ": no analysis of type simulate; expected at least one "
+                         "for tmdfe simulate");
+      }
+      const auto files = study::write_records(runs, sim_dir);
+      study::RunResults r;
+      r.simulations = runs;
+      std::printf("%s\n", c.title.empty() ? c.file.c_str() : c.title.c_str());
+      print_measure(r);
+      for (const auto& f : files) std::printf("  record: %s\n", f.c_str());
+    });
+  }
 
   if (*check) {
     return run_guarded([&] {

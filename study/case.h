@@ -2,6 +2,7 @@
 /// \file The case file (format v1) as plain, validated structs in SI units. Produced by
 /// study::read_case; every name reference in here has been checked to exist.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -155,7 +156,83 @@ struct StaticAnalysisDef {
   std::vector<OutputDef> outputs;  ///< displacements reported in results.json (optional)
 };
 
-enum class AnalysisType { modal, harmonic, static_ };
+/// One measured (or simulated) channel: a CSV column seen as a point's motion in one global
+/// direction. Samples in the file times `scale` are SI (m, m/s, m/s²).
+struct SensorDef {
+  SourceLocation where;
+  std::string column;  ///< CSV header name
+  PointRef at;
+  int direction = 0;  ///< 0..5 = x y z rx ry rz
+  OutputDef::Quantity quantity = OutputDef::Quantity::acceleration;
+  double scale = 1.0;  ///< file units → SI, e.g. 9.80665 for g, 1e-3 for mm/s
+};
+
+/// `measurements.NAME`: a time-history CSV and its channels. The file is read (and fully
+/// validated) by read_case when an identify or evaluate analysis uses the measurement; a
+/// simulate analysis writes it instead.
+struct MeasurementDef {
+  SourceLocation where;
+  std::string file;  ///< path as resolved: relative to the case file's folder
+  std::string file_as_given;
+  std::string time_column;   ///< empty: sample_rate is used
+  double sample_rate = 0;    ///< Hz (without a time column)
+  std::vector<SensorDef> channels;
+  /// The samples (SI, columns in `channels` order), filled by read_case for measurements
+  /// that an identify or evaluate analysis reads.
+  struct Record {
+    double sample_rate = 0;
+    double start_time = 0;
+    std::vector<std::string> names;
+    Matrix samples;
+  };
+  std::optional<Record> record;
+};
+
+/// `type: identify`: forces at a point recovered from a measurement (absorber/identification.h).
+struct IdentifyAnalysisDef {
+  std::string measurement;
+  PointRef at;                  ///< the point the identified loads act on
+  std::vector<int> directions;  ///< identified load components 0..5 = Fx Fy Fz Mx My Mz
+  double f_min_hz = 0, f_max_hz = 0;  ///< the band of FFT lines identified
+  std::string method = "gcv";   ///< gcv | l_curve | none | fixed
+  double lambda = 0;            ///< for method fixed
+  std::vector<double> noise;    ///< per-channel noise σ (SI) for whitening weights; empty: 1
+  double tone_threshold = 0;    ///< N: dominant tones at least this large ...
+  double tone_relative_threshold = 0.1;  ///< ... and this fraction of the largest line
+};
+
+/// `type: evaluate`: before/after measurements as the study evaluates them.
+struct EvaluateAnalysisDef {
+  std::string before, after;  ///< measurement names (same channel declarations)
+  double f_low_hz = 25, f_high_hz = 55;
+  int order = 3;
+  bool zero_phase = false;
+  double running_hz = 47;
+  double skip_s = 0;           ///< filter start-up left out of the band RMS
+  int segment_length = 4096;   ///< Welch segments of the spectra CSV
+};
+
+/// `type: simulate`: a seeded record of the model's response to tones (load sets at a
+/// frequency), band-limited random forces and sensor noise, written as a measurement's CSV.
+struct SimulateAnalysisDef {
+  std::string measurement;  ///< its channels and file; needs sample_rate, no time column
+  double duration = 0;      ///< s
+  struct ToneDef {
+    std::vector<std::string> loads;  ///< load sets evaluated at frequency_hz
+    double frequency_hz = 0;
+  };
+  std::vector<ToneDef> tones;
+  struct RandomDef {
+    PointRef at;
+    double f_low_hz = 0, f_high_hz = 0;
+    Vec3 psd = Vec3::Zero();  ///< N²/Hz per global force direction x, y, z
+  };
+  std::vector<RandomDef> random;
+  std::vector<double> noise;  ///< per channel RMS (SI units of its quantity), or one for all
+  std::uint64_t seed = 1;
+};
+
+enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate };
 
 struct ModalAnalysisDef {
   int modes = 10;                 ///< lowest n (when no band)
@@ -171,6 +248,9 @@ struct AnalysisDef {
   ModalAnalysisDef modal;
   HarmonicAnalysisDef harmonic;
   StaticAnalysisDef static_;
+  IdentifyAnalysisDef identify;
+  EvaluateAnalysisDef evaluate;
+  SimulateAnalysisDef simulate;
 };
 
 struct Case {
@@ -188,6 +268,7 @@ struct Case {
   RayleighDef rayleigh;  ///< global Rayleigh damping (`damping: {rayleigh: {...}}`)
   std::map<std::string, std::vector<LoadDef>> loads;  ///< named load sets
   std::vector<AnalysisDef> analyses;
+  std::map<std::string, MeasurementDef> measurements;  ///< `measurements:` by name
 };
 
 /// Reads and validates a case file. Throws InputError ("file:line:col: key.path: ...") on

@@ -15,6 +15,14 @@ const KeysByType& analysis_keys() {
        {"type", "name", "loads", "frequency_hz", "method", "modes", "modal_damping", "spin_hz",
         "outputs", "rms_band_hz", "ods_hz"}},
       {"static", {"type", "name", "loads", "gravity", "outputs"}},
+      {"identify",
+       {"type", "name", "measurement", "at", "directions", "band_hz", "method", "lambda",
+        "noise", "tone_threshold", "tone_relative_threshold"}},
+      {"evaluate",
+       {"type", "name", "before", "after", "band_hz", "order", "zero_phase", "running_hz",
+        "skip_s", "segment_length"}},
+      {"simulate",
+       {"type", "name", "measurement", "duration", "tones", "random", "noise", "seed"}},
   };
   return keys;
 }
@@ -263,11 +271,13 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::set<std::string> used;
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
-    const MapField m(item, "an analysis {type: modal | harmonic | static, ...}");
+    const MapField m(item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate, ...}");
     AnalysisDef a;
     a.where = item.where();
     const std::size_t type =
-        choice(m.require("type"), {"modal", "harmonic", "static"}, "an analysis type");
+        choice(m.require("type"),
+               {"modal", "harmonic", "static", "identify", "evaluate", "simulate"},
+               "an analysis type");
     a.type = static_cast<AnalysisType>(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {
@@ -293,6 +303,9 @@ void read_analyses(const Field& f, CaseReader& r) {
       case AnalysisType::modal: read_modal(m, a.modal); break;
       case AnalysisType::harmonic: read_harmonic(m, a.harmonic, r); break;
       case AnalysisType::static_: read_static(m, a.static_, r); break;
+      case AnalysisType::identify: read_identify(m, a.identify, r); break;
+      case AnalysisType::evaluate: read_evaluate(m, a.evaluate, r); break;
+      case AnalysisType::simulate: read_simulate(m, a.simulate, r); break;
     }
     r.c.analyses.push_back(a);
   }

@@ -28,6 +28,14 @@ void read_mounts(const Field& f, CaseReader& r);
 void read_damping(const Field& f, CaseReader& r);
 void read_loads(const Field& f, CaseReader& r);
 void read_analyses(const Field& f, CaseReader& r);
+void read_measurements(const Field& f, CaseReader& r);
+/// Analyses on measurements (read_case_measure.cpp), called by read_analyses.
+void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& r);
+void read_evaluate(const MapField& m, EvaluateAnalysisDef& d, const CaseReader& r);
+void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& r);
+/// Reads the CSV files of the measurements that identify/evaluate analyses use (after
+/// read_analyses), and the checks that need their sample rates.
+void load_measurement_records(CaseReader& r);
 
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);

@@ -5,6 +5,7 @@ set(TMDFE_READ_CASE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_defs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_links.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_loads.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/read_case_measure.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_spectrum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_yaml.cpp)

@@ -100,6 +100,18 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       out.statics.push_back(run_static(c, a, m, s, log));
       continue;
     }
+    if (a.type == AnalysisType::simulate) {
+      out.simulations.push_back(run_simulate(c, a, m, s, log));
+      continue;
+    }
+    if (a.type == AnalysisType::identify) {
+      out.identifications.push_back(run_identify(c, a, m, s, log));
+      continue;
+    }
+    if (a.type == AnalysisType::evaluate) {
+      out.evaluations.push_back(run_evaluate(c, a, log));
+      continue;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     solver::ModalOptions opt;
     opt.n_modes = a.modal.modes;
@@ -157,6 +169,15 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       log(msg.str());
     }
     out.modal.push_back(std::move(run));
+  }
+  return out;
+}
+
+std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,
+                                         const Log& log) {
+  std::vector<SimulateRun> out;
+  for (const AnalysisDef& a : c.analyses) {
+    if (a.type == AnalysisType::simulate) out.push_back(run_simulate(c, a, m, s, log));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 
 #include "solver/modal_solver.h"
 #include "study/run_harmonic.h"
+#include "study/run_measure.h"
 #include "study/run_static.h"
 #include "study/system.h"
 
@@ -24,10 +25,17 @@ struct RunResults {
   std::vector<ModalRun> modal;
   std::vector<HarmonicRun> harmonic;
   std::vector<StaticRun> statics;
+  std::vector<SimulateRun> simulations;
+  std::vector<IdentifyRun> identifications;
+  std::vector<EvaluateRun> evaluations;
 };
 
 /// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or
 /// InputError (mechanism detected while solving).
 RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, const Log& log);
+
+/// Runs only the simulate analyses (`tmdfe simulate`).
+std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,
+                                         const Log& log);
 
 }  // namespace tmdfe::study

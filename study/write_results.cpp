@@ -6,6 +6,7 @@
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
+#include "study/write_measure.h"
 
 namespace tmdfe::study {
 
@@ -355,6 +356,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     j[run.name]["files"] = {{"displacements_csv", csv}, {"displacements_vtu", vtu}};
     list.push_back({{"name", run.name}, {"type", "static"}});
   }
+  detail::write_measure_results(r, out, j, list, names);
   j["analyses"] = list;
   {
     std::ofstream f(out.path("results.json"));
