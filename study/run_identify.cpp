@@ -91,24 +91,26 @@ IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& 
   }
   run.spectrum = absorber::identify(freqs, H, Y, opt);
 
-  // Tones: peak lines of |f|, then refined between lines on the flat-top kernel (a spectrum
-  // of the identified forces on the record's full line grid, zero outside the band).
+  // Tones: peak lines of |f|, refined between lines. The identified forces cannot be refined
+  // on their own: dividing by H(f) line by line bends the window's shape across its main
+  // lobe (a biased offset, ~0.5° of phase here). The responses do have the exact flat-top
+  // shape, so the channel that sees the tone most is refined (signal::refine_peak) and its
+  // correction factor Â(f_tone)/Â_k applied to the force on the peak line k.
   absorber::ToneOptions topt;
   topt.threshold = d.tone_threshold;
   topt.relative_threshold = d.tone_relative_threshold;
   run.tones = absorber::dominant_tones(run.spectrum, topt);
-  signal::Spectrum forces = spec;
-  forces.names.clear();
-  forces.values = ComplexMatrix::Zero(spec.n_lines(), run.spectrum.n_inputs());
-  for (std::size_t j = 0; j < lines.size(); ++j) {
-    forces.values.row(lines[j]) = run.spectrum.inputs.col(static_cast<Index>(j)).transpose();
-  }
   for (absorber::Tone& t : run.tones) {
-    if (t.line == 0 || t.line + 1 >= static_cast<Index>(lines.size())) continue;  // band edge
-    const signal::Peak p = signal::refine_peak(forces, t.input, lines[static_cast<std::size_t>(t.line)]);
+    const Index k = lines[static_cast<std::size_t>(t.line)];
+    if (k <= 1 || k + 1 >= spec.n_lines() - 1) continue;  // refine_peak needs both neighbours
+    Index ch = 0;
+    spec.values.row(k).cwiseAbs().maxCoeff(&ch);
+    if (std::abs(spec.values(k, ch)) == 0) continue;
+    const signal::Peak p = signal::refine_peak(spec, ch, k);
+    const Complex f = run.spectrum.inputs(t.input, t.line) * (p.amplitude / spec.values(k, ch));
     t.frequency_hz = p.frequency;
-    t.amplitude = std::abs(p.amplitude);
-    t.phase = std::arg(p.amplitude);
+    t.amplitude = std::abs(f);
+    t.phase = std::arg(f);
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (log) {

@@ -31,8 +31,9 @@ struct IdentifyRun {
   Index n_channels = 0;
   double line_spacing_hz = 0;   ///< fs/N of the record
   absorber::LoadSpectrum spectrum;  ///< inputs × lines, flat-top amplitude spectra (N, N·m)
-  /// Dominant tones per input, refined between lines with the flat-top kernel
-  /// (signal::refine_peak): frequency (Hz), amplitude (N or N·m), phase (rad).
+  /// Dominant tones per input, refined between lines with the flat-top kernel on the
+  /// strongest response channel (signal::refine_peak): frequency (Hz), amplitude (N or N·m),
+  /// phase (rad).
   std::vector<absorber::Tone> tones;
   double seconds = 0;
 };
