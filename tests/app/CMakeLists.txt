@@ -1,3 +1,6 @@
 tmdfe_add_test(app_cli_tests cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(app_cli_tests tmdfe)
 target_compile_definitions(app_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")
+tmdfe_add_test(app_measure_cli_tests measure_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(app_measure_cli_tests tmdfe)
+target_compile_definitions(app_measure_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")
