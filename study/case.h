@@ -194,6 +194,7 @@ struct IdentifyAnalysisDef {
   PointRef at;                  ///< the point the identified loads act on
   std::vector<int> directions;  ///< identified load components 0..5 = Fx Fy Fz Mx My Mz
   double f_min_hz = 0, f_max_hz = 0;  ///< the band of FFT lines identified
+  SourceLocation band_where;          ///< of band_hz (checked against the record later)
   std::string method = "gcv";   ///< gcv | l_curve | none | fixed
   double lambda = 0;            ///< for method fixed
   std::vector<double> noise;    ///< per-channel noise σ (SI) for whitening weights; empty: 1
@@ -210,6 +211,7 @@ struct EvaluateAnalysisDef {
   double running_hz = 47;
   double skip_s = 0;           ///< filter start-up left out of the band RMS
   int segment_length = 4096;   ///< Welch segments of the spectra CSV
+  SourceLocation after_where;  ///< of `after` (checked against the records later)
 };
 
 /// `type: simulate`: a seeded record of the model's response to tones (load sets at a

@@ -157,6 +157,7 @@ void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& 
               " unknown load components; expected at least as many channels as components");
   }
   const auto b = band(m.require("band_hz"));
+  d.band_where = m.require("band_hz").where();
   d.f_min_hz = b[0];
   d.f_max_hz = b[1];
   if (auto mf = m.find("method")) {
@@ -184,6 +185,7 @@ void read_evaluate(const MapField& m, EvaluateAnalysisDef& d, const CaseReader& 
   const MeasurementDef& before = measurement(m.require("before"), r, d.before);
   const MeasurementDef& after = measurement(m.require("after"), r, d.after);
   const Field af = m.require("after");
+  d.after_where = af.where();
   if (d.before == d.after) af.fail("'" + d.after + "' is also the before measurement");
   if (before.channels.size() != after.channels.size()) {
     af.fail("'" + d.after + "' has " + std::to_string(after.channels.size()) + " channels; " +
@@ -300,28 +302,32 @@ void load_measurement_records(CaseReader& r) {
     d.record = MeasurementDef::Record{th.sample_rate, th.start_time, th.names, th.samples};
   }
   // Checks that need the sample rate.
-  for (const AnalysisDef& a : r.c.analyses) {
-    const std::string at = a.where.str() + ": analyses." + a.name + ": ";
+  for (std::size_t i = 0; i < r.c.analyses.size(); ++i) {
+    const AnalysisDef& a = r.c.analyses[i];
+    const std::string key = "analyses[" + std::to_string(i) + "]";
     if (a.type == AnalysisType::identify) {
+      const std::string at = a.identify.band_where.str() + ": " + key + ".band_hz: ";
       const auto& rec = *r.c.measurements.at(a.identify.measurement).record;
       const double df = rec.sample_rate / static_cast<double>(rec.samples.rows());
       if (!(a.identify.f_max_hz < rec.sample_rate / 2)) {
-        throw InputError(at + "band_hz: top " + fmt(a.identify.f_max_hz) +
+        throw InputError(at + "top " + fmt(a.identify.f_max_hz) +
                          " Hz; expected below half the sample rate of '" +
                          a.identify.measurement + "', " + fmt(rec.sample_rate / 2) + " Hz");
       }
       if (std::floor(a.identify.f_max_hz / df) < std::ceil(a.identify.f_min_hz / df) ||
           a.identify.f_max_hz < df) {
-        throw InputError(at + "band_hz: [" + fmt(a.identify.f_min_hz) + ", " +
+        throw InputError(at + "[" + fmt(a.identify.f_min_hz) + ", " +
                          fmt(a.identify.f_max_hz) + "] holds no FFT line above 0 Hz; expected " +
                          "a band at least one line spacing (" + fmt(df) + " Hz) wide");
       }
     }
     if (a.type == AnalysisType::evaluate) {
+      const std::string at = a.where.str() + ": " + key + ": ";
       const auto& b = *r.c.measurements.at(a.evaluate.before).record;
       const auto& f = *r.c.measurements.at(a.evaluate.after).record;
       if (std::abs(b.sample_rate - f.sample_rate) > 1e-9 * b.sample_rate) {
-        throw InputError(at + "after: sample rate " + fmt(f.sample_rate) +
+        throw InputError(a.evaluate.after_where.str() + ": " + key + ".after: sample rate " +
+                         fmt(f.sample_rate) +
                          " Hz; expected that of before, " + fmt(b.sample_rate) + " Hz");
       }
       const double nyquist = b.sample_rate / 2;

@@ -132,7 +132,9 @@ TEST_F(MeasureCase, IdentifyBandAboveNyquistIsRejected) {
   std::string body = measurement_yaml(triaxial("pump", "a"), "time_column: time_s") + kIdentify;
   body.replace(body.find("[5, 60]"), 7, "[5, 600]");
   const std::string e = error_of(body);
-  EXPECT_THAT(e, HasSubstr("band_hz: top 600 Hz; expected below half the sample rate")) << e;
+  EXPECT_THAT(e, HasSubstr(at_line(10, 59) + " analyses[0].band_hz: top 600 Hz; expected below "
+                                             "half the sample rate of 'rec', 500 Hz"))
+      << e;
 }
 
 TEST_F(MeasureCase, FewerChannelsThanUnknownsIsRejected) {
