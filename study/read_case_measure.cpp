@@ -92,8 +92,9 @@ const MeasurementDef& measurement(const Field& f, const CaseReader& r, std::stri
 }  // namespace
 
 void read_measurements(const Field& f, CaseReader& r) {
-  const MapField top(f, "a mapping of measurement names to {file, sample_rate | time_column, "
-                        "channels}");
+  const MapField top(f,
+                     "a mapping of measurement names to {file, sample_rate | time_column, "
+                     "channels}");
   for (const MapField::Entry& e : top.entries()) {
     check_name(top.key(e), e.key, "measurement");
     const MapField m(e.value, "a measurement {file, time_column | sample_rate, channels}");
@@ -109,8 +110,9 @@ void read_measurements(const Field& f, CaseReader& r) {
     const auto tf = m.find("time_column");
     const auto rf = m.find("sample_rate");
     if (tf && rf) {
-      rf->fail("given together with time_column; expected either time_column (the sample "
-               "rate follows from the times) or sample_rate, not both");
+      rf->fail(
+          "given together with time_column; expected either time_column (the sample "
+          "rate follows from the times) or sample_rate, not both");
     }
     if (tf) d.time_column = text(*tf, "a CSV column name");
     if (rf) d.sample_rate = positive(*rf, "sample_rate", "Hz");
@@ -172,7 +174,8 @@ void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& 
     lf->fail("given with method: " + d.method + "; expected lambda only with method: fixed");
   }
   if (auto nf = m.find("noise")) d.noise = per_channel(*nf, meas.channels.size(), "SI");
-  if (auto tf = m.find("tone_threshold")) d.tone_threshold = non_negative(*tf, "tone_threshold", "N");
+  if (auto tf = m.find("tone_threshold"))
+    d.tone_threshold = non_negative(*tf, "tone_threshold", "N");
   if (auto tf = m.find("tone_relative_threshold")) {
     d.tone_relative_threshold = number(*tf, "");
     if (!(d.tone_relative_threshold >= 0 && d.tone_relative_threshold <= 1)) {
@@ -311,13 +314,13 @@ void load_measurement_records(CaseReader& r) {
       const double df = rec.sample_rate / static_cast<double>(rec.samples.rows());
       if (!(a.identify.f_max_hz < rec.sample_rate / 2)) {
         throw InputError(at + "top " + fmt(a.identify.f_max_hz) +
-                         " Hz; expected below half the sample rate of '" +
-                         a.identify.measurement + "', " + fmt(rec.sample_rate / 2) + " Hz");
+                         " Hz; expected below half the sample rate of '" + a.identify.measurement +
+                         "', " + fmt(rec.sample_rate / 2) + " Hz");
       }
       if (std::floor(a.identify.f_max_hz / df) < std::ceil(a.identify.f_min_hz / df) ||
           a.identify.f_max_hz < df) {
-        throw InputError(at + "[" + fmt(a.identify.f_min_hz) + ", " +
-                         fmt(a.identify.f_max_hz) + "] holds no FFT line above 0 Hz; expected " +
+        throw InputError(at + "[" + fmt(a.identify.f_min_hz) + ", " + fmt(a.identify.f_max_hz) +
+                         "] holds no FFT line above 0 Hz; expected " +
                          "a band at least one line spacing (" + fmt(df) + " Hz) wide");
       }
     }
@@ -327,8 +330,8 @@ void load_measurement_records(CaseReader& r) {
       const auto& f = *r.c.measurements.at(a.evaluate.after).record;
       if (std::abs(b.sample_rate - f.sample_rate) > 1e-9 * b.sample_rate) {
         throw InputError(a.evaluate.after_where.str() + ": " + key + ".after: sample rate " +
-                         fmt(f.sample_rate) +
-                         " Hz; expected that of before, " + fmt(b.sample_rate) + " Hz");
+                         fmt(f.sample_rate) + " Hz; expected that of before, " +
+                         fmt(b.sample_rate) + " Hz");
       }
       const double nyquist = b.sample_rate / 2;
       if (!(a.evaluate.f_high_hz < nyquist) || !(a.evaluate.running_hz < nyquist)) {
@@ -338,8 +341,7 @@ void load_measurement_records(CaseReader& r) {
       const Index n = std::min(b.samples.rows(), f.samples.rows());
       if (a.evaluate.segment_length > n) {
         throw InputError(at + "segment_length: " + std::to_string(a.evaluate.segment_length) +
-                         "; expected at most the record length, " + std::to_string(n) +
-                         " samples");
+                         "; expected at most the record length, " + std::to_string(n) + " samples");
       }
       if (a.evaluate.skip_s * b.sample_rate >= static_cast<double>(n)) {
         throw InputError(at + "skip_s: " + fmt(a.evaluate.skip_s) +

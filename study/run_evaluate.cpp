@@ -14,9 +14,12 @@ namespace {
 
 const char* quantity_word(OutputDef::Quantity q) {
   switch (q) {
-    case OutputDef::Quantity::displacement: return "displacement";
-    case OutputDef::Quantity::velocity: return "velocity";
-    case OutputDef::Quantity::acceleration: return "acceleration";
+    case OutputDef::Quantity::displacement:
+      return "displacement";
+    case OutputDef::Quantity::velocity:
+      return "velocity";
+    case OutputDef::Quantity::acceleration:
+      return "acceleration";
   }
   return "?";
 }
@@ -24,9 +27,12 @@ const char* quantity_word(OutputDef::Quantity q) {
 const char* unit_of(OutputDef::Quantity q, int direction) {
   const bool rot = direction >= 3;
   switch (q) {
-    case OutputDef::Quantity::displacement: return rot ? "rad" : "m";
-    case OutputDef::Quantity::velocity: return rot ? "rad/s" : "m/s";
-    case OutputDef::Quantity::acceleration: return rot ? "rad/s^2" : "m/s^2";
+    case OutputDef::Quantity::displacement:
+      return rot ? "rad" : "m";
+    case OutputDef::Quantity::velocity:
+      return rot ? "rad/s" : "m/s";
+    case OutputDef::Quantity::acceleration:
+      return rot ? "rad/s^2" : "m/s^2";
   }
   return "?";
 }
@@ -79,8 +85,10 @@ EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const Log& log) {
   signal::WelchOptions w;
   w.segment_length = d.segment_length;
   w.window = signal::WindowType::hann;
-  run.spectrum_before = signal::welch_amplitude(signal::apply_filter(filter, before, d.zero_phase), w);
-  run.spectrum_after = signal::welch_amplitude(signal::apply_filter(filter, after, d.zero_phase), w);
+  run.spectrum_before =
+      signal::welch_amplitude(signal::apply_filter(filter, before, d.zero_phase), w);
+  run.spectrum_after =
+      signal::welch_amplitude(signal::apply_filter(filter, after, d.zero_phase), w);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (log) {
     std::ostringstream msg;

@@ -29,8 +29,8 @@ Complex omega_power(double omega, OutputDef::Quantity q) {
 
 }  // namespace
 
-IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log) {
+IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const IdentifyAnalysisDef& d = a.identify;
   const MeasurementDef& meas = c.measurements.at(d.measurement);

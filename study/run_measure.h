@@ -16,7 +16,7 @@ namespace tmdfe::study {
 struct SimulateRun {
   std::string name;
   std::string measurement;
-  std::string file;           ///< the measurement's file (resolved against the case folder)
+  std::string file;            ///< the measurement's file (resolved against the case folder)
   signal::TimeHistory record;  ///< in the file's units (SI / scale), columns = channels
   Vector rms;                  ///< per channel, SI
   double seconds = 0;
@@ -29,7 +29,7 @@ struct IdentifyRun {
   std::vector<int> directions;  ///< 0..5 = Fx Fy Fz Mx My Mz, one per input
   std::string method;           ///< gcv | l_curve | none | fixed
   Index n_channels = 0;
-  double line_spacing_hz = 0;   ///< fs/N of the record
+  double line_spacing_hz = 0;       ///< fs/N of the record
   absorber::LoadSpectrum spectrum;  ///< inputs × lines, flat-top amplitude spectra (N, N·m)
   /// Dominant tones per input, refined between lines with the flat-top kernel on the
   /// strongest response channel (signal::refine_peak): frequency (Hz), amplitude (N or N·m),
@@ -46,7 +46,7 @@ struct EvaluateRun {
   double f_low_hz = 0, f_high_hz = 0, running_hz = 0;
   int order = 0;
   bool zero_phase = false;
-  Vector rms_before, rms_after, rms_reduction_percent;  ///< band RMS after the band-pass
+  Vector rms_before, rms_after, rms_reduction_percent;     ///< band RMS after the band-pass
   Vector tone_before, tone_after, tone_reduction_percent;  ///< amplitude at the running speed
   Vector tone_hz_before, tone_hz_after;  ///< where the running-speed tone was found
   signal::PowerSpectrum spectrum_before, spectrum_after;  ///< Welch amplitude, band-passed
@@ -62,10 +62,10 @@ Matrix sensor_rows(const std::vector<SensorDef>& channels, const BuiltModel& m, 
 Matrix unit_load_shapes(Index node, const std::vector<int>& directions, const BuiltModel& m,
                         const System& s);
 
-SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log);
-IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log);
+SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log);
+IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log);
 EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const Log& log);
 
 /// The record of a measurement read by read_case, as a time history (SI).

@@ -47,8 +47,8 @@ signal::TimeHistory measurement_record(const Case& c, const std::string& name) {
   return th;
 }
 
-SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log) {
+SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const SimulateAnalysisDef& d = a.simulate;
   const MeasurementDef& meas = c.measurements.at(d.measurement);

@@ -1,9 +1,10 @@
 /// \file results.json entries and CSV files of simulate, identify and evaluate analyses.
 #include "study/write_measure.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 #include "signal/csv_reader.h"
 #include "signal/evaluation.h"
@@ -18,13 +19,15 @@ using nlohmann::json;
 
 const char* solve_name(absorber::LineSolve s) {
   switch (s) {
-    case absorber::LineSolve::exact: return "exact";
-    case absorber::LineSolve::least_squares: return "least_squares";
-    case absorber::LineSolve::regularised: return "regularised";
+    case absorber::LineSolve::exact:
+      return "exact";
+    case absorber::LineSolve::least_squares:
+      return "least_squares";
+    case absorber::LineSolve::regularised:
+      return "regularised";
   }
   return "?";
 }
-
 
 void check(const std::ofstream& f, const std::filesystem::path& p) {
   if (!f) throw std::runtime_error("error writing " + p.string());
@@ -50,7 +53,8 @@ void write_record_csv(const std::filesystem::path& p, const signal::TimeHistory&
 json simulate_json(const SimulateRun& run) {
   json channels = json::array();
   for (std::size_t i = 0; i < run.record.names.size(); ++i) {
-    channels.push_back({{"column", run.record.names[i]}, {"rms_si", run.rms(static_cast<Index>(i))}});
+    channels.push_back(
+        {{"column", run.record.names[i]}, {"rms_si", run.rms(static_cast<Index>(i))}});
   }
   return {{"type", "simulate"},
           {"measurement", run.measurement},
@@ -64,10 +68,11 @@ json simulate_json(const SimulateRun& run) {
 json identify_json(const IdentifyRun& run) {
   json tones = json::array();
   for (const absorber::Tone& t : run.tones) {
-    tones.push_back({{"component", direction_name(run.directions[static_cast<std::size_t>(t.input)])},
-                     {"frequency_hz", t.frequency_hz},
-                     {"amplitude", t.amplitude},
-                     {"phase_deg", t.phase * 180.0 / M_PI}});
+    tones.push_back(
+        {{"component", direction_name(run.directions[static_cast<std::size_t>(t.input)])},
+         {"frequency_hz", t.frequency_hz},
+         {"amplitude", t.amplitude},
+         {"phase_deg", t.phase * 180.0 / M_PI}});
   }
   std::vector<double> cond, lambda;
   std::map<std::string, int> counts;
@@ -98,8 +103,8 @@ json identify_json(const IdentifyRun& run) {
 void write_load_spectrum_csv(const std::filesystem::path& p, const IdentifyRun& run) {
   std::ofstream out(p);
   out.precision(17);
-  const bool moments = std::any_of(run.directions.begin(), run.directions.end(),
-                                   [](int d) { return d >= 3; });
+  const bool moments =
+      std::any_of(run.directions.begin(), run.directions.end(), [](int d) { return d >= 3; });
   const int n = moments ? 6 : 3;
   static const char* kNames[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   out << "f_hz";
@@ -201,7 +206,8 @@ std::vector<std::filesystem::path> write_records(const std::vector<SimulateRun>&
   std::vector<std::pair<fs::path, fs::path>> staged;
   try {
     for (const SimulateRun& run : runs) {
-      const fs::path target = dir.empty() ? fs::path(run.file) : dir / fs::path(run.file).filename();
+      const fs::path target =
+          dir.empty() ? fs::path(run.file) : dir / fs::path(run.file).filename();
       if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
       const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
       staged.emplace_back(tmp, target);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -52,6 +53,8 @@ TEST(StudyRig, RunningSpeedReductionsMatchTheHarmonicResponsesOfBothModels) {
     const double b = std::abs(hb.channels[i].values[1]), a = std::abs(ha.channels[i].values[1]);
     const double predicted = 100.0 * (1.0 - a / b);
     const double tol = 4 * 100.0 * (a / b) * std::hypot(sigma / a, sigma / b);
+    std::printf("    %-30s reduction %.2f %% (model %.2f %%, tolerance %.2f)\n",
+                e.labels[i].c_str(), e.tone_reduction_percent(c), predicted, tol);
     EXPECT_NEAR(e.tone_reduction_percent(c), predicted, tol) << e.labels[i];
     // the amplitudes themselves, not only their ratio
     EXPECT_NEAR(e.tone_before(c), b, 4 * sigma) << e.labels[i];

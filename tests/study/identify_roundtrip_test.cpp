@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "measure_fixture.h"
@@ -13,14 +14,14 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr double kBin = 1000.0 / 20000.0;  // Hz, fs/N of the 20 s records
+constexpr double kBin = 1000.0 / 20000.0;      // Hz, fs/N of the 20 s records
 const double kAmplitude[3] = {3.0, 1.8, 2.0};  // N, x y z
 const double kPhaseDeg[3] = {0.0, 90.0, 0.0};
 
 std::string identify_yaml(const std::string& method, const std::string& extra = "") {
   return "analyses:\n  - type: identify\n    measurement: rec\n    at: pump\n"
-         "    band_hz: [5, 60]\n    method: " + method + "\n    tone_relative_threshold: 0.5\n" +
-         extra;
+         "    band_hz: [5, 60]\n    method: " +
+         method + "\n    tone_relative_threshold: 0.5\n" + extra;
 }
 
 /// The largest tone of each component (x, y, z) near the expected frequency: amplitude within
@@ -32,6 +33,9 @@ void expect_tones(const IdentifyRun& id, double tone_hz, double rel_tol, double 
       if (t.input == k && (!best || t.amplitude > best->amplitude)) best = &t;
     }
     ASSERT_NE(best, nullptr) << "no tone for component " << k;
+    std::printf("    component %d: %.5f N (error %+.3f %%), %.4f Hz (error %+.4f bin), %.2f deg\n",
+                k, best->amplitude, 100 * (best->amplitude / kAmplitude[k] - 1), best->frequency_hz,
+                (best->frequency_hz - tone_hz) / kBin, best->phase * 180.0 / M_PI);
     EXPECT_NEAR(best->frequency_hz, tone_hz, kBin) << "component " << k;
     EXPECT_NEAR(best->amplitude, kAmplitude[k], rel_tol * kAmplitude[k]) << "component " << k;
     // phase at the record's first sample (the simulated tones start at t = 0)
@@ -62,9 +66,8 @@ double quiet_rms(const IdentifyRun& id, double f1, double f2) {
 
 TEST_F(MeasureCase, SquareSensorSetRecoversTheStudyTonesWithin2Percent) {
   simulate(triaxial("pump.top", "top"), 47.0, 0.002);
-  const RunResults r =
-      run(measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") +
-          identify_yaml("gcv"));
+  const RunResults r = run(measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") +
+                           identify_yaml("gcv"));
   ASSERT_EQ(r.identifications.size(), 1u);
   const IdentifyRun& id = r.identifications[0];
   EXPECT_EQ(id.spectrum.n_lines(), 1101);  // 5–60 Hz at 0.05 Hz
@@ -76,9 +79,8 @@ TEST_F(MeasureCase, SquareSensorSetRecoversTheStudyTonesWithin2Percent) {
 TEST_F(MeasureCase, OffLineToneIsRefinedToWithinOneBin) {
   // 47.023 Hz lies between lines 940 and 941; the flat-top peak line alone is 0.023 Hz off.
   simulate(triaxial("pump.top", "top"), 47.023, 0.002);
-  const RunResults r =
-      run(measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") +
-          identify_yaml("gcv"));
+  const RunResults r = run(measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") +
+                           identify_yaml("gcv"));
   // The phase rests on the refined offset δ (180° per bin), which the flat-top's flat main
   // lobe determines only to ~0.01 bin under this noise: a few degrees.
   expect_tones(r.identifications[0], 47.023, 0.02, 3.0);
@@ -119,6 +121,7 @@ TEST_F(MeasureCase, LargeNoiseIsRegularisedAndTheTonesStayWithin2Percent) {
   EXPECT_EQ(count(n, absorber::LineSolve::regularised), 0);
   const double q_gcv = quiet_rms(g, 25, 45) + quiet_rms(g, 49, 60);
   const double q_none = quiet_rms(n, 25, 45) + quiet_rms(n, 49, 60);
+  std::printf("    quiet-line force RMS: gcv %.4g N, none %.4g N\n", q_gcv, q_none);
   EXPECT_LT(q_gcv, 0.8 * q_none) << "gcv " << q_gcv << " none " << q_none;
   expect_tones(g, 47.0, 0.02, -1);
 }
@@ -127,8 +130,8 @@ TEST_F(MeasureCase, IdentifiedLoadSpectrumReplaysAsASpectrumLoad) {
   // Two routes to the 47 Hz response: the model under the known tones, and the model under
   // the identified load table written in the `type: spectrum` format.
   simulate(triaxial("pump.top", "top"), 47.0, 0.002);
-  const std::string body = measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") +
-                           identify_yaml("gcv");
+  const std::string body =
+      measurement_yaml(triaxial("pump.top", "top"), "time_column: time_s") + identify_yaml("gcv");
   const Case c = read_case(write(rig_model() + body, "identify.yaml"));
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
@@ -140,8 +143,9 @@ TEST_F(MeasureCase, IdentifiedLoadSpectrumReplaysAsASpectrumLoad) {
       "    method: direct\n    outputs: [{at: pump.top, directions: [x, y, z], quantity: "
       "acceleration}]\n";
   std::string replay = rig_model();
-  replay.replace(replay.find("loads:\n"), 7,
-                 "loads:\n  identified:\n    - {type: spectrum, at: pump, file: out/identify_loads.csv}\n");
+  replay.replace(
+      replay.find("loads:\n"), 7,
+      "loads:\n  identified:\n    - {type: spectrum, at: pump, file: out/identify_loads.csv}\n");
   auto h = harmonic;
   h.replace(h.find("LOADS"), 5, "identified");
   auto t = harmonic;

@@ -35,10 +35,9 @@ std::string good_csv() {
 
 TEST_F(MeasureCase, AGoodRecordIsReadInSIWithItsScale) {
   write(good_csv(), "rec.csv");
-  const Case c = read_case(write(rig_model() +
-                                     measurement_yaml(triaxial("pump", "a"), "time_column: time_s") +
-                                     kIdentify,
-                                 "case.yaml"));
+  const Case c = read_case(write(
+      rig_model() + measurement_yaml(triaxial("pump", "a"), "time_column: time_s") + kIdentify,
+      "case.yaml"));
   const auto& rec = c.measurements.at("rec").record;
   ASSERT_TRUE(rec.has_value());
   EXPECT_NEAR(rec->sample_rate, 1000.0, 1e-9);
@@ -55,8 +54,7 @@ TEST_F(MeasureCase, NonNumericCsvValueNamesTheCsvLineAndColumn) {
   EXPECT_THAT(e, HasSubstr("rec.csv:7:11:")) << e;
   EXPECT_THAT(e, HasSubstr("a_y")) << e;
   EXPECT_THAT(e, HasSubstr("; file of measurements.rec at ")) << e;
-  EXPECT_THAT(e, ::testing::EndsWith("case.yaml:" + std::to_string(model_lines() + 3) + ":5"))
-      << e;
+  EXPECT_THAT(e, ::testing::EndsWith("case.yaml:" + std::to_string(model_lines() + 3) + ":5")) << e;
 }
 
 TEST_F(MeasureCase, MissingCsvColumnIsAnError) {
@@ -89,8 +87,7 @@ TEST_F(MeasureCase, UnknownDirectionIsRejectedAtItsPosition) {
   s[1].direction = "w";
   const std::string e = error_of(measurement_yaml(s, "sample_rate: 1000") + kIdentify);
   // body line 7 is the second channel; its direction value starts at column 44
-  EXPECT_THAT(e, HasSubstr(at_line(7, 44) + " measurements.rec.channels[1].direction: 'w'"))
-      << e;
+  EXPECT_THAT(e, HasSubstr(at_line(7, 44) + " measurements.rec.channels[1].direction: 'w'")) << e;
 }
 
 TEST_F(MeasureCase, UnknownSensorPointIsRejected) {
@@ -114,8 +111,7 @@ TEST_F(MeasureCase, TimeColumnAndSampleRateTogetherAreRejected) {
   const std::string e = error_of(
       measurement_yaml(triaxial("pump", "a"), "time_column: time_s\n    sample_rate: 1000") +
       kIdentify);
-  EXPECT_THAT(e, HasSubstr("measurements.rec.sample_rate: given together with time_column"))
-      << e;
+  EXPECT_THAT(e, HasSubstr("measurements.rec.sample_rate: given together with time_column")) << e;
 }
 
 TEST_F(MeasureCase, MissingQuantityIsRejected) {
@@ -146,10 +142,9 @@ TEST_F(MeasureCase, FewerChannelsThanUnknownsIsRejected) {
 }
 
 TEST_F(MeasureCase, SimulateNeedsASampleRate) {
-  const std::string e =
-      error_of(measurement_yaml(triaxial("pump", "a"), "time_column: time_s") +
-               "analyses:\n  - {type: simulate, measurement: rec, duration: 1, "
-               "tones: [{loads: [tones], frequency_hz: 47}]}\n");
+  const std::string e = error_of(measurement_yaml(triaxial("pump", "a"), "time_column: time_s") +
+                                 "analyses:\n  - {type: simulate, measurement: rec, duration: 1, "
+                                 "tones: [{loads: [tones], frequency_hz: 47}]}\n");
   EXPECT_THAT(e, HasSubstr("expected a measurement with sample_rate")) << e;
 }
 
@@ -160,7 +155,8 @@ TEST_F(MeasureCase, EvaluateNeedsMatchingSensors) {
   std::string second = measurement_yaml(other, "sample_rate: 1000", "after.csv");
   second.replace(second.find("  rec:"), 6, "  aft:");
   body += second.substr(second.find("  aft:"));
-  const std::string e = error_of(body + "analyses:\n  - {type: evaluate, before: rec, after: aft}\n");
+  const std::string e =
+      error_of(body + "analyses:\n  - {type: evaluate, before: rec, after: aft}\n");
   EXPECT_THAT(e, HasSubstr("is not the same sensor")) << e;
 }
 

@@ -54,8 +54,8 @@ loads:
 /// ("sample_rate: 1000" or "time_column: time_s").
 inline std::string measurement_yaml(const std::vector<Sensor>& sensors, const std::string& timing,
                                     const std::string& file = "rec.csv") {
-  std::string s = "measurements:\n  rec:\n    file: " + file + "\n    " + timing +
-                  "\n    channels:\n";
+  std::string s =
+      "measurements:\n  rec:\n    file: " + file + "\n    " + timing + "\n    channels:\n";
   for (const Sensor& x : sensors) {
     s += "      - {column: " + x.column + ", at: " + x.at + ", direction: " + x.direction +
          ", quantity: acceleration, scale: 9.80665}\n";
