@@ -17,8 +17,8 @@ using detail::Field;
 using detail::MapField;
 
 constexpr const char* kTopKeys =
-    "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, node_sets, members, supports, "
-    "point_masses, mounts, damping, loads, analyses";
+    "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, "
+    "node_sets, members, supports, point_masses, mounts, damping, loads, measurements, analyses";
 
 std::string load_text(const std::string& path) {
   std::error_code ec;
@@ -73,8 +73,8 @@ Case read_case(const std::string& path) {
   }
   const MapField top(root, "a mapping");
   top.allow_only({"format", "title", "materials", "sections", "shell_sections", "platforms",
-                  "meshes", "nodes", "bodies", "node_sets",
-                  "members", "supports", "point_masses", "mounts", "damping", "loads", "analyses"});
+                  "meshes", "nodes", "bodies", "node_sets", "members", "supports",
+                  "point_masses", "mounts", "damping", "loads", "measurements", "analyses"});
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
@@ -105,7 +105,9 @@ Case read_case(const std::string& path) {
   read("mounts", detail::read_mounts);
   read("damping", detail::read_damping);
   read("loads", detail::read_loads);
+  read("measurements", detail::read_measurements);
   detail::read_analyses(top.require("analyses"), r);
+  detail::load_measurement_records(r);
   return c;
 }
 
