@@ -1,6 +1,7 @@
 // tmdfe command-line interface: thin layer over study/. Exit codes: 0 ok, 1 bad input,
 // 2 numerical failure, 3 internal error.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,8 @@ using namespace tmdfe;
 
 void print_harmonic(const study::HarmonicRun& h);
 void print_static(const study::StaticRun& st);
+void print_optimise(const study::OptimiseRun& o);
+void print_bars(const std::vector<study::BarReport>& bars);
 
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
 
@@ -48,6 +51,74 @@ void print_summary(const study::Case& c, const study::BuiltModel& m, const study
   }
   for (const auto& h : r.harmonic) print_harmonic(h);
   for (const auto& st : r.statics) print_static(st);
+  print_bars(r.bars);
+  for (const auto& o : r.optimise) print_optimise(o);
+}
+
+void print_bars(const std::vector<study::BarReport>& bars) {
+  if (bars.empty()) return;
+  std::printf("  bar absorbers (clamped on a rigid base): formula 3EI/l^3, Rayleigh, FE\n");
+  std::printf("    bar            length mm  tip kg  formula Hz  Rayleigh Hz   FE Hz y / z"
+              "       root stress MPa\n");
+  for (const auto& b : bars) {
+    std::printf("    %-14s %9.2f  %6.3f  %10.3f  %11.3f  %7.3f / %-7.3f", b.name.c_str(),
+                1e3 * b.spec.length, b.estimates.tip_mass, b.estimates.formula_hz_y,
+                b.estimates.rayleigh_hz_y, b.fe.bending_y, b.fe.bending_z);
+    if (b.operating_amplitude > 0) {
+      std::printf("  %.2f at %.3g mm", 1e-6 * std::max(b.root_stress_y, b.root_stress_z),
+                  1e3 * b.operating_amplitude);
+    }
+    std::printf("\n");
+    if (b.tuning) {
+      std::printf("      tuned to %.3f Hz: l by formula %.2f mm, by FE %.2f mm; the formula's bar "
+                  "is off by %+.2f %%\n",
+                  b.tuning->target_hz, 1e3 * b.tuning->length_formula,
+                  1e3 * b.tuning->length_fe, b.tuning->tuning_error_percent);
+    }
+  }
+}
+
+void print_optimise(const study::OptimiseRun& o) {
+  std::printf("  %s: optimise (%s objective) over %zu frequencies\n", o.name.c_str(),
+              o.objective.c_str(), o.frequencies_hz.size());
+  for (const auto& r : o.runs) {
+    std::printf("    %-12s %s, %d iterations, %d evaluations, objective %.6e (%.2f s)\n",
+                r.method.c_str(), tmdfe::absorber::to_string(r.result.status),
+                r.result.iterations,
+                r.result.n_objective_evaluations + r.result.n_gradient_evaluations,
+                r.result.objective, r.result.wall_seconds);
+    std::string binding;
+    for (const auto& n : r.result.active_constraints) binding += (binding.empty() ? "" : ", ") + n;
+    for (const auto& n : r.result.active_bounds) binding += (binding.empty() ? "" : ", ") + n;
+    std::printf("      binding: %s\n", binding.empty() ? "none" : binding.c_str());
+    for (std::size_t i = 0; i < o.variables.size(); ++i) {
+      std::printf("      %-28s %14.6g %s\n", o.variables[i].c_str(),
+                  r.result.design(static_cast<Index>(i)), o.units[i].c_str());
+    }
+  }
+  std::printf("    objective: no absorber %.4e, start %.4e, design %.4e\n", o.objective_before,
+              o.objective_start, o.objective_after);
+  std::printf("    design: absorber  dir   mass kg      k N/m    c N s/m     f_a Hz    zeta_a"
+              "  b x d mm     l formula / FE mm  tuning err %%  stroke mm  root MPa\n");
+  for (const auto& t : o.table) {
+    std::printf("      %-10s %-4s %8.4f %11.5g %10.4g %10.4f %9.2e", t.absorber.c_str(),
+                t.direction.c_str(), t.mass, t.k, t.c, t.f_hz, t.zeta);
+    if (t.length_fe > 0) {
+      std::printf("  %4.1f x %-4.1f %9.2f / %-8.2f %11.2f", 1e3 * t.b, 1e3 * t.d,
+                  1e3 * t.length_formula, 1e3 * t.length_fe, t.tuning_error_percent);
+    } else {
+      std::printf("  %-41s", "");
+    }
+    std::printf("  %9.4f  %8.2f\n", 1e3 * t.relative_amplitude, 1e-6 * t.root_stress);
+  }
+  std::printf("    Table 4 form: response at the outputs (RMS over the frequencies)\n");
+  std::printf("      output          before m      after m   reduction %%\n");
+  for (const auto& ch : o.channels) {
+    const std::string label = ch.point + " " + study::direction_name(ch.direction);
+    std::printf("      %-14s %11.4e  %11.4e  %8.1f\n", label.c_str(), ch.before_rms,
+                ch.after_rms, ch.reduction_percent);
+  }
+  std::printf("    added mass %.4g kg\n", o.added_mass);
 }
 
 void print_static(const study::StaticRun& st) {

@@ -9,12 +9,14 @@ namespace tmdfe::fem {
 Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
   const Index n_nodes = model.mesh.n_nodes();
   std::vector<Index> master_of(n_nodes, -1);
+  std::vector<std::array<bool, 6>> tied(n_nodes, std::array<bool, 6>{});
   for (const RigidLink& l : model.links) {
     if (master_of[l.slave] >= 0 && master_of[l.slave] != l.master) {
       throw std::invalid_argument("node " + model.mesh.node_label(l.slave) +
                                   " is tied rigidly to two different masters");
     }
     master_of[l.slave] = l.master;
+    tied[l.slave] = l.dofs;
   }
   for (const RigidLink& l : model.links) {
     if (master_of[l.master] >= 0) {
@@ -34,7 +36,7 @@ Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
 
   std::vector<char> fixed(n_full_, 0);
   for (const FixedDof& f : model.fixed) {
-    if (master_of[f.node] >= 0) {
+    if (master_of[f.node] >= 0 && tied[f.node][f.component]) {
       throw std::invalid_argument("node " + model.mesh.node_label(f.node) +
                                   " is rigidly tied to node " +
                                   model.mesh.node_label(master_of[f.node]) +
@@ -43,13 +45,14 @@ Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
     fixed[dof_index(f.node, f.component)] = 1;
   }
 
-  // Number the independent DOFs: every DOF of a used, unslaved node that is not fixed.
+  // Number the independent DOFs: every DOF of a used node that is neither fixed nor tied
+  // by a rigid link.
   std::vector<Index> reduced_of(n_full_, -1);
   for (Index n = 0; n < n_nodes; ++n) {
-    if (!used[n] || master_of[n] >= 0) continue;
+    if (!used[n]) continue;
     for (int c = 0; c < kDofsPerNode; ++c) {
       const Index g = dof_index(n, c);
-      if (fixed[g]) continue;
+      if (fixed[g] || (master_of[n] >= 0 && tied[n][c])) continue;
       reduced_of[g] = static_cast<Index>(master_dof_.size());
       master_dof_.push_back(g);
     }
@@ -67,17 +70,24 @@ Constraints::Constraints(const Model& model) : n_full_(model.n_dofs()) {
       }
       continue;
     }
-    // u_s = u_m − skew(r) θ_m,  θ_s = θ_m,  r = x_s − x_m
+    // u_s = u_m − skew(r) θ_m,  θ_s = θ_m,  r = x_s − x_m (tied DOFs); untied DOFs are
+    // the slave's own.
     const Mat3 S = skew(model.mesh.x(n) - model.mesh.x(m));
+    for (int c = 0; c < kDofsPerNode; ++c) {
+      const Index g = dof_index(n, c);
+      if (reduced_of[g] >= 0) t.emplace_back(g, reduced_of[g], 1.0);
+    }
     for (int i = 0; i < 3; ++i) {
       const Index gu = dof_index(n, i), gr = dof_index(n, 3 + i);
       const Index mu = reduced_of[dof_index(m, i)], mr = reduced_of[dof_index(m, 3 + i)];
-      if (mu >= 0) t.emplace_back(gu, mu, 1.0);
-      if (mr >= 0) t.emplace_back(gr, mr, 1.0);
-      for (int j = 0; j < 3; ++j) {
-        const Index mj = reduced_of[dof_index(m, 3 + j)];
-        if (mj >= 0 && S(i, j) != 0.0) t.emplace_back(gu, mj, -S(i, j));
+      if (tied[n][i]) {
+        if (mu >= 0) t.emplace_back(gu, mu, 1.0);
+        for (int j = 0; j < 3; ++j) {
+          const Index mj = reduced_of[dof_index(m, 3 + j)];
+          if (mj >= 0 && S(i, j) != 0.0) t.emplace_back(gu, mj, -S(i, j));
+        }
       }
+      if (tied[n][3 + i] && mr >= 0) t.emplace_back(gr, mr, 1.0);
     }
   }
   T_.resize(n_full_, n_reduced());

@@ -79,8 +79,13 @@ struct Rotor {
 };
 
 /// Slave node rigidly tied to a master node: u_s = u_m + θ_m × (x_s − x_m), θ_s = θ_m.
+/// A partial link ties only the slave DOFs marked in `dofs` (ux uy uz rx ry rz); the others
+/// stay independent DOFs of the slave (e.g. a 1-DOF absorber mass that slides along x on a
+/// body point and follows it in every other DOF).
 struct RigidLink {
   Index master = -1, slave = -1;
+  std::array<bool, 6> dofs{true, true, true, true, true, true};
+  bool is_full() const { return dofs == std::array<bool, 6>{true, true, true, true, true, true}; }
 };
 
 struct FixedDof {

@@ -1,7 +1,8 @@
 include(read_case_sources.cmake)
-add_library(tmdfe_study ${TMDFE_READ_CASE_SOURCES} build_model.cpp run_case.cpp run_harmonic.cpp run_static.cpp write_results.cpp)
+add_library(tmdfe_study ${TMDFE_READ_CASE_SOURCES} build_model.cpp run_case.cpp run_harmonic.cpp run_static.cpp write_results.cpp
+  build_absorbers.cpp run_optimise.cpp absorber_design.cpp)
 add_library(tmdfe::study ALIAS tmdfe_study)
 target_include_directories(tmdfe_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tmdfe_study PUBLIC tmdfe::fem tmdfe::solver
+target_link_libraries(tmdfe_study PUBLIC tmdfe::fem tmdfe::solver tmdfe::absorber tmdfe::bar_absorber
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json tmdfe_warnings)
 target_compile_definitions(tmdfe_study PRIVATE TMDFE_VERSION="${PROJECT_VERSION}")

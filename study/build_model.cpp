@@ -31,7 +31,7 @@ Index resolve_node(const BuiltModel& m, const PointRef& ref) {
   throw InputError(ref.where, ref.name, "not a known node, body or body point");
 }
 
-BuiltModel build_model(const Case& c) {
+BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
   BuiltModel out;
   fem::Model& model = out.model;
   mesh::Mesh& mesh = model.mesh;
@@ -94,6 +94,8 @@ BuiltModel build_model(const Case& c) {
     s.loss_factor = d.loss_factor;
     model.springs.push_back(s);
   }
+
+  add_absorbers(c, out, skip);
 
   for (const auto& [name, refs] : c.node_sets) {
     std::vector<Index> nodes;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "absorber/bar_absorber.h"
 #include "common/error.h"
 #include "fem/model.h"
 #include "study/case.h"
@@ -16,17 +17,41 @@ struct NodeOrigin {
   std::string key_path;  ///< e.g. "nodes.B", "members[2]", "bodies.pump.points.m1"
 };
 
+/// An absorber of the case as built into the model.
+struct BuiltAbsorber {
+  std::string name;
+  const AbsorberDef* def = nullptr;  ///< points into the Case (which must outlive this)
+  Index attachment = -1;             ///< node the absorber is attached to
+  // lumped: per listed direction, the absorber mass node and the spring carrying k, c.
+  std::vector<Index> nodes, springs;
+  // bar:
+  absorber::BarAbsorberSpec spec;
+  absorber::BarAbsorberNodes bar;
+  std::optional<absorber::BarTuningReport> tuning;  ///< when the length was tuned
+};
+
 struct BuiltModel {
   fem::Model model;
   std::vector<NodeOrigin> origins;  ///< per mesh node
   /// Beam element index ranges per case member, [first, last).
   std::vector<std::pair<Index, Index>> member_elements;
+  std::vector<BuiltAbsorber> absorbers;  ///< lumped ones first, then bars, each in file order
 };
 
 /// Builds the model. Throws InputError for problems only visible once geometry is
 /// resolved (e.g. a support on a rigid-body point, a mount between coincident DOFs of
 /// one body).
-BuiltModel build_model(const Case& c);
+/// Absorbers named in `skip` are left out (an optimisation's baseline).
+BuiltModel build_model(const Case& c, const std::vector<std::string>& skip = {});
+
+/// Adds the case's absorbers (except those in `skip`) to the model (build_absorbers.cpp):
+/// lumped ones as a point mass on a partially linked node plus a spring, bars through
+/// absorber::add_bar_absorber (tuned first when asked). Throws InputError at the absorber.
+void add_absorbers(const Case& c, BuiltModel& m, const std::vector<std::string>& skip);
+
+/// The bar spec of a bar absorber (length as given, or 0 when tuned), mounted on `mount`.
+absorber::BarAbsorberSpec bar_spec(const Case& c, const AbsorberDef& a, Index mount,
+                                   const Vec3& mount_x);
 
 /// Resolves a node reference ("A", "pump", "pump.m1") to a mesh node (throws InputError
 /// at the reference when unknown).

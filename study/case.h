@@ -155,7 +155,82 @@ struct StaticAnalysisDef {
   std::vector<OutputDef> outputs;  ///< displacements reported in results.json (optional)
 };
 
-enum class AnalysisType { modal, harmonic, static_ };
+/// A vibration absorber attached to the model (`absorbers:`), built into it by build_model
+/// so that every analysis includes it.
+struct AbsorberDef {
+  SourceLocation where;
+  std::string name;
+  enum class Kind { lumped, bar } kind = Kind::lumped;
+  PointRef at;  ///< attachment point (lumped) or mounting point (bar)
+
+  // lumped: a point mass joined to `at` by a spring k and a dashpot c per listed direction.
+  // form shared: one mass moving along every listed direction (the study's two-mass model,
+  // Eq. 36); per_direction: one 1-DOF absorber of `mass` per direction, each riding with the
+  // attachment point (partial rigid link) in the other DOFs.
+  enum class Form { shared, per_direction } form = Form::shared;
+  double mass = 0;              ///< kg (per absorber mass)
+  std::vector<int> directions;  ///< 0..2 = global x y z
+  std::vector<double> k, c;     ///< per listed direction, N/m and N·s/m
+
+  // bar: a cantilever bar of Timoshenko beams with a rigid tip body (absorber/bar_absorber.h).
+  bool round = false;
+  double b = 0, d = 0, diameter = 0;  ///< section (m): b along y_reference, d normal to it
+  double length = 0;                  ///< free length (m); 0 when tuned
+  std::optional<double> tune_hz;      ///< length chosen so the FE bar has this frequency
+  bool tune_by_formula = false;       ///< tune with l = (3EI/(Mω²))^(1/3) instead of the FE bar
+  int tune_plane = 1;                 ///< 1: tip motion along y_reference, 2: normal to it
+  std::string material;
+  Vec3 axis = Vec3::UnitX();          ///< root → tip (unit)
+  Vec3 y_reference = Vec3::UnitY();   ///< section width direction (not parallel to axis)
+  std::optional<Vec3> root;           ///< root position (default: the point's position)
+  int elements = 8;
+  bool tip_cylinder = false;          ///< tip as cylinder {diameter, length, density}
+  bool tip_across = false;            ///< cylinder axis across the bar (along y_reference)
+  double tip_mass = 0, tip_diameter = 0, tip_length = 0, tip_density = 7850, tip_offset = 0;
+  Mat3 tip_inertia = Mat3::Zero();    ///< lumped tip: about its CG, bar frame (kg·m²)
+  double loss_factor = -1;            ///< bar η; < 0: the material's
+  double damper = 0;                  ///< tip–base dashpot (N·s/m)
+  double operating_amplitude = 0;     ///< tip amplitude (m) for the root-stress report; 0: none
+};
+
+/// One design variable of an optimise analysis: `absorber.parameter` with bounds.
+struct DesignVariableDef {
+  SourceLocation where;
+  std::string absorber;
+  std::string parameter;  ///< lumped: k_x, c_y, ...; bar: width depth diameter length
+                          ///< tip_mass tip_length loss_factor damper
+  int direction = -1;     ///< lumped: 0..2
+  bool stiffness = true;  ///< lumped: k (true) or c
+  double lower = 0, upper = 0;
+};
+
+/// `type: optimise`: absorber parameters minimising a response functional.
+struct OptimiseAnalysisDef {
+  std::vector<std::string> loads;      ///< load sets (force, unbalance ∝ Ω², spectrum)
+  std::vector<double> frequencies_hz;  ///< tones or a band grid
+  std::vector<OutputDef> outputs;      ///< displacement outputs
+  std::vector<double> output_weights;  ///< per output entry (weight of each of its directions)
+  enum class Objective { rms, peak, h2 } objective = Objective::rms;
+  std::vector<DesignVariableDef> variables;
+  enum class Method { ipopt, nelder_mead, both } method = Method::ipopt;
+  // constraints (bars): length ≤ space, section ≥ minimum, root stress ≤ allowable / SF,
+  // tip amplitude ≤ clearance, total added mass ≤ budget.
+  std::map<std::string, double> space;  ///< per bar absorber name (m)
+  double min_section = 0;
+  double allowable_stress = 0, safety_factor = 1;  ///< Pa; 0 = no stress constraint
+  double tip_clearance = 0;                        ///< m; 0 = none
+  std::optional<double> mass_budget;               ///< kg
+  int max_iterations = 500;
+  /// Bar sizing of the lumped optimum (the study's Table 6): section, material, tip mass.
+  struct BarSizing {
+    double b = 0, d = 0;
+    std::string material;
+    double tip_mass = 0;
+  };
+  std::optional<BarSizing> size_bars;
+};
+
+enum class AnalysisType { modal, harmonic, static_, optimise };
 
 struct ModalAnalysisDef {
   int modes = 10;                 ///< lowest n (when no band)
@@ -171,6 +246,7 @@ struct AnalysisDef {
   ModalAnalysisDef modal;
   HarmonicAnalysisDef harmonic;
   StaticAnalysisDef static_;
+  OptimiseAnalysisDef optimise;
 };
 
 struct Case {
@@ -187,6 +263,7 @@ struct Case {
   std::vector<MountDef> mounts;
   RayleighDef rayleigh;  ///< global Rayleigh damping (`damping: {rayleigh: {...}}`)
   std::map<std::string, std::vector<LoadDef>> loads;  ///< named load sets
+  std::vector<AbsorberDef> absorbers;  ///< in file order
   std::vector<AnalysisDef> analyses;
 };
 

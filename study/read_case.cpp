@@ -18,7 +18,7 @@ using detail::MapField;
 
 constexpr const char* kTopKeys =
     "format, title, materials, sections, nodes, bodies, node_sets, members, supports, "
-    "point_masses, mounts, damping, loads, analyses";
+    "point_masses, mounts, damping, absorbers, loads, analyses";
 
 std::string load_text(const std::string& path) {
   std::error_code ec;
@@ -73,7 +73,8 @@ Case read_case(const std::string& path) {
   }
   const MapField top(root, "a mapping");
   top.allow_only({"format", "title", "materials", "sections", "nodes", "bodies", "node_sets",
-                  "members", "supports", "point_masses", "mounts", "damping", "loads", "analyses"});
+                  "members", "supports", "point_masses", "mounts", "damping", "absorbers", "loads",
+                  "analyses"});
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
@@ -99,6 +100,7 @@ Case read_case(const std::string& path) {
   read("point_masses", detail::read_point_masses);
   read("mounts", detail::read_mounts);
   read("damping", detail::read_damping);
+  read("absorbers", detail::read_absorbers);
   read("loads", detail::read_loads);
   detail::read_analyses(top.require("analyses"), r);
   return c;

@@ -15,6 +15,9 @@ const KeysByType& analysis_keys() {
        {"type", "name", "loads", "frequency_hz", "method", "modes", "modal_damping", "spin_hz",
         "outputs", "rms_band_hz", "ods_hz"}},
       {"static", {"type", "name", "loads", "gravity", "outputs"}},
+      {"optimise",
+       {"type", "name", "loads", "frequency_hz", "outputs", "objective", "variables", "method",
+        "constraints", "max_iterations", "size_bars"}},
   };
   return keys;
 }
@@ -22,7 +25,8 @@ const KeysByType& analysis_keys() {
 /// The top-level keys of the results file, which an analysis name must not shadow.
 const std::vector<std::string>& reserved_names() {
   static const std::vector<std::string> names = {"model", "analyses", "case",
-                                                 "title", "units",    "tmdfe_version"};
+                                                 "title", "units",    "tmdfe_version",
+                                                 "bar_absorbers"};
   return names;
 }
 
@@ -263,11 +267,11 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::set<std::string> used;
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
-    const MapField m(item, "an analysis {type: modal | harmonic | static, ...}");
+    const MapField m(item, "an analysis {type: modal | harmonic | static | optimise, ...}");
     AnalysisDef a;
     a.where = item.where();
     const std::size_t type =
-        choice(m.require("type"), {"modal", "harmonic", "static"}, "an analysis type");
+        choice(m.require("type"), {"modal", "harmonic", "static", "optimise"}, "an analysis type");
     a.type = static_cast<AnalysisType>(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {
@@ -293,6 +297,11 @@ void read_analyses(const Field& f, CaseReader& r) {
       case AnalysisType::modal: read_modal(m, a.modal); break;
       case AnalysisType::harmonic: read_harmonic(m, a.harmonic, r); break;
       case AnalysisType::static_: read_static(m, a.static_, r); break;
+      case AnalysisType::optimise:
+        read_optimise(
+            m, a.optimise, r, [&](const Field& o) { return read_output(o, r); },
+            [&](const Field& l) { return read_load_sets(l, r); });
+        break;
     }
     r.c.analyses.push_back(a);
   }

@@ -1,5 +1,6 @@
 #pragma once
 /// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ void read_mounts(const Field& f, CaseReader& r);
 void read_damping(const Field& f, CaseReader& r);
 void read_loads(const Field& f, CaseReader& r);
 void read_analyses(const Field& f, CaseReader& r);
+void read_absorbers(const Field& f, CaseReader& r);
+/// `type: optimise` (read_case_optimise.cpp); the output and load-set readers are shared
+/// with the harmonic analysis.
+void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
+                   const std::function<OutputDef(const Field&)>& read_output,
+                   const std::function<std::vector<std::string>(const Field&)>& read_loads);
 
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);

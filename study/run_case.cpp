@@ -90,10 +90,15 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
   constexpr double kZeroEnergyHz = 1e-4;
   const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
   const Matrix Rr = s.constraints.restrict(R);
+  out.bars = bar_reports(m);
 
   for (const AnalysisDef& a : c.analyses) {
     if (a.type == AnalysisType::harmonic) {
       out.harmonic.push_back(run_harmonic(c, a, m, s, log));
+      continue;
+    }
+    if (a.type == AnalysisType::optimise) {
+      out.optimise.push_back(run_optimise(c, a, m, s, log));
       continue;
     }
     if (a.type == AnalysisType::static_) {

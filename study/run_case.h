@@ -6,6 +6,7 @@
 
 #include "solver/modal_solver.h"
 #include "study/run_harmonic.h"
+#include "study/run_optimise.h"
 #include "study/run_static.h"
 #include "study/system.h"
 
@@ -24,6 +25,8 @@ struct RunResults {
   std::vector<ModalRun> modal;
   std::vector<HarmonicRun> harmonic;
   std::vector<StaticRun> statics;
+  std::vector<OptimiseRun> optimise;
+  std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 
 /// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or

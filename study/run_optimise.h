@@ -1,0 +1,78 @@
+#pragma once
+/// \file `type: optimise` analyses: absorber parameters (lumped k, c per direction, or bar
+/// dimensions, tip, loss factor, damper) minimising an RMS, peak or H2 response of the
+/// case's outputs under its loads, by Ipopt, Nelder–Mead or both. Lumped absorbers are
+/// designed on the case's reduced System (study/absorber_design.h), bars through
+/// absorber::BarAbsorberDesign on the case's fem::Model without them. A design is returned
+/// only when the optimiser succeeded; otherwise NumericalError names the binding constraints.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absorber/bar_absorber.h"
+#include "absorber/design_result.h"
+#include "study/system.h"
+
+namespace tmdfe::study {
+
+/// One optimiser's outcome.
+struct OptimiseMethodRun {
+  std::string method;  ///< "ipopt" or "nelder_mead"
+  absorber::DesignResult result;
+};
+
+/// A row of the design table: one absorber direction (lumped) or one bar.
+struct DesignTableRow {
+  std::string absorber, direction;  ///< direction "x" / "y" / "z" (lumped) or "bar"
+  double mass = 0;                  ///< absorber or tip mass (kg)
+  double k = 0, c = 0;              ///< N/m, N·s/m (lumped; bar: 3EI/l³ of the tuned plane, 0)
+  double f_hz = 0, zeta = 0;        ///< √(k/m)/2π; c/(2√(k m)) (bar: FE clamped frequency, η/2)
+  // bar sizing: the study's formula l = (3EI/k)^(1/3) and the FE bar with its real mass
+  double b = 0, d = 0, length_formula = 0, length_fe = 0, tuning_error_percent = 0;
+  double relative_amplitude = 0;    ///< absorber stroke |x_a − x_point| or bar tip deflection (m)
+  double root_stress = 0;           ///< root bending stress at that amplitude (Pa)
+};
+
+/// Responses at the outputs before (no designed absorbers), at the start and at the design.
+struct OptimiseChannel {
+  std::string point;
+  int direction = 0;
+  std::vector<double> before, start, after;  ///< |y| (m) per frequency
+  double before_rms = 0, after_rms = 0;      ///< √(mean |y|²) over the frequencies
+  double reduction_percent = 0;              ///< (1 − after_rms / before_rms) · 100
+};
+
+struct OptimiseRun {
+  std::string name;
+  std::string objective;                ///< rms, peak, h2
+  std::vector<double> frequencies_hz;
+  std::vector<std::string> variables;   ///< "<absorber>.<parameter>"
+  std::vector<std::string> units;
+  Vector start;                         ///< the case's values
+  std::vector<std::string> constraint_names;
+  std::vector<OptimiseMethodRun> runs;  ///< in the order run; runs[0] gives the design
+  double objective_before = 0, objective_start = 0, objective_after = 0;
+  std::vector<OptimiseChannel> channels;
+  std::vector<DesignTableRow> table;
+  double added_mass = 0;                ///< kg (bars: Σ ρAl + tip; lumped: Σ masses)
+  double seconds = 0;
+};
+
+/// Runs one optimise analysis. Throws NumericalError when an optimiser does not succeed
+/// (infeasible or failed: the message names the method and the binding constraints).
+OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m,
+                         const System& s, const Log& log);
+
+/// Closed-form and FE figures of a bar absorber built into the model.
+struct BarReport {
+  std::string name;
+  absorber::BarAbsorberSpec spec;
+  absorber::BarEstimates estimates;
+  absorber::BarFrequencies fe;                      ///< clamped on a rigid base
+  std::optional<absorber::BarTuningReport> tuning;  ///< when the case asked to tune it
+  double operating_amplitude = 0;                   ///< m (0: not given)
+  double root_stress_y = 0, root_stress_z = 0;      ///< 3Eδc/l² at that amplitude (Pa)
+};
+std::vector<BarReport> bar_reports(const BuiltModel& m);
+
+}  // namespace tmdfe::study
