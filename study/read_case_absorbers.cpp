@@ -30,7 +30,7 @@ std::vector<int> read_directions(const Field& f) {
   for (const Field& item : items) {
     const int d = static_cast<int>(pick(item, {"x", "y", "z"}, "a direction x, y or z"));
     if (std::find(out.begin(), out.end(), d) != out.end()) {
-      item.fail("'" + item.shown() + "' is listed twice; expected each direction once");
+      item.fail("'" + text(item, "") + "' is listed twice; expected each direction once");
     }
     out.push_back(d);
   }

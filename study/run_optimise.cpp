@@ -357,7 +357,10 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
       row.length_fe = spec.length;
       row.length_formula = std::cbrt(3.0 * spec.material.E * bar_section(spec).Iz /
                                      (est.tip_mass * std::pow(kTwoPi * fe.bending_y, 2)));
-      row.tuning_error_percent = (est.formula_hz_y - fe.bending_y) / fe.bending_y * 100.0;
+      absorber::BarAbsorberSpec by_formula = spec;
+      by_formula.length = row.length_formula;
+      const double f_formula = absorber::clamped_bar_frequencies(by_formula).bending_y;
+      row.tuning_error_percent = (f_formula - fe.bending_y) / fe.bending_y * 100.0;
       row.root_stress = std::max(y.row(4 * j).maxCoeff(), y.row(4 * j + 1).maxCoeff());
       row.relative_amplitude = std::max(y.row(4 * j + 2).maxCoeff(), y.row(4 * j + 3).maxCoeff());
       run.table.push_back(row);

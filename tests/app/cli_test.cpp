@@ -212,4 +212,52 @@ TEST(Cli, MissingFileIsAnInputError) {
   EXPECT_THAT(r.err, HasSubstr("nope.yaml"));
 }
 
+TEST(Cli, StudyAbsorbersCaseTunesTo47HzAndPrintsTable4) {
+  const auto dir = scratch("study_absorbers");
+  const CmdResult r = tmdfe("run -q " + case_path("study_absorbers.yaml") + " -o " +
+                                (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Table 4 form"));
+  EXPECT_THAT(r.out, HasSubstr("nelder_mead  solved"));
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  const auto& d = j["design"];
+  EXPECT_EQ(d["type"], "optimise");
+  const double k_exact = 0.65 * std::pow(2 * M_PI * 47.0, 2);
+  for (const auto& m : d["methods"]) {
+    EXPECT_EQ(m["status"], "solved");
+    EXPECT_NEAR(m["design"]["tmd.k_y"].get<double>() / k_exact - 1, 0.0, 1e-6);
+  }
+  EXPECT_NEAR(d["outputs"][0]["before_rms"].get<double>(), 5.69e-7, 0.005e-7);
+  EXPECT_GT(d["outputs"][0]["reduction_percent"].get<double>(), 99.0);
+  EXPECT_EQ(d["design_table"].size(), 3u);
+}
+
+TEST(Cli, StudyBarsCaseSizesTheBarsWithIpopt) {
+  const auto dir = scratch("study_bars");
+  const CmdResult r = tmdfe("run -q " + case_path("study_bars_ipopt.yaml") + " -o " +
+                                (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  EXPECT_EQ(j["sizing"]["methods"][0]["method"], "ipopt");
+  EXPECT_EQ(j["sizing"]["methods"][0]["status"], "solved");
+  EXPECT_NEAR(j["bar_absorbers"]["bar_y"]["fe_hz_y"].get<double>(), 47.0, 1e-7);
+  EXPECT_LT(j["sizing"]["objective_after"].get<double>(),
+            0.25 * j["sizing"]["objective_before"].get<double>());
+}
+
+TEST(Cli, InfeasibleAbsorberDesignExitsWithTwoNamingTheConstraint) {
+  const auto dir = scratch("infeasible");
+  std::string yaml = slurp(case_path("study_bars_ipopt.yaml"));
+  const std::string from = "allowable_stress: 250.0e6";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "allowable_stress: 1.0e3");
+  const fs::path file = dir / "case.yaml";
+  std::ofstream(file) << yaml;
+  const CmdResult r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("numerical failure: sizing: ipopt"));
+  EXPECT_THAT(r.err, HasSubstr("root_stress"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace

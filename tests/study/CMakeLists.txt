@@ -1,4 +1,5 @@
 tmdfe_add_test(study_read_case_tests read_case_test.cpp read_case_errors_test.cpp
-  read_case_harmonic_test.cpp
+  read_case_harmonic_test.cpp read_case_absorbers_test.cpp
   LIBS tmdfe::study)
 tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_optimise_tests run_optimise_test.cpp LIBS tmdfe::study)

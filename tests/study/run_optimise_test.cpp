@@ -1,0 +1,190 @@
+// The optimise analysis on the study's cases: closed-form optimum, two optimisers agreeing,
+// the harmonic analysis agreeing with the optimiser's outputs, bar tuning, active and
+// infeasible constraints.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iomanip>
+
+#include "study/build_model.h"
+#include "study/run_case.h"
+
+namespace tmdfe::study {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string case_file(const std::string& name) {
+  return std::string(TMDFE_SOURCE_DIR) + "/cases/" + name;
+}
+
+const AnalysisDef& analysis(const Case& c, AnalysisType t) {
+  for (const AnalysisDef& a : c.analyses)
+    if (a.type == t) return a;
+  throw std::logic_error("no such analysis");
+}
+
+OptimiseRun optimise(const Case& c) {
+  const BuiltModel m = build_model(c);
+  const System s = build_system(c, m);
+  return run_optimise(c, analysis(c, AnalysisType::optimise), m, s, {});
+}
+
+double design_value(const OptimiseRun& r, std::size_t method, const std::string& name) {
+  for (std::size_t i = 0; i < r.variables.size(); ++i)
+    if (r.variables[i] == name) return r.runs[method].result.design(static_cast<Index>(i));
+  throw std::logic_error("no variable " + name);
+}
+
+class StudyAbsorbers : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    c_ = new Case(read_case(case_file("study_absorbers.yaml")));
+    run_ = new OptimiseRun(optimise(*c_));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete c_;
+  }
+  static Case* c_;
+  static OptimiseRun* run_;
+};
+Case* StudyAbsorbers::c_ = nullptr;
+OptimiseRun* StudyAbsorbers::run_ = nullptr;
+
+TEST_F(StudyAbsorbers, SingleToneOptimumTunesEachDirectionTo47HzWithMinimumDamping) {
+  // Closed form: for one tone the undamped absorber with k = m ω² cancels the motion of its
+  // point; damping only spoils that, so c sits at its lower bound (0.01 N·s/m).
+  const double m = 0.65, w = 2 * M_PI * 47.0, k_exact = m * w * w;
+  ASSERT_EQ(run_->runs.size(), 2u);
+  for (const char* d : {"x", "y", "z"}) {
+    const double k = design_value(*run_, 0, std::string("tmd.k_") + d);
+    const double c = design_value(*run_, 0, std::string("tmd.c_") + d);
+    EXPECT_NEAR(k / k_exact - 1.0, 0.0, 1e-6) << d;
+    EXPECT_NEAR(c, 0.01, 1e-9) << d;
+  }
+  for (const DesignTableRow& row : run_->table) EXPECT_NEAR(row.f_hz, 47.0, 47.0 * 1e-6);
+  const auto& bounds = run_->runs[0].result.active_bounds;
+  EXPECT_THAT(bounds, ::testing::Contains("tmd.c_x=lower"));
+  // the response at the tone nearly vanishes: > 99 % reduction in every direction
+  for (const OptimiseChannel& ch : run_->channels) EXPECT_GT(ch.reduction_percent, 99.0);
+}
+
+TEST_F(StudyAbsorbers, IpoptAndNelderMeadAgree) {
+  ASSERT_EQ(run_->runs[0].method, "ipopt");
+  ASSERT_EQ(run_->runs[1].method, "nelder_mead");
+  const Vector& a = run_->runs[0].result.design;
+  const Vector& b = run_->runs[1].result.design;
+  for (Index i = 0; i < a.size(); i += 2) EXPECT_NEAR(b(i) / a(i) - 1.0, 0.0, 1e-6);  // k
+  for (Index i = 1; i < a.size(); i += 2) EXPECT_NEAR(b(i) - a(i), 0.0, 1e-6);        // c
+  EXPECT_NEAR(run_->runs[1].result.objective / run_->runs[0].result.objective - 1.0, 0.0, 1e-4);
+}
+
+TEST_F(StudyAbsorbers, HarmonicAnalysisWithTheDesignReproducesTheOptimiserOutputs) {
+  // Route 1: the optimiser's SpringAbsorberDesign (case matrices + Δp ∂A/∂p, adjoint module).
+  // Route 2: a fresh model built with the designed k, c and the ordinary harmonic analysis.
+  Case c = *c_;
+  AbsorberDef& a = c.absorbers[0];
+  for (std::size_t i = 0; i < 3; ++i) {
+    a.k[i] = run_->runs[0].result.design(static_cast<Index>(2 * i));
+    a.c[i] = run_->runs[0].result.design(static_cast<Index>(2 * i + 1));
+  }
+  AnalysisDef h;
+  h.type = AnalysisType::harmonic;
+  h.name = "check";
+  h.harmonic.loads = {"unbalance_47hz"};
+  h.harmonic.f_min_hz = 46;
+  h.harmonic.f_max_hz = 48;
+  h.harmonic.points = 3;
+  h.harmonic.method = HarmonicAnalysisDef::Method::direct;
+  h.harmonic.outputs = c.analyses[1].optimise.outputs;
+  c.analyses = {h};
+  const BuiltModel m = build_model(c);
+  const System s = build_system(c, m);
+  const HarmonicRun r = run_harmonic(c, c.analyses[0], m, s, {});
+  ASSERT_EQ(r.frequencies_hz[1], 47.0);
+  ASSERT_EQ(r.channels.size(), run_->channels.size());
+  for (std::size_t k = 0; k < r.channels.size(); ++k) {
+    const double fe = std::abs(r.channels[k].values[1]);
+    EXPECT_NEAR(fe / run_->channels[k].after[0] - 1.0, 0.0, 1e-8) << k;
+  }
+}
+
+TEST_F(StudyAbsorbers, BeforeResponseIsThePumpOnItsMounts) {
+  // benchmarks.md: 3 N along x at 47 Hz on the 65 kg pump gives |x| = 5.69e-7 m; the study's
+  // tones are decoupled (mounts in the CG plane), so the x channel alone is that value.
+  EXPECT_NEAR(run_->channels[0].before[0], 5.69e-7, 0.005e-7);
+}
+
+TEST_F(StudyAbsorbers, BarSizingFollowsTheFormula) {
+  // l = (3EI/k)^(1/3), I = b d³/12 (the study's Eq. 37) at the designed k; the FE bar with
+  // its own mass and a real tip body must be shorter for the same frequency.
+  for (const DesignTableRow& row : run_->table) {
+    const double I = 0.006 * std::pow(0.006, 3) / 12.0;
+    EXPECT_NEAR(row.length_formula / std::cbrt(3 * 200e9 * I / row.k) - 1.0, 0.0, 1e-9);
+    EXPECT_LT(row.length_fe, row.length_formula);
+    EXPECT_LT(row.tuning_error_percent, 0.0);  // the formula's bar is tuned too low
+  }
+}
+
+class StudyBars : public ::testing::Test {
+ protected:
+  void SetUp() override { c_ = read_case(case_file("study_bars_ipopt.yaml")); }
+  Case c_;
+};
+
+TEST_F(StudyBars, TunedBarHasTheTargetFeFrequency) {
+  const BuiltModel m = build_model(c_);
+  const std::vector<BarReport> bars = bar_reports(m);
+  ASSERT_EQ(bars.size(), 3u);
+  for (const BarReport& b : bars) {
+    ASSERT_TRUE(b.tuning.has_value());
+    EXPECT_NEAR(b.fe.bending_y / 47.0 - 1.0, 0.0, 1e-9) << b.name;
+    // the study's formula with the tip mass alone: l = (3EI/(M ω²))^(1/3)
+    const double I = 0.006 * std::pow(0.006, 3) / 12.0, w = 2 * M_PI * 47.0;
+    EXPECT_NEAR(b.tuning->length_formula /
+                        std::cbrt(3 * 200e9 * I / (b.estimates.tip_mass * w * w)) - 1.0,
+                0.0, 1e-9);
+  }
+}
+
+TEST_F(StudyBars, FreeOptimumRespectsLimitsAndReducesTheResponse) {
+  const OptimiseRun r = optimise(c_);
+  ASSERT_TRUE(r.runs[0].result.ok());
+  EXPECT_LT(r.objective_after, r.objective_start);
+  EXPECT_LT(r.objective_after, 0.25 * r.objective_before);
+  for (const DesignTableRow& row : r.table) {
+    EXPECT_LE(row.length_fe, 0.10);
+    EXPECT_LE(row.root_stress, 125e6 * (1 + 1e-6));
+  }
+}
+
+TEST_F(StudyBars, LengthLimitShorterThanFreeOptimumIsActive) {
+  const OptimiseRun free = optimise(c_);
+  const double l_free = design_value(free, 0, "bar_x.length");
+  const double space = l_free - 0.5e-3;
+  c_.analyses[1].optimise.space["bar_x"] = space;
+  const OptimiseRun r = optimise(c_);
+  const double l = design_value(r, 0, "bar_x.length");
+  // Ipopt meets constraints to its tolerance: 1e-8 relative here (0.8 nm on 78 mm)
+  EXPECT_LE(l, space * (1 + 1e-7)) << std::setprecision(17) << l << " " << space;
+  EXPECT_GT(l, space * (1 - 1e-6));
+  EXPECT_THAT(r.runs[0].result.active_constraints,
+              ::testing::Contains(HasSubstr("bar_x.length <= available")));
+  EXPECT_GE(r.objective_after, free.objective_after * (1 - 1e-9));
+}
+
+TEST_F(StudyBars, InfeasibleStressLimitIsANumericalErrorNamingIt) {
+  c_.analyses[1].optimise.allowable_stress = 1e3;  // 1 kPa: no bar can meet it
+  try {
+    optimise(c_);
+    ADD_FAILURE() << "an infeasible design was accepted";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sizing: ipopt"));
+    EXPECT_THAT(e.what(), HasSubstr("root_stress"));
+  }
+}
+
+}  // namespace
+}  // namespace tmdfe::study
