@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -257,7 +258,9 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     for (const std::string& n : r.result.active_bounds) binding += (binding.empty() ? "" : ", ") + n;
     throw NumericalError(a.name + ": " + r.method + " " + absorber::to_string(r.result.status) +
                          ": " + r.result.message +
-                         (binding.empty() ? "" : "; binding constraints: " + binding));
+                         (binding.empty() || r.result.message.find("binding") != std::string::npos
+                              ? ""
+                              : "; binding constraints: " + binding));
   }
   const Vector& p = run.runs.front().result.design;
 
@@ -270,7 +273,13 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
   const Matrix y_start = amplitudes(*model, start, objective.response.points, objective.response.outputs);
   const Matrix y_after = amplitudes(*model, p, objective.response.points, objective.response.outputs);
   if (objective.kind == absorber::ObjectiveKind::h2) {
-    run.objective_before = absorber::h2_response(before_model, Vector(), noise_of(before_pts), before_outs);
+    try {
+      run.objective_before =
+          absorber::h2_response(before_model, Vector(), noise_of(before_pts), before_outs);
+    } catch (const NumericalError&) {
+      // an undamped baseline has an infinite mean-square response
+      run.objective_before = std::numeric_limits<double>::infinity();
+    }
   } else {
     run.objective_before = objective_value(d.objective, y_before, before_outs);
   }

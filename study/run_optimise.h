@@ -51,6 +51,8 @@ struct OptimiseRun {
   Vector start;                         ///< the case's values
   std::vector<std::string> constraint_names;
   std::vector<OptimiseMethodRun> runs;  ///< in the order run; runs[0] gives the design
+  /// Objective without the designed absorbers (h2 of an undamped baseline: +∞), at the
+  /// start and at the design.
   double objective_before = 0, objective_start = 0, objective_after = 0;
   std::vector<OptimiseChannel> channels;
   std::vector<DesignTableRow> table;

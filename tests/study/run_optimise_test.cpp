@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 
 #include "study/build_model.h"
@@ -126,6 +127,68 @@ TEST_F(StudyAbsorbers, BarSizingFollowsTheFormula) {
     EXPECT_LT(row.length_fe, row.length_formula);
     EXPECT_LT(row.tuning_error_percent, 0.0);  // the formula's bar is tuned too low
   }
+}
+
+// A 1-DOF primary (100 kg on 1e5 N/m along x, other DOFs supported) with a 1-DOF absorber
+// of μ = 0.05 (form per_direction: a partial rigid link frees its x only).
+std::string sdof_case(const std::string& objective, const std::string& frequencies) {
+  return "bodies: {m: {mass: 100, cg: [0, 0, 0], inertia: [1, 1, 1]}}\n"
+         "supports: [{nodes: [m], fix: [uy, uz, rx, ry, rz]}]\n"
+         "mounts: [{between: [m, ground], k: [1.0e5, 0, 0]}]\n"
+         "absorbers:\n"
+         "  tmd: {type: lumped, at: m, mass: 5, directions: [x], k: [4.0e3], c: [30],\n"
+         "        form: per_direction}\n"
+         "loads: {f: [{type: force, at: m, force: [1, 0, 0]}]}\n"
+         "analyses:\n"
+         "  - type: optimise\n"
+         "    loads: [f]\n"
+         "    frequency_hz: " + frequencies + "\n"
+         "    outputs: [{at: m, directions: [x]}]\n"
+         "    objective: " + objective + "\n"
+         "    variables:\n"
+         "      - {absorber: tmd, parameter: k_x, lower: 1.0e3, upper: 1.0e4}\n"
+         "      - {absorber: tmd, parameter: c_x, lower: 1, upper: 200}\n"
+         "    method: both\n";
+}
+
+Case read_text(const std::string& text, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/tmdfe_optimise_" + name + ".yaml";
+  std::ofstream(path) << text;
+  return read_case(path);
+}
+
+TEST(OptimiseSdof, H2OptimumIsWarburtons) {
+  // Warburton 1982 (benchmarks.md): white-noise force on an undamped primary, minimise E[x₁²]:
+  // f = √(1 + μ/2)/(1 + μ), ζ_a = √(μ(1 + 3μ/4) / (4(1 + μ)(1 + μ/2))); μ = 0.05 gives
+  // f = 0.964212, ζ_a = 0.109772.
+  const Case c = read_text(sdof_case("h2", "{tones: [5]}"), "h2");
+  const OptimiseRun r = optimise(c);
+  const double mu = 0.05, m = 5, w1 = std::sqrt(1e5 / 100.0);
+  const double f = std::sqrt(1 + mu / 2) / (1 + mu);
+  const double zeta = std::sqrt(mu * (1 + 0.75 * mu) / (4 * (1 + mu) * (1 + mu / 2)));
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const double k = design_value(r, i, "tmd.k_x"), cc = design_value(r, i, "tmd.c_x");
+    const double wa = std::sqrt(k / m);
+    EXPECT_NEAR(wa / w1, f, 1e-6) << r.runs[i].method;
+    EXPECT_NEAR(cc / (2 * m * wa), zeta, 1e-6) << r.runs[i].method;
+  }
+}
+
+TEST(OptimiseSdof, PerDirectionAbsorberMassRidesAlongInTheOtherDirections) {
+  // The x absorber follows its point in y: a y mount on the primary sees M + m.
+  std::string text = sdof_case("rms", "{tones: [5]}");
+  text.replace(text.find("fix: [uy, uz, rx, ry, rz]"), 25, "fix: [uz, rx, ry, rz]");
+  text.replace(text.find("k: [1.0e5, 0, 0]"), 16, "k: [1.0e5, 2.0e5, 0]");
+  text += "  - {type: modal, modes: 3}\n";
+  const Case c = read_text(text, "ride");
+  const BuiltModel m = build_model(c);
+  const System s = build_system(c, m);
+  const RunResults res = run_analyses(c, m, s, {});
+  const Vector& f = res.modal[0].result.frequencies_hz;
+  const double fy = std::sqrt(2e5 / 105.0) / (2 * M_PI);
+  bool found = false;
+  for (Index i = 0; i < f.size(); ++i) found |= std::abs(f(i) / fy - 1) < 1e-9;
+  EXPECT_TRUE(found) << f.transpose();
 }
 
 class StudyBars : public ::testing::Test {
