@@ -174,6 +174,20 @@ TEST(OptimiseSdof, H2OptimumIsWarburtons) {
   }
 }
 
+TEST(OptimiseSdof, PeakOptimumIsTheMinimaxOfDenHartog) {
+  // benchmarks.md, μ = 0.05: the true minimax peak of |x₁|/(F/K) is 6.408 (Den Hartog's
+  // √(1 + 2/μ) = 6.403 is the approximation), at the tuning f = 1/(1+μ). Peak over 601
+  // points in 3.5–6.5 Hz (ω₁/2π = 5.03 Hz), epigraph form; start at Den Hartog's design.
+  std::string text = sdof_case("peak", "{from: 3.5, to: 6.5, points: 601}");
+  text.replace(text.find("k: [4.0e3], c: [30]"), 19, "k: [4535.1], c: [38.35]");
+  const OptimiseRun r = optimise(read_text(text, "peak"));
+  const double mu = 0.05, m = 5, w1 = std::sqrt(1e5 / 100.0), x_static = 1.0 / 1e5;
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    EXPECT_NEAR(std::sqrt(r.runs[i].result.objective) / x_static, 6.408, 5e-4) << r.runs[i].method;
+    EXPECT_NEAR(std::sqrt(design_value(r, i, "tmd.k_x") / m) / w1, 1 / (1 + mu), 1e-4);
+  }
+}
+
 TEST(OptimiseSdof, PerDirectionAbsorberMassRidesAlongInTheOtherDirections) {
   // The x absorber follows its point in y: a y mount on the primary sees M + m.
   std::string text = sdof_case("rms", "{tones: [5]}");
