@@ -24,6 +24,7 @@ test: build
 bench: build
 	@./$(BUILD)/bench/modal_bench
 	@./$(BUILD)/bench/harmonic_bench
+	@./$(BUILD)/bench/absorber_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log
