@@ -39,7 +39,8 @@ SpringAbsorberDesign::SpringAbsorberDesign(const System& s, const fem::Model& mo
     dK_.push_back(q.stiffness ? unit_r : zero);
     dC_.push_back(q.stiffness ? SparseMatrix(rayleigh_beta * unit_r) : unit_r);
     p0_(static_cast<Index>(i)) = q.stiffness ? sp.k(q.component) : sp.c(q.component);
-    const double typical = std::max(std::abs(p0_(static_cast<Index>(i))), q.upper > 0 ? 1e-3 * q.upper : 1.0);
+    const double typical =
+        std::max(std::abs(p0_(static_cast<Index>(i))), q.upper > 0 ? 1e-3 * q.upper : 1.0);
     info_.push_back({q.name, q.stiffness ? "N/m" : "N s/m", q.lower, q.upper, typical});
   }
 }

@@ -84,8 +84,8 @@ absorber::BarAbsorberSpec bar_spec(const Case& c, const AbsorberDef& a, Index mo
     s.tip.diameter = a.tip_diameter;
     s.tip.length = a.tip_length;
     s.tip.density = a.tip_density;
-    s.tip.axis = a.tip_across ? absorber::TipCylinderAxis::across_bar
-                              : absorber::TipCylinderAxis::along_bar;
+    s.tip.axis =
+        a.tip_across ? absorber::TipCylinderAxis::across_bar : absorber::TipCylinderAxis::along_bar;
   } else {
     s.tip.shape = absorber::TipShape::lumped;
     s.tip.mass = a.tip_mass;

@@ -42,12 +42,13 @@ std::vector<double> per_direction(const Field& f, std::size_t n, bool strictly_p
                                   std::string_view symbol, std::string_view unit) {
   const std::vector<Field> items = f.items("a list of one value per direction");
   if (items.size() != n) {
-    f.fail("a list of " + std::to_string(items.size()) + " values; expected " +
-           std::to_string(n) + " (one per listed direction)");
+    f.fail("a list of " + std::to_string(items.size()) + " values; expected " + std::to_string(n) +
+           " (one per listed direction)");
   }
   std::vector<double> out;
   for (const Field& item : items) {
-    out.push_back(strictly_positive ? positive(item, symbol, unit) : non_negative(item, symbol, unit));
+    out.push_back(strictly_positive ? positive(item, symbol, unit)
+                                    : non_negative(item, symbol, unit));
   }
   return out;
 }
@@ -89,8 +90,9 @@ void read_tip(const Field& f, AbsorberDef& d) {
   if (auto of = m.find("offset")) d.tip_offset = non_negative(*of, "offset", "m");
   if (auto cf = m.find("cylinder")) {
     if (m.find("mass") || m.find("inertia")) {
-      cf->fail("given together with mass or inertia; expected either a cylinder (its mass "
-               "follows from its size) or a mass with an inertia");
+      cf->fail(
+          "given together with mass or inertia; expected either a cylinder (its mass "
+          "follows from its size) or a mass with an inertia");
     }
     const MapField c(*cf, "a cylinder {diameter: m, length: m, density: kg/m^3}");
     c.allow_only({"diameter", "length", "density"});
@@ -103,7 +105,8 @@ void read_tip(const Field& f, AbsorberDef& d) {
     }
     return;
   }
-  if (auto af = m.find("axis")) af->fail("given without a cylinder; expected axis only with cylinder");
+  if (auto af = m.find("axis"))
+    af->fail("given without a cylinder; expected axis only with cylinder");
   d.tip_mass = positive(m.require("mass"), "mass", "kg");
   if (auto inf = m.find("inertia")) d.tip_inertia = read_inertia(*inf);
 }
@@ -129,8 +132,10 @@ void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
     const MapField t(*tf, "a tuning {frequency_hz, plane: y | z, by: fe | formula}");
     t.allow_only({"frequency_hz", "plane", "by"});
     d.tune_hz = positive(t.require("frequency_hz"), "frequency_hz", "Hz");
-    if (auto pf = t.find("plane")) d.tune_plane = 1 + static_cast<int>(pick(*pf, {"y", "z"}, "y or z"));
-    if (auto bf = t.find("by")) d.tune_by_formula = pick(*bf, {"fe", "formula"}, "fe or formula") == 1;
+    if (auto pf = t.find("plane"))
+      d.tune_plane = 1 + static_cast<int>(pick(*pf, {"y", "z"}, "y or z"));
+    if (auto bf = t.find("by"))
+      d.tune_by_formula = pick(*bf, {"fe", "formula"}, "fe or formula") == 1;
   }
   if (auto ef = m.find("elements")) {
     d.elements = integer(*ef);

@@ -21,9 +21,8 @@ std::size_t pick(const Field& f, const std::vector<std::string>& words, std::str
 }
 
 const std::vector<std::string>& bar_parameters() {
-  static const std::vector<std::string> names = {"width",    "depth",       "diameter",
-                                                 "length",   "tip_mass",    "tip_length",
-                                                 "loss_factor", "damper"};
+  static const std::vector<std::string> names = {"width",    "depth",      "diameter",    "length",
+                                                 "tip_mass", "tip_length", "loss_factor", "damper"};
   return names;
 }
 
@@ -75,8 +74,8 @@ DesignVariableDef read_variable(const Field& item, const Case& c) {
     v.direction = a.directions[i / 2];
   } else {
     v.parameter = bar_parameters()[pick(pf, bar_parameters(), "a bar-absorber parameter")];
-    const bool section_ok = a.round ? v.parameter != "width" && v.parameter != "depth"
-                                    : v.parameter != "diameter";
+    const bool section_ok =
+        a.round ? v.parameter != "width" && v.parameter != "depth" : v.parameter != "diameter";
     const bool tip_ok = a.tip_cylinder ? v.parameter != "tip_mass" : v.parameter != "tip_length";
     if (!section_ok || !tip_ok) {
       pf.fail("'" + v.parameter + "' does not apply to absorber '" + a.name + "' (" +
@@ -92,16 +91,18 @@ DesignVariableDef read_variable(const Field& item, const Case& c) {
 }
 
 void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
-  const MapField m(f, "constraints {space, min_section, allowable_stress, safety_factor, "
-                      "tip_clearance, mass_budget}");
+  const MapField m(f,
+                   "constraints {space, min_section, allowable_stress, safety_factor, "
+                   "tip_clearance, mass_budget}");
   m.allow_only({"space", "min_section", "allowable_stress", "safety_factor", "tip_clearance",
                 "mass_budget"});
   if (auto sf = m.find("space")) {
     const MapField s(*sf, "a mapping of bar absorber names to available lengths (m)");
     for (const auto& e : s.entries()) {
-      const auto it = std::find_if(c.absorbers.begin(), c.absorbers.end(), [&](const AbsorberDef& a) {
-        return a.name == e.key && a.kind == AbsorberDef::Kind::bar;
-      });
+      const auto it =
+          std::find_if(c.absorbers.begin(), c.absorbers.end(), [&](const AbsorberDef& a) {
+            return a.name == e.key && a.kind == AbsorberDef::Kind::bar;
+          });
       if (it == c.absorbers.end()) {
         std::vector<std::string> bars;
         for (const AbsorberDef& a : c.absorbers)
@@ -113,7 +114,8 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
     }
   }
   if (auto mf = m.find("min_section")) d.min_section = positive(*mf, "min_section", "m");
-  if (auto af = m.find("allowable_stress")) d.allowable_stress = positive(*af, "allowable_stress", "Pa");
+  if (auto af = m.find("allowable_stress"))
+    d.allowable_stress = positive(*af, "allowable_stress", "Pa");
   if (auto sf = m.find("safety_factor")) {
     d.safety_factor = number(*sf, "");
     if (!(d.safety_factor >= 1)) sf->fail_expected("a safety factor >= 1");
@@ -132,7 +134,8 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   d.loads = read_loads(m.require("loads"));
   d.frequencies_hz = read_frequencies(m.require("frequency_hz"));
   const Field of = m.require("outputs");
-  const std::vector<Field> outputs = of.items("a list of outputs, e.g. [{at: pump, directions: [x]}]");
+  const std::vector<Field> outputs =
+      of.items("a list of outputs, e.g. [{at: pump, directions: [x]}]");
   if (outputs.empty()) of.fail("an empty list; expected at least one output");
   for (const Field& item : outputs) {
     // `weight` is ours; the rest is an ordinary output.
@@ -165,13 +168,15 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
         item.fail(v.absorber + "." + v.parameter + " is listed twice; expected each variable once");
       }
     }
-    const bool is_bar = std::any_of(c.absorbers.begin(), c.absorbers.end(), [&](const AbsorberDef& a) {
-      return a.name == v.absorber && a.kind == AbsorberDef::Kind::bar;
-    });
+    const bool is_bar =
+        std::any_of(c.absorbers.begin(), c.absorbers.end(), [&](const AbsorberDef& a) {
+          return a.name == v.absorber && a.kind == AbsorberDef::Kind::bar;
+        });
     (is_bar ? bar : lumped) = true;
     if (bar && lumped) {
-      item.fail("mixes lumped and bar absorbers; expected the variables of one kind per "
-                "optimise analysis");
+      item.fail(
+          "mixes lumped and bar absorbers; expected the variables of one kind per "
+          "optimise analysis");
     }
     d.variables.push_back(v);
   }
@@ -181,13 +186,15 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto cf = m.find("constraints")) {
     read_constraints(*cf, d, c);
-    if (lumped && (!d.space.empty() || d.min_section > 0 || d.allowable_stress > 0 ||
-                   d.tip_clearance > 0)) {
-      cf->fail("bar constraints (space, min_section, allowable_stress, tip_clearance) with "
-               "lumped-absorber variables; expected them only when bars are designed");
+    if (lumped &&
+        (!d.space.empty() || d.min_section > 0 || d.allowable_stress > 0 || d.tip_clearance > 0)) {
+      cf->fail(
+          "bar constraints (space, min_section, allowable_stress, tip_clearance) with "
+          "lumped-absorber variables; expected them only when bars are designed");
     }
   }
-  if (d.objective == OptimiseAnalysisDef::Objective::h2 && (d.allowable_stress > 0 || d.tip_clearance > 0)) {
+  if (d.objective == OptimiseAnalysisDef::Objective::h2 &&
+      (d.allowable_stress > 0 || d.tip_clearance > 0)) {
     m.find("objective")->fail("h2 with amplitude constraints; expected rms or peak");
   }
   if (auto itf = m.find("max_iterations")) {

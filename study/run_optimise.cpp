@@ -21,9 +21,7 @@ namespace {
 constexpr double kTwoPi = 2.0 * M_PI;
 
 /// Row `full_dof` of T as a dense vector (ℓ of that DOF in reduced coordinates).
-Vector t_row(const SparseMatrix& T, Index full_dof) {
-  return Matrix(T.row(full_dof)).transpose();
-}
+Vector t_row(const SparseMatrix& T, Index full_dof) { return Matrix(T.row(full_dof)).transpose(); }
 
 const BuiltAbsorber& built(const BuiltModel& m, const std::string& name) {
   for (const BuiltAbsorber& b : m.absorbers)
@@ -45,8 +43,7 @@ absorber::BarParameter bar_parameter(const std::string& p) {
 
 /// Response points: the load sets at each frequency, taken to reduced coordinates by T.
 /// `n_model` ≤ T.rows(): the loads live on the first n_model full DOFs (bars come after).
-std::vector<absorber::ResponsePoint> response_points(const Case& c,
-                                                     const OptimiseAnalysisDef& d,
+std::vector<absorber::ResponsePoint> response_points(const Case& c, const OptimiseAnalysisDef& d,
                                                      const BuiltModel& loads_model,
                                                      const SparseMatrix& T) {
   std::vector<absorber::ResponsePoint> pts;
@@ -143,8 +140,8 @@ std::vector<BarReport> bar_reports(const BuiltModel& m) {
   return out;
 }
 
-OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log) {
+OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const OptimiseAnalysisDef& d = a.optimise;
   OptimiseRun run;
@@ -173,8 +170,8 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     for (const DesignVariableDef& v : d.variables) {
       const BuiltAbsorber& b = built(m, v.absorber);
       const auto& dirs = b.def->directions;
-      const std::size_t i = static_cast<std::size_t>(
-          std::find(dirs.begin(), dirs.end(), v.direction) - dirs.begin());
+      const std::size_t i =
+          static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), v.direction) - dirs.begin());
       params.push_back({v.absorber + "." + v.parameter, b.springs[i], v.direction, v.stiffness,
                         v.lower, v.upper});
     }
@@ -196,7 +193,8 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     auto design = std::make_unique<absorber::BarAbsorberDesign>(
         base.model, list, d.mass_budget.value_or(std::numeric_limits<double>::infinity()));
     for (const DesignVariableDef& v : d.variables) {
-      const std::string key = v.absorber + "." + absorber::parameter_name(bar_parameter(v.parameter));
+      const std::string key =
+          v.absorber + "." + absorber::parameter_name(bar_parameter(v.parameter));
       const auto& info = design->parameters();
       for (std::size_t i = 0; i < info.size(); ++i)
         if (info[i].name == key) design->set_bounds(static_cast<Index>(i), v.lower, v.upper);
@@ -214,9 +212,10 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
 
   const BuiltModel& labels = bars ? base : m;
   absorber::Objective objective;
-  objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms    ? absorber::ObjectiveKind::rms
-                   : d.objective == OptimiseAnalysisDef::Objective::peak ? absorber::ObjectiveKind::peak
-                                                                         : absorber::ObjectiveKind::h2;
+  objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms ? absorber::ObjectiveKind::rms
+                   : d.objective == OptimiseAnalysisDef::Objective::peak
+                       ? absorber::ObjectiveKind::peak
+                       : absorber::ObjectiveKind::h2;
   objective.response.points = response_points(c, d, labels, T);
   objective.response.outputs = outputs_for(d, labels, T);
   if (objective.kind == absorber::ObjectiveKind::h2) {
@@ -247,15 +246,18 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     run.runs.push_back({"ipopt", absorber::optimise_ipopt(problem, opt)});
   }
   if (d.method != Method::ipopt) {
-    if (log) log(a.name + ": Nelder-Mead on " + std::to_string(model->n_parameters()) + " variables");
+    if (log)
+      log(a.name + ": Nelder-Mead on " + std::to_string(model->n_parameters()) + " variables");
     absorber::NelderMeadOptions opt;
     run.runs.push_back({"nelder_mead", absorber::optimise_nelder_mead(problem, opt)});
   }
   for (const OptimiseMethodRun& r : run.runs) {
     if (r.result.ok()) continue;
     std::string binding;
-    for (const std::string& n : r.result.active_constraints) binding += (binding.empty() ? "" : ", ") + n;
-    for (const std::string& n : r.result.active_bounds) binding += (binding.empty() ? "" : ", ") + n;
+    for (const std::string& n : r.result.active_constraints)
+      binding += (binding.empty() ? "" : ", ") + n;
+    for (const std::string& n : r.result.active_bounds)
+      binding += (binding.empty() ? "" : ", ") + n;
     throw NumericalError(a.name + ": " + r.method + " " + absorber::to_string(r.result.status) +
                          ": " + r.result.message +
                          (binding.empty() || r.result.message.find("binding") != std::string::npos
@@ -263,15 +265,31 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
                               : "; binding constraints: " + binding));
   }
   const Vector& p = run.runs.front().result.design;
+  if (!bars && d.mass_budget) {
+    // lumped masses are not design variables: the budget is a check of the given masses
+    double mass = 0;
+    for (const std::string& name : designed) {
+      const BuiltAbsorber& b = built(m, name);
+      const bool shared = b.def->form == AbsorberDef::Form::shared;
+      mass += b.def->mass * (shared ? 1.0 : static_cast<double>(b.def->directions.size()));
+    }
+    if (mass > *d.mass_budget) {
+      throw NumericalError(a.name + ": infeasible: added_mass <= budget (" + std::to_string(mass) +
+                           " kg of absorbers > budget " + std::to_string(*d.mass_budget) +
+                           " kg); the lumped masses are given, not designed");
+    }
+  }
 
   // Responses before (baseline system), at the start and at the design.
-  const FixedSystem before_model(solver::DynamicSystem{base_sys.K, base_sys.M, base_sys.C,
-                                                       base_sys.Kh, SparseMatrix()});
+  const FixedSystem before_model(
+      solver::DynamicSystem{base_sys.K, base_sys.M, base_sys.C, base_sys.Kh, SparseMatrix()});
   const auto before_pts = response_points(c, d, base, base_sys.constraints.T());
   const auto before_outs = outputs_for(d, base, base_sys.constraints.T());
   const Matrix y_before = amplitudes(before_model, Vector(), before_pts, before_outs);
-  const Matrix y_start = amplitudes(*model, start, objective.response.points, objective.response.outputs);
-  const Matrix y_after = amplitudes(*model, p, objective.response.points, objective.response.outputs);
+  const Matrix y_start =
+      amplitudes(*model, start, objective.response.points, objective.response.outputs);
+  const Matrix y_after =
+      amplitudes(*model, p, objective.response.points, objective.response.outputs);
   if (objective.kind == absorber::ObjectiveKind::h2) {
     try {
       run.objective_before =
@@ -325,10 +343,11 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
         row.f_hz = std::sqrt(row.k / row.mass) / kTwoPi;
         row.zeta = row.c / (2.0 * std::sqrt(row.k * row.mass));
         // stroke: absorber DOF minus the attachment point, largest over the frequencies
-        const Vector ell = t_row(T, fem::dof_index(b.nodes[i], dir)) -
-                           t_row(T, fem::dof_index(b.attachment, dir));
+        const Vector ell =
+            t_row(T, fem::dof_index(b.nodes[i], dir)) - t_row(T, fem::dof_index(b.attachment, dir));
         const absorber::Output stroke{"stroke", ell, -1, 1.0};
-        row.relative_amplitude = amplitudes(*model, p, objective.response.points, {stroke}).maxCoeff();
+        row.relative_amplitude =
+            amplitudes(*model, p, objective.response.points, {stroke}).maxCoeff();
         if (d.size_bars) {
           absorber::BarAbsorberSpec bar = sizing_bar(c, *d.size_bars);
           const absorber::BarTuningReport t = absorber::tune_bar_length(bar, row.f_hz, 2);

@@ -26,11 +26,11 @@ struct DesignTableRow {
   std::string absorber, direction;  ///< direction "x" / "y" / "z" (lumped) or "bar"
   double mass = 0;                  ///< absorber or tip mass (kg)
   double k = 0, c = 0;              ///< N/m, N·s/m (lumped; bar: 3EI/l³ of the tuned plane, 0)
-  double f_hz = 0, zeta = 0;        ///< √(k/m)/2π; c/(2√(k m)) (bar: FE clamped frequency, η/2)
+  double f_hz = 0, zeta = 0;  ///< √(k/m)/2π; c/(2√(k m)) (bar: FE clamped frequency, η/2)
   // bar sizing: the study's formula l = (3EI/k)^(1/3) and the FE bar with its real mass
   double b = 0, d = 0, length_formula = 0, length_fe = 0, tuning_error_percent = 0;
-  double relative_amplitude = 0;    ///< absorber stroke |x_a − x_point| or bar tip deflection (m)
-  double root_stress = 0;           ///< root bending stress at that amplitude (Pa)
+  double relative_amplitude = 0;  ///< absorber stroke |x_a − x_point| or bar tip deflection (m)
+  double root_stress = 0;         ///< root bending stress at that amplitude (Pa)
 };
 
 /// Responses at the outputs before (no designed absorbers), at the start and at the design.
@@ -44,11 +44,11 @@ struct OptimiseChannel {
 
 struct OptimiseRun {
   std::string name;
-  std::string objective;                ///< rms, peak, h2
+  std::string objective;  ///< rms, peak, h2
   std::vector<double> frequencies_hz;
-  std::vector<std::string> variables;   ///< "<absorber>.<parameter>"
+  std::vector<std::string> variables;  ///< "<absorber>.<parameter>"
   std::vector<std::string> units;
-  Vector start;                         ///< the case's values
+  Vector start;  ///< the case's values
   std::vector<std::string> constraint_names;
   std::vector<OptimiseMethodRun> runs;  ///< in the order run; runs[0] gives the design
   /// Objective without the designed absorbers (h2 of an undamped baseline: +∞), at the
@@ -56,14 +56,14 @@ struct OptimiseRun {
   double objective_before = 0, objective_start = 0, objective_after = 0;
   std::vector<OptimiseChannel> channels;
   std::vector<DesignTableRow> table;
-  double added_mass = 0;                ///< kg (bars: Σ ρAl + tip; lumped: Σ masses)
+  double added_mass = 0;  ///< kg (bars: Σ ρAl + tip; lumped: Σ masses)
   double seconds = 0;
 };
 
 /// Runs one optimise analysis. Throws NumericalError when an optimiser does not succeed
 /// (infeasible or failed: the message names the method and the binding constraints).
-OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m,
-                         const System& s, const Log& log);
+OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log);
 
 /// Closed-form and FE figures of a bar absorber built into the model.
 struct BarReport {

@@ -15,23 +15,23 @@ std::string with_absorber(const std::string& block, const std::string& extra = "
 }
 
 const std::string kLumped =
-    "  tmd:\n"                           // 7
-    "    type: lumped\n"                 // 8
-    "    at: pump\n"                     // 9
-    "    mass: 0.65\n"                   // 10
-    "    directions: [x, z]\n"           // 11
-    "    k: [5.0e4, 6.0e4]\n"            // 12
-    "    c: [1, 2]\n";                   // 13
+    "  tmd:\n"                  // 7
+    "    type: lumped\n"        // 8
+    "    at: pump\n"            // 9
+    "    mass: 0.65\n"          // 10
+    "    directions: [x, z]\n"  // 11
+    "    k: [5.0e4, 6.0e4]\n"   // 12
+    "    c: [1, 2]\n";          // 13
 
 const std::string kBar =
-    "  bar1:\n"                                       // 7
-    "    type: bar\n"                                 // 8
-    "    at: pump.m1\n"                               // 9
-    "    axis: [0, 0, 1]\n"                           // 10
-    "    y_reference: [1, 0, 0]\n"                    // 11
-    "    section: {b: 0.006, d: 0.006}\n"             // 12
-    "    length: 0.08\n"                              // 13
-    "    material: steel\n"                           // 14
+    "  bar1:\n"                                                            // 7
+    "    type: bar\n"                                                      // 8
+    "    at: pump.m1\n"                                                    // 9
+    "    axis: [0, 0, 1]\n"                                                // 10
+    "    y_reference: [1, 0, 0]\n"                                         // 11
+    "    section: {b: 0.006, d: 0.006}\n"                                  // 12
+    "    length: 0.08\n"                                                   // 13
+    "    material: steel\n"                                                // 14
     "    tip: {mass: 0.65, inertia: [1e-4, 1e-4, 1e-4], offset: 0.01}\n";  // 15
 
 TEST_F(ReadCase, LumpedAbsorberIsRead) {
@@ -85,8 +85,9 @@ TEST_F(ReadCase, ShippedAbsorberCasesAreRead) {
 TEST_F(ReadCase, AbsorberTypeMustBeKnown) {
   std::string block = kLumped;
   block.replace(block.find("lumped"), 6, "spring");
-  EXPECT_THAT(error_of(with_absorber(block)),
-              HasSubstr("case.yaml:8:11: absorbers.tmd.type: 'spring'; expected one of: lumped, bar"));
+  EXPECT_THAT(
+      error_of(with_absorber(block)),
+      HasSubstr("case.yaml:8:11: absorbers.tmd.type: 'spring'; expected one of: lumped, bar"));
 }
 
 TEST_F(ReadCase, AbsorberNeedsOneStiffnessPerDirection) {
@@ -100,9 +101,10 @@ TEST_F(ReadCase, AbsorberNeedsOneStiffnessPerDirection) {
 TEST_F(ReadCase, AbsorberDirectionListedTwice) {
   std::string block = kLumped;
   block.replace(block.find("[x, z]"), 6, "[x, x]");
-  EXPECT_THAT(error_of(with_absorber(block)),
-              HasSubstr("case.yaml:11:21: absorbers.tmd.directions[1]: 'x' is listed twice; expected each "
-                        "direction once"));
+  EXPECT_THAT(
+      error_of(with_absorber(block)),
+      HasSubstr("case.yaml:11:21: absorbers.tmd.directions[1]: 'x' is listed twice; expected each "
+                "direction once"));
 }
 
 TEST_F(ReadCase, AbsorberUnknownKeyForLumped) {
@@ -132,8 +134,9 @@ TEST_F(ReadCase, BarYReferenceMustNotBeParallelToAxis) {
 TEST_F(ReadCase, BarSectionIsRectangleOrRound) {
   std::string block = kBar;
   block.replace(block.find("{b: 0.006, d: 0.006}"), 20, "{b: 0.006, diameter: 0.006}");
-  EXPECT_THAT(error_of(with_absorber(block)),
-              HasSubstr("case.yaml:12:35: absorbers.bar1.section.diameter: given together with b or d"));
+  EXPECT_THAT(
+      error_of(with_absorber(block)),
+      HasSubstr("case.yaml:12:35: absorbers.bar1.section.diameter: given together with b or d"));
 }
 
 TEST_F(ReadCase, BarMaterialMustExist) {
@@ -152,13 +155,13 @@ std::string optimise_case(const std::string& absorber, const std::string& analys
 
 // Lines: 1-3 defs, 4 body, 5 absorbers, 6-12 lumped, 13 loads, 14 analyses, 15- the analysis.
 const std::string kOptimise =
-    "  - type: optimise\n"                                                  // 15
-    "    loads: [tone]\n"                                                   // 16
-    "    frequency_hz: {tones: [47]}\n"                                     // 17
-    "    outputs: [{at: pump, directions: [x], weight: 2}]\n"               // 18
-    "    variables:\n"                                                      // 19
-    "      - {absorber: tmd, parameter: k_x, lower: 1.0e4, upper: 1.0e5}\n" // 20
-    "      - {absorber: tmd, parameter: c_x, lower: 0.01, upper: 10}\n";    // 21
+    "  - type: optimise\n"                                                   // 15
+    "    loads: [tone]\n"                                                    // 16
+    "    frequency_hz: {tones: [47]}\n"                                      // 17
+    "    outputs: [{at: pump, directions: [x], weight: 2}]\n"                // 18
+    "    variables:\n"                                                       // 19
+    "      - {absorber: tmd, parameter: k_x, lower: 1.0e4, upper: 1.0e5}\n"  // 20
+    "      - {absorber: tmd, parameter: c_x, lower: 0.01, upper: 10}\n";     // 21
 
 TEST_F(ReadCase, OptimiseAnalysisIsRead) {
   const Case c = read_case(write(optimise_case(kLumped, kOptimise + "    method: nelder_mead\n")));
@@ -206,8 +209,9 @@ TEST_F(ReadCase, OptimiseVariableListedTwice) {
 }
 
 TEST_F(ReadCase, OptimiseBarConstraintsNeedBarVariables) {
-  EXPECT_THAT(error_of(optimise_case(kLumped, kOptimise + "    constraints: {min_section: 0.004}\n")),
-              HasSubstr("case.yaml:22:18: analyses[0].constraints: bar constraints"));
+  EXPECT_THAT(
+      error_of(optimise_case(kLumped, kOptimise + "    constraints: {min_section: 0.004}\n")),
+      HasSubstr("case.yaml:22:18: analyses[0].constraints: bar constraints"));
 }
 
 TEST_F(ReadCase, OptimiseSpaceMustNameABar) {

@@ -142,9 +142,13 @@ std::string sdof_case(const std::string& objective, const std::string& frequenci
          "analyses:\n"
          "  - type: optimise\n"
          "    loads: [f]\n"
-         "    frequency_hz: " + frequencies + "\n"
+         "    frequency_hz: " +
+         frequencies +
+         "\n"
          "    outputs: [{at: m, directions: [x]}]\n"
-         "    objective: " + objective + "\n"
+         "    objective: " +
+         objective +
+         "\n"
          "    variables:\n"
          "      - {absorber: tmd, parameter: k_x, lower: 1.0e3, upper: 1.0e4}\n"
          "      - {absorber: tmd, parameter: c_x, lower: 1, upper: 200}\n"
@@ -188,6 +192,21 @@ TEST(OptimiseSdof, PeakOptimumIsTheMinimaxOfDenHartog) {
   }
 }
 
+TEST(OptimiseSdof, LumpedMassOverBudgetIsInfeasible) {
+  Case c = read_text(sdof_case("rms", "{tones: [5]}"), "budget");
+  c.analyses[0].optimise.mass_budget = 4.0;  // the absorber has 5 kg
+  EXPECT_THROW(
+      {
+        try {
+          optimise(c);
+        } catch (const NumericalError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("added_mass <= budget"));
+          throw;
+        }
+      },
+      NumericalError);
+}
+
 TEST(OptimiseSdof, PerDirectionAbsorberMassRidesAlongInTheOtherDirections) {
   // The x absorber follows its point in y: a y mount on the primary sees M + m.
   std::string text = sdof_case("rms", "{tones: [5]}");
@@ -220,9 +239,9 @@ TEST_F(StudyBars, TunedBarHasTheTargetFeFrequency) {
     EXPECT_NEAR(b.fe.bending_y / 47.0 - 1.0, 0.0, 1e-9) << b.name;
     // the study's formula with the tip mass alone: l = (3EI/(M ω²))^(1/3)
     const double I = 0.006 * std::pow(0.006, 3) / 12.0, w = 2 * M_PI * 47.0;
-    EXPECT_NEAR(b.tuning->length_formula /
-                        std::cbrt(3 * 200e9 * I / (b.estimates.tip_mass * w * w)) - 1.0,
-                0.0, 1e-9);
+    EXPECT_NEAR(
+        b.tuning->length_formula / std::cbrt(3 * 200e9 * I / (b.estimates.tip_mass * w * w)) - 1.0,
+        0.0, 1e-9);
   }
 }
 
@@ -250,6 +269,17 @@ TEST_F(StudyBars, LengthLimitShorterThanFreeOptimumIsActive) {
   EXPECT_THAT(r.runs[0].result.active_constraints,
               ::testing::Contains(HasSubstr("bar_x.length <= available")));
   EXPECT_GE(r.objective_after, free.objective_after * (1 - 1e-9));
+}
+
+TEST_F(StudyBars, MassBudgetBelowTheTipMassesIsInfeasible) {
+  // three tips of 0.64 kg each: a 1.5 kg budget cannot be met by changing the lengths
+  c_.analyses[1].optimise.mass_budget = 1.5;
+  try {
+    optimise(c_);
+    ADD_FAILURE() << "an infeasible design was accepted";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("added_mass <= budget"));
+  }
 }
 
 TEST_F(StudyBars, InfeasibleStressLimitIsANumericalErrorNamingIt) {
