@@ -120,9 +120,16 @@ void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
   if (auto inf = m.find("include")) d.extra_hz = frequencies_in_range(*inf, d);
 }
 
-OutputDef read_output(const Field& item, const CaseReader& r) {
+/// With `weight` (optimise outputs) the key `weight` (> 0, default 1) is read into it.
+OutputDef read_output(const Field& item, const CaseReader& r, double* weight = nullptr) {
   const MapField m(item, "an output {at: POINT, directions: [x, y, z], quantity: displacement}");
-  m.allow_only({"at", "directions", "quantity"});
+  if (weight) {
+    m.allow_only({"at", "directions", "quantity", "weight"});
+    *weight = 1.0;
+    if (auto wf = m.find("weight")) *weight = positive(*wf, "weight", "");
+  } else {
+    m.allow_only({"at", "directions", "quantity"});
+  }
   OutputDef o;
   o.where = item.where();
   r.names.resolve(m.require("at"), RefUse::output, o.at);
@@ -299,7 +306,7 @@ void read_analyses(const Field& f, CaseReader& r) {
       case AnalysisType::static_: read_static(m, a.static_, r); break;
       case AnalysisType::optimise:
         read_optimise(
-            m, a.optimise, r, [&](const Field& o) { return read_output(o, r); },
+            m, a.optimise, r, [&](const Field& o, double* w) { return read_output(o, r, w); },
             [&](const Field& l) { return read_load_sets(l, r); });
         break;
     }

@@ -128,7 +128,7 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
 }  // namespace
 
 void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
-                   const std::function<OutputDef(const Field&)>& read_output,
+                   const std::function<OutputDef(const Field&, double*)>& read_output,
                    const std::function<std::vector<std::string>(const Field&)>& read_loads) {
   const Case& c = r.c;
   d.loads = read_loads(m.require("loads"));
@@ -138,15 +138,8 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
       of.items("a list of outputs, e.g. [{at: pump, directions: [x]}]");
   if (outputs.empty()) of.fail("an empty list; expected at least one output");
   for (const Field& item : outputs) {
-    // `weight` is ours; the rest is an ordinary output.
-    YAML::Node copy = YAML::Clone(item.node());
     double w = 1;
-    if (item.is_map() && item.node()["weight"]) {
-      const MapField om(item, "an output");
-      w = positive(*om.find("weight"), "weight", "");
-      copy.remove("weight");
-    }
-    OutputDef o = read_output(Field(item.file(), copy, item.path(), item.where()));
+    OutputDef o = read_output(item, &w);
     if (o.quantity != OutputDef::Quantity::displacement) {
       item.fail("quantity other than displacement; expected displacement outputs");
     }

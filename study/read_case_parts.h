@@ -33,7 +33,7 @@ void read_absorbers(const Field& f, CaseReader& r);
 /// `type: optimise` (read_case_optimise.cpp); the output and load-set readers are shared
 /// with the harmonic analysis.
 void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
-                   const std::function<OutputDef(const Field&)>& read_output,
+                   const std::function<OutputDef(const Field&, double*)>& read_output,
                    const std::function<std::vector<std::string>(const Field&)>& read_loads);
 
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).

@@ -240,6 +240,27 @@ TEST_F(ReadCase, OptimiseBarParameterMustFitTheBar) {
                         "not apply to absorber 'bar1' (rectangular section"));
 }
 
+TEST_F(ReadCase, OptimiseOutputErrorsKeepTheirPosition) {
+  std::string a = kOptimise;
+  a.replace(a.find("directions: [x]"), 15, "directions: [q]");
+  EXPECT_THAT(error_of(optimise_case(kLumped, a)),
+              HasSubstr("case.yaml:18:39: analyses[0].outputs[0].directions[0]: 'q'; expected "
+                        "one of x, y, z"));
+  a = kOptimise;
+  a.replace(a.find("weight: 2"), 9, "weight: -2");
+  EXPECT_THAT(error_of(optimise_case(kLumped, a)),
+              HasSubstr("case.yaml:18:51: analyses[0].outputs[0].weight: -2; expected weight > 0"));
+}
+
+TEST_F(ReadCase, HarmonicOutputsHaveNoWeight) {
+  const std::string msg = error_of(
+      kBase.substr(0, kBase.find("analyses:")) + kBody +
+      "loads: {tone: [{type: force, at: pump, force: [1, 0, 0]}]}\n"
+      "analyses: [{type: harmonic, loads: [tone], frequency_hz: {from: 1, to: 2},\n"
+      "            outputs: [{at: pump, directions: [x], weight: 2}]}]\n");
+  EXPECT_THAT(msg, HasSubstr("case.yaml:7:51: analyses[0].outputs[0].weight: unknown key"));
+}
+
 TEST_F(ReadCase, OptimiseNeedsVariables) {
   std::string a = kOptimise.substr(0, kOptimise.find("    variables:"));
   a += "    variables: []\n";
