@@ -37,7 +37,7 @@ Index resolve_node(const BuiltModel& m, const PointRef& ref) {
   throw InputError(ref.where, ref.name, "not a known node, body or body point");
 }
 
-BuiltModel build_model(const Case& c) {
+BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
   BuiltModel out;
   fem::Model& model = out.model;
   mesh::Mesh& mesh = model.mesh;
@@ -115,6 +115,7 @@ BuiltModel build_model(const Case& c) {
     if (!of_body[n]) structural.push_back(n);
   }
   detail::add_node_selections(c, out, structural);
+  add_absorbers(c, out, skip);
 
   for (const auto& [name, refs] : c.node_sets) {
     std::vector<Index> nodes;

@@ -18,7 +18,8 @@ using detail::MapField;
 
 constexpr const char* kTopKeys =
     "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, "
-    "node_sets, members, supports, point_masses, mounts, damping, loads, measurements, analyses";
+    "node_sets, members, supports, point_masses, mounts, damping, absorbers, loads, "
+    "measurements, analyses";
 
 std::string load_text(const std::string& path) {
   std::error_code ec;
@@ -74,7 +75,8 @@ Case read_case(const std::string& path) {
   const MapField top(root, "a mapping");
   top.allow_only({"format", "title", "materials", "sections", "shell_sections", "platforms",
                   "meshes", "nodes", "bodies", "node_sets", "members", "supports",
-                  "point_masses", "mounts", "damping", "loads", "measurements", "analyses"});
+                  "point_masses", "mounts", "damping", "absorbers", "loads", "measurements",
+                  "analyses"});
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
@@ -104,6 +106,7 @@ Case read_case(const std::string& path) {
   read("point_masses", detail::read_point_masses);
   read("mounts", detail::read_mounts);
   read("damping", detail::read_damping);
+  read("absorbers", detail::read_absorbers);
   read("loads", detail::read_loads);
   read("measurements", detail::read_measurements);
   detail::read_analyses(top.require("analyses"), r);

@@ -23,6 +23,9 @@ const KeysByType& analysis_keys() {
         "skip_s", "segment_length"}},
       {"simulate",
        {"type", "name", "measurement", "duration", "tones", "random", "noise", "seed"}},
+      {"optimise",
+       {"type", "name", "loads", "frequency_hz", "outputs", "objective", "variables", "method",
+        "constraints", "max_iterations", "size_bars"}},
   };
   return keys;
 }
@@ -30,7 +33,8 @@ const KeysByType& analysis_keys() {
 /// The top-level keys of the results file, which an analysis name must not shadow.
 const std::vector<std::string>& reserved_names() {
   static const std::vector<std::string> names = {"model", "analyses", "case",
-                                                 "title", "units",    "tmdfe_version"};
+                                                 "title", "units",    "tmdfe_version",
+                                                 "bar_absorbers"};
   return names;
 }
 
@@ -124,9 +128,16 @@ void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
   if (auto inf = m.find("include")) d.extra_hz = frequencies_in_range(*inf, d);
 }
 
-OutputDef read_output(const Field& item, const CaseReader& r) {
+/// With `weight` (optimise outputs) the key `weight` (> 0, default 1) is read into it.
+OutputDef read_output(const Field& item, const CaseReader& r, double* weight = nullptr) {
   const MapField m(item, "an output {at: POINT, directions: [x, y, z], quantity: displacement}");
-  m.allow_only({"at", "directions", "quantity"});
+  if (weight) {
+    m.allow_only({"at", "directions", "quantity", "weight"});
+    *weight = 1.0;
+    if (auto wf = m.find("weight")) *weight = positive(*wf, "weight", "");
+  } else {
+    m.allow_only({"at", "directions", "quantity"});
+  }
   OutputDef o;
   o.where = item.where();
   r.names.resolve(m.require("at"), RefUse::output, o.at);
@@ -275,13 +286,14 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::set<std::string> used;
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
-    const MapField m(item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate, ...}");
+    const MapField m(
+        item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise, ...}");
     AnalysisDef a;
     a.where = item.where();
-    const std::size_t type =
-        choice(m.require("type"),
-               {"modal", "harmonic", "static", "identify", "evaluate", "simulate"},
-               "an analysis type");
+    const std::size_t type = choice(
+        m.require("type"),
+        {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise"},
+        "an analysis type");
     a.type = static_cast<AnalysisType>(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {
@@ -310,6 +322,11 @@ void read_analyses(const Field& f, CaseReader& r) {
       case AnalysisType::identify: read_identify(m, a.identify, r); break;
       case AnalysisType::evaluate: read_evaluate(m, a.evaluate, r); break;
       case AnalysisType::simulate: read_simulate(m, a.simulate, r); break;
+      case AnalysisType::optimise:
+        read_optimise(
+            m, a.optimise, r, [&](const Field& o, double* w) { return read_output(o, r, w); },
+            [&](const Field& l) { return read_load_sets(l, r); });
+        break;
     }
     r.c.analyses.push_back(a);
   }

@@ -1,5 +1,6 @@
 #pragma once
 /// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& 
 /// Reads the CSV files of the measurements that identify/evaluate analyses use (after
 /// read_analyses), and the checks that need their sample rates.
 void load_measurement_records(CaseReader& r);
+void read_absorbers(const Field& f, CaseReader& r);
+/// `type: optimise` (read_case_optimise.cpp); the output and load-set readers are shared
+/// with the harmonic analysis.
+void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
+                   const std::function<OutputDef(const Field&, double*)>& read_output,
+                   const std::function<std::vector<std::string>(const Field&)>& read_loads);
 
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);

@@ -7,6 +7,7 @@
 #include "solver/modal_solver.h"
 #include "study/run_harmonic.h"
 #include "study/run_measure.h"
+#include "study/run_optimise.h"
 #include "study/run_static.h"
 #include "study/system.h"
 
@@ -28,6 +29,8 @@ struct RunResults {
   std::vector<SimulateRun> simulations;
   std::vector<IdentifyRun> identifications;
   std::vector<EvaluateRun> evaluations;
+  std::vector<OptimiseRun> optimise;
+  std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 
 /// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or
