@@ -282,6 +282,8 @@ TEST(Cli, GmshPlatformWeightAndPressureResultants) {
   EXPECT_NEAR(j["crowd"]["reaction_resultant"]["force"][2].get<double>() / (2000 * area), 1.0,
               1e-9);
   EXPECT_LT(j["crowd"]["outputs"][0]["value"].get<double>(), 0.0);
+}
+
 TEST(Cli, StudyAbsorbersCaseTunesTo47HzAndPrintsTable4) {
   const auto dir = scratch("study_absorbers");
   const CmdResult r = tmdfe("run -q " + case_path("study_absorbers.yaml") + " -o " +
