@@ -25,6 +25,7 @@ bench: build
 	@./$(BUILD)/bench/modal_bench
 	@./$(BUILD)/bench/harmonic_bench
 	@./$(BUILD)/bench/absorber_bench
+	@./$(BUILD)/bench/shell_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log
