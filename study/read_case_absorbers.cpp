@@ -9,18 +9,6 @@ namespace tmdfe::study::detail {
 
 namespace {
 
-/// One of `words`, as its index.
-std::size_t pick(const Field& f, const std::vector<std::string>& words, std::string_view what) {
-  const std::string s = text(f, what);
-  const auto it = std::find(words.begin(), words.end(), s);
-  if (it == words.end()) {
-    std::string list;
-    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
-    f.fail("'" + s + "'; expected one of: " + list + "." + did_you_mean(s, words));
-  }
-  return static_cast<std::size_t>(it - words.begin());
-}
-
 /// A list of distinct translational directions x, y, z.
 std::vector<int> read_directions(const Field& f) {
   const std::string rule = "a list of x, y, z (translations along global axes)";
@@ -28,7 +16,7 @@ std::vector<int> read_directions(const Field& f) {
   if (items.empty()) f.fail("an empty list; expected " + rule);
   std::vector<int> out;
   for (const Field& item : items) {
-    const int d = static_cast<int>(pick(item, {"x", "y", "z"}, "a direction x, y or z"));
+    const int d = static_cast<int>(choice(item, {"x", "y", "z"}, "a direction x, y or z"));
     if (std::find(out.begin(), out.end(), d) != out.end()) {
       item.fail("'" + text(item, "") + "' is listed twice; expected each direction once");
     }
@@ -65,7 +53,7 @@ void read_lumped(const MapField& m, AbsorberDef& d) {
   }
   if (auto ff = m.find("form")) {
     d.form = static_cast<AbsorberDef::Form>(
-        pick(*ff, {"shared", "per_direction"}, "an absorber form (shared or per_direction)"));
+        choice(*ff, {"shared", "per_direction"}, "an absorber form (shared or per_direction)"));
   }
 }
 
@@ -101,7 +89,7 @@ void read_tip(const Field& f, AbsorberDef& d) {
     d.tip_length = positive(c.require("length"), "length", "m");
     if (auto rf = c.find("density")) d.tip_density = positive(*rf, "density", "kg/m^3");
     if (auto af = m.find("axis")) {
-      d.tip_across = pick(*af, {"along", "across"}, "a cylinder axis (along or across)") == 1;
+      d.tip_across = choice(*af, {"along", "across"}, "a cylinder axis (along or across)") == 1;
     }
     return;
   }
@@ -133,9 +121,9 @@ void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
     t.allow_only({"frequency_hz", "plane", "by"});
     d.tune_hz = positive(t.require("frequency_hz"), "frequency_hz", "Hz");
     if (auto pf = t.find("plane"))
-      d.tune_plane = 1 + static_cast<int>(pick(*pf, {"y", "z"}, "y or z"));
+      d.tune_plane = 1 + static_cast<int>(choice(*pf, {"y", "z"}, "y or z"));
     if (auto bf = t.find("by"))
-      d.tune_by_formula = pick(*bf, {"fe", "formula"}, "fe or formula") == 1;
+      d.tune_by_formula = choice(*bf, {"fe", "formula"}, "fe or formula") == 1;
   }
   if (auto ef = m.find("elements")) {
     d.elements = integer(*ef);
@@ -161,7 +149,7 @@ void read_absorbers(const Field& f, CaseReader& r) {
     d.where = e.value.where();
     d.name = e.key;
     d.kind = static_cast<AbsorberDef::Kind>(
-        pick(m.require("type"), {"lumped", "bar"}, "an absorber type (lumped or bar)"));
+        choice(m.require("type"), {"lumped", "bar"}, "an absorber type (lumped or bar)"));
     const NameInfo* at = r.names.resolve(m.require("at"), RefUse::point_mass, d.at);
     const std::string path = "absorbers." + e.key;
     if (d.kind == AbsorberDef::Kind::lumped) {

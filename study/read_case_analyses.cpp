@@ -43,18 +43,6 @@ const std::vector<std::string>& direction_names() {
   return names;
 }
 
-/// One of `words` ("'w'; expected one of: a, b. Did you mean 'a'?" otherwise).
-std::size_t choice(const Field& f, const std::vector<std::string>& words, std::string_view what) {
-  const std::string s = text(f, what);
-  const auto it = std::find(words.begin(), words.end(), s);
-  if (it == words.end()) {
-    std::string list;
-    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
-    f.fail("'" + s + "'; expected one of: " + list + "." + did_you_mean(s, words));
-  }
-  return static_cast<std::size_t>(it - words.begin());
-}
-
 std::string range_text(const HarmonicAnalysisDef& d) {
   return std::string("[").append(fmt(d.f_min_hz)).append(", ").append(fmt(d.f_max_hz)) + "]";
 }

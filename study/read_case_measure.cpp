@@ -20,17 +20,6 @@ const std::vector<std::string>& directions() {
   return d;
 }
 
-std::size_t one_of(const Field& f, const std::vector<std::string>& words, std::string_view what) {
-  const std::string s = text(f, what);
-  const auto it = std::find(words.begin(), words.end(), s);
-  if (it == words.end()) {
-    std::string list;
-    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
-    f.fail("'" + s + "'; expected one of: " + list + "." + did_you_mean(s, words));
-  }
-  return static_cast<std::size_t>(it - words.begin());
-}
-
 /// [f1, f2] with 0 <= f1 < f2 (Hz).
 std::array<double, 2> band(const Field& f) {
   const std::vector<double> b = numbers(f, {2}, "a band [f1, f2]", "Hz");
@@ -50,8 +39,8 @@ SensorDef read_channel(const Field& item, const CaseReader& r) {
   s.column = text(m.require("column"), "a CSV column name");
   if (s.column.empty()) m.require("column").fail_expected("a non-empty CSV column name");
   r.names.resolve(m.require("at"), RefUse::output, s.at);
-  s.direction = static_cast<int>(one_of(m.require("direction"), directions(), "a direction"));
-  s.quantity = static_cast<OutputDef::Quantity>(one_of(
+  s.direction = static_cast<int>(choice(m.require("direction"), directions(), "a direction"));
+  s.quantity = static_cast<OutputDef::Quantity>(choice(
       m.require("quantity"), {"displacement", "velocity", "acceleration"}, "a response quantity"));
   if (auto sf = m.find("scale")) {
     s.scale = number(*sf, "");
@@ -142,7 +131,7 @@ void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& 
   r.names.resolve(m.require("at"), RefUse::load, d.at);
   if (auto df = m.find("directions")) {
     for (const Field& item : df->items("a list of x, y, z, rx, ry, rz")) {
-      const int k = static_cast<int>(one_of(item, directions(), "a load component"));
+      const int k = static_cast<int>(choice(item, directions(), "a load component"));
       if (std::find(d.directions.begin(), d.directions.end(), k) != d.directions.end()) {
         item.fail("'" + directions()[k] + "' is listed twice; expected each direction once");
       }
@@ -164,7 +153,7 @@ void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& 
   d.f_max_hz = b[1];
   if (auto mf = m.find("method")) {
     const std::vector<std::string> methods = {"gcv", "l_curve", "none", "fixed"};
-    d.method = methods[one_of(*mf, methods, "a regularisation method")];
+    d.method = methods[choice(*mf, methods, "a regularisation method")];
   }
   const auto lf = m.find("lambda");
   if (d.method == "fixed") {

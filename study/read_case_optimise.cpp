@@ -9,17 +9,6 @@ namespace tmdfe::study::detail {
 
 namespace {
 
-std::size_t pick(const Field& f, const std::vector<std::string>& words, std::string_view what) {
-  const std::string s = text(f, what);
-  const auto it = std::find(words.begin(), words.end(), s);
-  if (it == words.end()) {
-    std::string list;
-    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
-    f.fail("'" + s + "'; expected one of: " + list + "." + did_you_mean(s, words));
-  }
-  return static_cast<std::size_t>(it - words.begin());
-}
-
 const std::vector<std::string>& bar_parameters() {
   static const std::vector<std::string> names = {"width",    "depth",      "diameter",    "length",
                                                  "tip_mass", "tip_length", "loss_factor", "damper"};
@@ -68,12 +57,12 @@ DesignVariableDef read_variable(const Field& item, const Case& c) {
       allowed.push_back(std::string("k_") + "xyz"[d]);
       allowed.push_back(std::string("c_") + "xyz"[d]);
     }
-    const std::size_t i = pick(pf, allowed, "a lumped-absorber parameter");
+    const std::size_t i = choice(pf, allowed, "a lumped-absorber parameter");
     v.parameter = allowed[i];
     v.stiffness = i % 2 == 0;
     v.direction = a.directions[i / 2];
   } else {
-    v.parameter = bar_parameters()[pick(pf, bar_parameters(), "a bar-absorber parameter")];
+    v.parameter = bar_parameters()[choice(pf, bar_parameters(), "a bar-absorber parameter")];
     const bool section_ok =
         a.round ? v.parameter != "width" && v.parameter != "depth" : v.parameter != "diameter";
     const bool tip_ok = a.tip_cylinder ? v.parameter != "tip_mass" : v.parameter != "tip_length";
@@ -148,7 +137,7 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto obf = m.find("objective")) {
     d.objective = static_cast<OptimiseAnalysisDef::Objective>(
-        pick(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
+        choice(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
   }
   const Field vf = m.require("variables");
   const std::vector<Field> vars = vf.items("a list of design variables");
@@ -175,7 +164,7 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto mf = m.find("method")) {
     d.method = static_cast<OptimiseAnalysisDef::Method>(
-        pick(*mf, {"ipopt", "nelder_mead", "both"}, "an optimisation method"));
+        choice(*mf, {"ipopt", "nelder_mead", "both"}, "an optimisation method"));
   }
   if (auto cf = m.find("constraints")) {
     read_constraints(*cf, d, c);

@@ -358,4 +358,15 @@ std::string known_list(std::string_view wanted, const std::vector<std::string>& 
   return hint.empty() ? out : out + "." + hint;
 }
 
+std::size_t choice(const Field& f, const std::vector<std::string>& words, std::string_view what) {
+  const std::string s = text(f, what);
+  const auto it = std::find(words.begin(), words.end(), s);
+  if (it == words.end()) {
+    std::string list;
+    for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
+    f.fail("'" + s + "'; expected one of: " + list + "." + did_you_mean(s, words));
+  }
+  return static_cast<std::size_t>(it - words.begin());
+}
+
 }  // namespace tmdfe::study::detail

@@ -95,6 +95,8 @@ void allow_only_for_type(const MapField& m, const std::string& type, const KeysB
 
 /// A finite number in YAML plain-scalar form ("+1.5e3", ".5"; not ".inf", "0x10").
 bool parse_number(std::string_view s, double& v);
+/// One of `words`, as its index ("'w'; expected one of: a, b. Did you mean 'a'?" otherwise).
+std::size_t choice(const Field& f, const std::vector<std::string>& words, std::string_view what);
 double number(const Field& f, std::string_view unit);
 double positive(const Field& f, std::string_view symbol, std::string_view unit);
 double non_negative(const Field& f, std::string_view symbol, std::string_view unit);
