@@ -385,7 +385,54 @@ struct OptimiseAnalysisDef {
   std::optional<BarSizing> size_bars;
 };
 
-enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate, optimise };
+/// One model parameter of a sensitivity or update analysis (study/parameters.h resolves it
+/// to a fem::ModelParameter). Exactly one target key is given:
+///   region: a platform or mesh ("platform" = all of it), a platform part ("platform.deck",
+///           "platform.edge_beams", a stiffener, cross beam or brace name) or a case member
+///           name → property E | rho (its elements), thickness (its shells);
+///   section: a section name → b | h | d | t | tw | tf (every beam of that section);
+///   mounts: "all" or a mount index → k_x k_y k_z k_rx k_ry k_rz (the local rates);
+///   body: a body name → mass | Ixx | Iyy | Izz;
+///   absorber: a bar absorber name → width | depth | diameter | length | tip_mass.
+struct ParameterDef {
+  SourceLocation where;
+  std::string key_path;  ///< e.g. "analyses[2].parameters[0]"
+  enum class Target { region, section, mounts, body, absorber } target = Target::region;
+  std::string name;      ///< the region, section, body or absorber; mounts: "all" or an index
+  std::string property;  ///< as listed above
+  std::optional<double> lower, upper;  ///< bounds (update analyses; SI)
+};
+
+/// `type: sensitivity`: ∂f/∂p of the lowest modes for each parameter, normalised (p/f)(∂f/∂p).
+struct SensitivityAnalysisDef {
+  int modes = 10;
+  std::vector<ParameterDef> parameters;
+  double cluster_tolerance = 1e-4;  ///< relative gap under which eigenvalues count as repeated
+};
+
+/// `type: update`: parameters fitted (Ipopt least squares) so the model's modes match
+/// measured frequencies, paired by a mode's dominant direction and/or by MAC with measured
+/// shapes at sensor points.
+struct UpdateAnalysisDef {
+  int modes = 20;  ///< modes computed per iteration (the pool targets are paired within)
+  std::vector<ParameterDef> parameters;  ///< each with lower and upper
+  struct Target {
+    SourceLocation where;
+    double frequency_hz = 0;
+    int direction = -1;  ///< 0..2: the n-th mode (n = order) whose dominant effective mass is along it
+    int order = 1;
+    /// Optional measured shape: values at points/directions (any scale), paired by MAC.
+    std::vector<std::pair<PointRef, int>> shape_points;
+    std::vector<double> shape_values;
+    double weight = 1;
+  };
+  std::vector<Target> targets;
+  double tolerance_percent = 1;  ///< reported: every |error| below it counts as matched
+  int max_iterations = 100;
+};
+
+enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate, optimise,
+                          sensitivity, update };
 
 struct ModalAnalysisDef {
   int modes = 10;                 ///< lowest n (when no band)
@@ -405,6 +452,8 @@ struct AnalysisDef {
   EvaluateAnalysisDef evaluate;
   SimulateAnalysisDef simulate;
   OptimiseAnalysisDef optimise;
+  SensitivityAnalysisDef sensitivity;
+  UpdateAnalysisDef update;
 };
 
 struct Case {
