@@ -99,7 +99,8 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
       mesh.add_set(name + "." + set, global);
     }
     // The platform is cantilevered: its root and the feet of its braces are clamped.
-    if (set == "root" || set == "brace_feet") clamp(model, global);
+    // `root: free` leaves the root to members of the case (columns).
+    if ((set == "root" && d.clamp_root) || set == "brace_feet") clamp(model, global);
   }
 }
 

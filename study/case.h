@@ -109,6 +109,9 @@ struct PlatformDef {
   std::map<std::string, std::pair<std::string, std::string>> beam_sections;
   /// Generated once by read_case (platform frame); build_model translates it by origin.
   std::shared_ptr<const mesh::Platform> generated;
+  /// `root: free`: the root nodes are not clamped (the platform hangs on members the case
+  /// adds, e.g. columns); the node set P.root still names them.
+  bool clamp_root = true;
 };
 
 /// A Gmsh mesh (`meshes`): physical groups turned into shells and beams.

@@ -164,9 +164,14 @@ void read_platform(const std::string& name, const MapField& m, CaseReader& r, Pl
   }
   if (auto f = m.find("root")) {
     if (f->is_scalar()) {
-      if (f->node().Scalar() != "edge") f->fail_expected("edge, or {y: [y1, y2, ...]} (m)");
+      const std::string v = f->node().Scalar();
+      if (v == "free") {
+        d.clamp_root = false;
+      } else if (v != "edge") {
+        f->fail_expected("edge, free, or {y: [y1, y2, ...]} (m)");
+      }
     } else {
-      const MapField rm(*f, "root: edge, or {y: [y1, y2, ...]} (m)");
+      const MapField rm(*f, "root: edge, free, or {y: [y1, y2, ...]} (m)");
       rm.allow_only({"y"});
       const Field yf = rm.require("y");
       const std::vector<Field> ys = yf.items("a list of root point y (m)");

@@ -247,6 +247,22 @@ TEST_F(ReadCase, GmshFileIsRelativeToTheCaseFile) {
   EXPECT_EQ(c.meshes[0].second.file, (dir_ / "copy.msh").string());
 }
 
+TEST_F(ReadCase, PlatformRootFreeLeavesTheRootToTheCase) {
+  std::string text = kShellBase + kPlatform + kModal;
+  text.replace(text.find("    node_plane: underside\n"), 25,
+               "    node_plane: underside\n    root: free\n");
+  const Case c = read_case(write(text));
+  EXPECT_FALSE(c.platforms[0].second.clamp_root);
+  const BuiltModel m = build_model(c);
+  EXPECT_TRUE(m.model.fixed.empty());  // nothing clamped: the root is the case's business
+  EXPECT_NE(m.model.mesh.find_set("deck.root"), nullptr);
+  std::string bad = kShellBase + kPlatform + kModal;
+  bad.replace(bad.find("    node_plane: underside\n"), 25,
+              "    node_plane: underside\n    root: loose\n");
+  EXPECT_THAT(error_of(bad),
+              HasSubstr("case.yaml:12:11: platforms.deck.root: 'loose'; expected edge, free, or {y: [y1, y2, ...]} (m)"));
+}
+
 TEST_F(ReadCase, PlatformRootPointsAndTriangles) {
   std::string text = kShellBase + kPlatform + kModal;
   text.replace(text.find("    node_plane: underside\n"), 25,
