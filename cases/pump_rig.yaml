@@ -88,21 +88,56 @@ bodies:
       m2: [1.65, 0.15, 0.056]
       m3: [1.95, -0.15, 0.056]
       m4: [1.95, 0.15, 0.056]
-      # absorber mounting points (drilled holes): on top, and on the x and y faces at three
-      # heights
-      top: [1.8, 0.0, 0.656]
-      x_high: [1.95, 0.0, 0.60]
-      x_mid: [1.95, 0.0, 0.356]
-      x_low: [1.95, 0.0, 0.12]
+      # candidate absorber mounting points (drilled holes) at three heights on the +y face
+      # (bar_x), the +x face (bar_y) and the -x face (bar_z)
       y_high: [1.8, 0.15, 0.60]
       y_mid: [1.8, 0.15, 0.356]
       y_low: [1.8, 0.15, 0.12]
+      x_high: [1.95, 0.0, 0.60]
+      x_mid: [1.95, 0.0, 0.356]
+      x_low: [1.95, 0.0, 0.12]
+      back_high: [1.65, 0.0, 0.60]
+      back_mid: [1.65, 0.0, 0.356]
+      back_low: [1.65, 0.0, 0.12]
 
 mounts:
   - {between: [pump.m1, platform.m1], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
   - {between: [pump.m2, platform.m2], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
   - {between: [pump.m3, platform.m3], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
   - {between: [pump.m4, platform.m4], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
+
+# The study's three cantilever bars screwed directly into the pump (its Fig. 16): 6 x 6 mm
+# steel, a steel cylinder of about 0.65 kg (47 mm diameter, 47.7 mm long) on the free end,
+# each bar working across its axis along one direction; lengths tuned to 47 Hz on a rigid
+# base (FE bar). The optimise analysis below re-sizes them on the flexible rig.
+absorbers:
+  bar_x:
+    type: bar
+    at: pump.y_high
+    axis: [0, 1, 0]
+    y_reference: [1, 0, 0]
+    section: {b: 0.006, d: 0.006}
+    tune: {frequency_hz: 47}
+    material: steel
+    tip: {cylinder: {diameter: 0.047, length: 0.0477}}
+  bar_y:
+    type: bar
+    at: pump.x_high
+    axis: [1, 0, 0]
+    y_reference: [0, 1, 0]
+    section: {b: 0.006, d: 0.006}
+    tune: {frequency_hz: 47}
+    material: steel
+    tip: {cylinder: {diameter: 0.047, length: 0.0477}}
+  bar_z:
+    type: bar
+    at: pump.back_high
+    axis: [-1, 0, 0]
+    y_reference: [0, 0, 1]
+    section: {b: 0.006, d: 0.006}
+    tune: {frequency_hz: 47}
+    material: steel
+    tip: {cylinder: {diameter: 0.047, length: 0.0477}}
 
 loads:
   unbalance_47hz:
@@ -114,7 +149,8 @@ analyses:
     name: response
     loads: [unbalance_47hz]
     frequency_hz: {from: 5, to: 100, points: 96, include: [47]}
-    method: direct
+    method: modal
+    modes: 60
     outputs:
       - {at: pump, directions: [x, y, z]}
       - {at: platform.tip, directions: [z]}
