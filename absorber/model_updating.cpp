@@ -1,0 +1,510 @@
+#include "absorber/model_updating.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "common/error.h"
+#include "solver/modal_sensitivity.h"
+
+namespace tmdfe::absorber {
+
+namespace {
+
+using Ipopt::Number;
+using IpIndex = Ipopt::Index;
+
+std::string num(double v, const char* format = "%.6g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+/// A trial point whose modes cannot be tracked: Ipopt is told the evaluation failed and cuts
+/// its step back.
+class LostPairing : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The model and everything computed from it at one (scaled) point x.
+struct State {
+  Vector x;
+  UpdatingModes modes;
+  std::vector<Index> pairing;  ///< pool index per target
+  Vector track_mac;            ///< MAC with the reference's paired mode (1 at the start)
+  Vector r;                    ///< residuals (f − f̂)/f̂
+  Matrix dr;                   ///< ∂r/∂x (n_targets × n_x)
+  double J = 0;
+};
+
+/// The least-squares problem on x = p/s: evaluation, pairing and tracking. No Ipopt here.
+class Fit {
+ public:
+  Fit(const UpdatingModel& model, const std::vector<UpdatingParameter>& params,
+      const std::vector<UpdatingTarget>& targets, const UpdatingOptions& options)
+      : model_(model), params_(params), targets_(targets), options_(options) {
+    scale_.resize(n_x());
+    for (Index k = 0; k < n_x(); ++k) {
+      const UpdatingParameter& p = params_[k];
+      scale_[k] = p.start != 0 ? std::abs(p.start) : std::max(std::abs(p.lower), std::abs(p.upper));
+    }
+  }
+
+  Index n_x() const { return static_cast<Index>(params_.size()); }
+  Index n_t() const { return static_cast<Index>(targets_.size()); }
+  const Vector& scale() const { return scale_; }
+  int n_evaluations() const { return n_evaluations_; }
+  double weight(Index j) const { return targets_[j].weight; }
+
+  /// The state at x; paired by the start rules when reference is null, else tracked against
+  /// the reference's paired modes. Throws LostPairing when tracking fails.
+  State evaluate(const Vector& x, const State* reference) {
+    State s;
+    s.x = x;
+    ++n_evaluations_;
+    s.modes = model_(x.cwiseProduct(scale_));
+    check_sizes(s.modes);
+    if (reference == nullptr) {
+      pair_at_start(s);
+    } else if (!options_.track_modes) {
+      s.pairing = reference->pairing;
+      s.track_mac = Vector::Ones(n_t());
+    } else {
+      track(*reference, s);
+    }
+    s.r.resize(n_t());
+    s.dr.resize(n_t(), n_x());
+    s.J = 0;
+    for (Index j = 0; j < n_t(); ++j) {
+      const UpdatingTarget& t = targets_[j];
+      const Index m = s.pairing[j];
+      const double f = s.modes.frequencies_hz[m];
+      if (!std::isfinite(f)) throw LostPairing("a non-finite model frequency");
+      s.r[j] = (f - t.frequency_hz) / t.frequency_hz;
+      s.dr.row(j) = s.modes.dfreq_hz.row(m).cwiseProduct(scale_.transpose()) / t.frequency_hz;
+      s.J += 0.5 * t.weight * s.r[j] * s.r[j];
+    }
+    return s;
+  }
+
+  /// MAC between the measured shape of target j and its paired mode (NaN without a shape).
+  double shape_mac(const State& s, Index j) const {
+    const UpdatingTarget& t = targets_[j];
+    if (t.shape.size() == 0) return std::numeric_limits<double>::quiet_NaN();
+    return shape_macs(s.modes, t)(0, s.pairing[j]);
+  }
+
+  /// Refuses a start at which some parameter combination does not move the targets.
+  void check_identifiable(const State& s) const {
+    Matrix a = s.dr;
+    for (Index j = 0; j < n_t(); ++j) a.row(j) *= std::sqrt(targets_[j].weight);
+    const Eigen::JacobiSVD<Matrix> svd(a, Eigen::ComputeFullV);
+    const Vector& sv = svd.singularValues();
+    const double ratio = sv[0] > 0 ? sv[n_x() - 1] / sv[0] : 0.0;
+    if (ratio >= options_.identifiability_tol) return;
+    const Vector v = svd.matrixV().col(n_x() - 1);
+    std::string combo;
+    for (Index k = 0; k < n_x(); ++k) {
+      if (std::abs(v[k]) < 0.1) continue;
+      combo += (combo.empty() ? "" : ", ") + params_[k].name + " (" + num(v[k], "%+.2f") + ")";
+    }
+    throw NumericalError(
+        "model updating: the parameters are not identifiable from these targets at the start "
+        "(smallest/largest singular value of the scaled frequency Jacobian " +
+        num(ratio, "%.2g") + "); the combination " + combo +
+        " of the scaled parameters does not change the paired frequencies. Drop or fix one "
+        "of them, or add targets that depend on it");
+  }
+
+ private:
+  /// MAC of target t's measured shape with every pool mode on the measured rows (1 × pool).
+  static Matrix shape_macs(const UpdatingModes& modes, const UpdatingTarget& t) {
+    Matrix model_rows(static_cast<Index>(t.shape_rows.size()), modes.shapes.cols());
+    for (std::size_t i = 0; i < t.shape_rows.size(); ++i) {
+      model_rows.row(static_cast<Index>(i)) = modes.shapes.row(t.shape_rows[i]);
+    }
+    return solver::mac_matrix(Matrix(t.shape), model_rows);
+  }
+
+  const Matrix& tracking(const UpdatingModes& m) const {
+    return m.tracking.cols() > 0 ? m.tracking : m.shapes;
+  }
+
+  void check_sizes(const UpdatingModes& m) const {
+    const Index n_pool = m.frequencies_hz.size();
+    TMDFE_ASSERT(n_pool > 0);
+    TMDFE_ASSERT(m.dfreq_hz.rows() == n_pool && m.dfreq_hz.cols() == n_x());
+    TMDFE_ASSERT(m.shapes.rows() == 0 || m.shapes.cols() == n_pool);
+    TMDFE_ASSERT(m.tracking.cols() == 0 || m.tracking.cols() == n_pool);
+    TMDFE_ASSERT(!options_.track_modes || tracking(m).rows() > 0);
+  }
+
+  void pair_at_start(State& s) const {
+    const Index n_pool = s.modes.frequencies_hz.size();
+    s.pairing.assign(static_cast<std::size_t>(n_t()), -1);
+    s.track_mac = Vector::Ones(n_t());
+    std::vector<Index> owner(static_cast<std::size_t>(n_pool), -1);
+    auto take = [&](Index j, Index m) {
+      if (owner[m] >= 0) {
+        throw NumericalError("model updating: " + targets_[j].name + " and " +
+                             targets_[owner[m]].name + " pair with the same mode (" +
+                             std::to_string(m + 1) + " of the pool, " +
+                             num(s.modes.frequencies_hz[m]) + " Hz) at the start");
+      }
+      owner[m] = j;
+      s.pairing[j] = m;
+    };
+    for (Index j = 0; j < n_t(); ++j) {
+      const UpdatingTarget& t = targets_[j];
+      if (t.shape.size() > 0) continue;
+      const Index m = t.rule(s.modes);
+      if (m < 0 || m >= n_pool) {
+        throw NumericalError("model updating: " + targets_[j].name +
+                             ": no mode of the pool of " + std::to_string(n_pool) +
+                             " (up to " + num(s.modes.frequencies_hz[n_pool - 1]) +
+                             " Hz) fits its pairing rule at the start; compute more modes");
+      }
+      take(j, m);
+    }
+    // Measured shapes: greedily by the largest MAC among the modes still free.
+    std::vector<Index> shaped;
+    for (Index j = 0; j < n_t(); ++j) {
+      if (targets_[j].shape.size() > 0) shaped.push_back(j);
+    }
+    if (shaped.empty()) return;
+    Matrix mac(static_cast<Index>(shaped.size()), n_pool);
+    for (std::size_t i = 0; i < shaped.size(); ++i) {
+      mac.row(static_cast<Index>(i)) = shape_macs(s.modes, targets_[shaped[i]]);
+    }
+    for (Index m = 0; m < n_pool; ++m) {
+      if (owner[m] >= 0) mac.col(m).setZero();
+    }
+    const std::vector<Index> pairs = solver::pair_by_mac(mac, options_.min_mac);
+    for (std::size_t i = 0; i < shaped.size(); ++i) {
+      const Index j = shaped[i];
+      if (pairs[i] < 0) {
+        Index best = 0;
+        const double b = mac.row(static_cast<Index>(i)).maxCoeff(&best);
+        throw NumericalError("model updating: " + targets_[j].name +
+                             ": no free mode of the pool has MAC >= " + num(options_.min_mac) +
+                             " with the measured shape at the start (best " + num(b, "%.3f") +
+                             ", mode " + std::to_string(best + 1) + " at " +
+                             num(s.modes.frequencies_hz[best]) +
+                             " Hz); check the shape's points, directions and signs");
+      }
+      take(j, pairs[i]);
+    }
+  }
+
+  void track(const State& ref, State& s) const {
+    const Matrix& t_ref = tracking(ref.modes);
+    Matrix paired(t_ref.rows(), n_t());
+    for (Index j = 0; j < n_t(); ++j) paired.col(j) = t_ref.col(ref.pairing[j]);
+    const Matrix mac = solver::mac_matrix(paired, tracking(s.modes));
+    const std::vector<Index> pairs = solver::pair_by_mac(mac, options_.min_mac);
+    s.pairing.resize(static_cast<std::size_t>(n_t()));
+    s.track_mac.resize(n_t());
+    for (Index j = 0; j < n_t(); ++j) {
+      if (pairs[j] < 0) {
+        throw LostPairing(targets_[j].name + ": best MAC " + num(mac.row(j).maxCoeff(), "%.3f") +
+                          " with its mode at the last accepted iterate (below " +
+                          num(options_.min_mac) + ")");
+      }
+      s.pairing[j] = pairs[j];
+      s.track_mac[j] = mac(j, pairs[j]);
+    }
+  }
+
+  const UpdatingModel& model_;
+  const std::vector<UpdatingParameter>& params_;
+  const std::vector<UpdatingTarget>& targets_;
+  const UpdatingOptions& options_;
+  Vector scale_;
+  int n_evaluations_ = 0;
+};
+
+/// Ipopt's view of the fit: scaled variables, J, ∇J, the Gauss–Newton Hessian; the reference
+/// for tracking moves to each accepted iterate. No exception crosses it.
+class UpdatingNlp : public Ipopt::TNLP {
+ public:
+  UpdatingNlp(Fit& fit, const std::vector<UpdatingParameter>& params, State start)
+      : fit_(fit), params_(params), reference_(std::move(start)) {
+    tracking_mac = Vector::Ones(fit.n_t());
+  }
+
+  std::exception_ptr error;
+  std::string last_rejection;
+  int rejected = 0;
+  int iterations = 0;
+  Vector tracking_mac;
+  Vector final_x;
+  const State& reference() const { return reference_; }
+
+  bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = static_cast<IpIndex>(fit_.n_x());
+    m = 0;
+    nnz_jac = 0;
+    nnz_h = n * (n + 1) / 2;  // dense lower triangle
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex, Number*, Number*) override {
+    for (IpIndex k = 0; k < n; ++k) {
+      xl[k] = params_[k].lower / fit_.scale()[k];
+      xu[k] = params_[k].upper / fit_.scale()[k];
+    }
+    return true;
+  }
+
+  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*, IpIndex,
+                          bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (IpIndex k = 0; k < n; ++k) x[k] = reference_.x[k];
+    return true;
+  }
+
+  bool eval_f(IpIndex n, const Number* x, bool, Number& f) override {
+    return guarded(n, x, [&](const State& s) { f = s.J; });
+  }
+  bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override {
+    return guarded(n, x, [&](const State& s) {
+      Vector g = Vector::Zero(n);
+      for (Index j = 0; j < fit_.n_t(); ++j) g += weight(j) * s.r[j] * s.dr.row(j).transpose();
+      Eigen::Map<Vector>(grad, n) = g;
+      // Gradients are evaluated at accepted iterates only: the next reference candidate.
+      accepted_ = s;
+    });
+  }
+  bool eval_g(IpIndex, const Number*, bool, IpIndex, Number*) override { return true; }
+  bool eval_jac_g(IpIndex, const Number*, bool, IpIndex, IpIndex, IpIndex*, IpIndex*,
+                  Number*) override {
+    return true;
+  }
+  /// obj_factor · Σ_j w_j (∂r_j/∂x)(∂r_j/∂x)ᵀ, lower triangle row by row.
+  bool eval_h(IpIndex n, const Number* x, bool, Number obj_factor, IpIndex, const Number*, bool,
+              IpIndex, IpIndex* irow, IpIndex* jcol, Number* values) override {
+    if (values == nullptr) {
+      for (IpIndex r = 0, k = 0; r < n; ++r) {
+        for (IpIndex c = 0; c <= r; ++c, ++k) irow[k] = r, jcol[k] = c;
+      }
+      return true;
+    }
+    return guarded(n, x, [&](const State& s) {
+      Matrix h = Matrix::Zero(n, n);
+      for (Index j = 0; j < fit_.n_t(); ++j) {
+        h += weight(j) * s.dr.row(j).transpose() * s.dr.row(j);
+      }
+      for (IpIndex r = 0, k = 0; r < n; ++r) {
+        for (IpIndex c = 0; c <= r; ++c, ++k) values[k] = obj_factor * h(r, c);
+      }
+    });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, IpIndex, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations = iter;
+    if (accepted_) {
+      tracking_mac = tracking_mac.cwiseMin(accepted_->track_mac);
+      reference_ = std::move(*accepted_);
+      accepted_.reset();
+      cache_.reset();
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, IpIndex n, const Number* x, const Number*,
+                         const Number*, IpIndex, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    final_x = Eigen::Map<const Vector>(x, n);
+  }
+
+ private:
+  double weight(Index j) const { return fit_.weight(j); }
+
+  template <class F>
+  bool guarded(IpIndex n, const Number* x, F&& body) {
+    if (error) return false;
+    try {
+      const Vector xv = Eigen::Map<const Vector>(x, n);
+      if (!cache_ || cache_->x != xv) {
+        cache_.reset();
+        cache_ = fit_.evaluate(xv, &reference_);
+      }
+      body(*cache_);
+      return true;
+    } catch (const LostPairing& e) {
+      ++rejected;
+      last_rejection = e.what();
+      return false;
+    } catch (...) {
+      error = std::current_exception();
+      return false;
+    }
+  }
+
+  Fit& fit_;
+  const std::vector<UpdatingParameter>& params_;
+  State reference_;
+  std::optional<State> accepted_, cache_;
+};
+
+const char* status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction too small";
+    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverging";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
+    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
+    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
+    case Ipopt::Invalid_Number_Detected: return "Ipopt: invalid number (NaN/Inf) in a callback";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
+    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
+    default: return "Ipopt: failed";
+  }
+}
+
+void check_arguments(const std::vector<UpdatingParameter>& params,
+                     const std::vector<UpdatingTarget>& targets) {
+  if (params.empty()) throw InputError("model updating: no parameters to fit");
+  if (targets.empty()) throw InputError("model updating: no target frequencies");
+  for (const UpdatingParameter& p : params) {
+    if (!(std::isfinite(p.lower) && std::isfinite(p.upper) && p.lower < p.upper)) {
+      throw InputError("model updating: " + p.name + ": bounds [" + num(p.lower) + ", " +
+                       num(p.upper) + "]; expected finite lower < upper");
+    }
+    if (!(p.start >= p.lower && p.start <= p.upper)) {
+      throw InputError("model updating: " + p.name + ": start " + num(p.start) +
+                       " outside its bounds [" + num(p.lower) + ", " + num(p.upper) + "]");
+    }
+  }
+  if (params.size() > targets.size()) {
+    throw InputError("model updating: " + std::to_string(params.size()) + " parameters but " +
+                     std::to_string(targets.size()) +
+                     " target frequencies; expected at most as many parameters as targets "
+                     "(the fit would not be unique)");
+  }
+  for (const UpdatingTarget& t : targets) {
+    if (!(t.frequency_hz > 0 && std::isfinite(t.frequency_hz))) {
+      throw InputError("model updating: " + t.name + ": frequency " + num(t.frequency_hz) +
+                       " Hz; expected > 0");
+    }
+    if (!(t.weight > 0 && std::isfinite(t.weight))) {
+      throw InputError("model updating: " + t.name + ": weight " + num(t.weight) +
+                       "; expected > 0");
+    }
+    if (t.shape.size() != static_cast<Index>(t.shape_rows.size())) {
+      throw InputError("model updating: " + t.name + ": " + std::to_string(t.shape.size()) +
+                       " shape values for " + std::to_string(t.shape_rows.size()) + " rows");
+    }
+    if (t.shape.size() == 0 && !t.rule) {
+      throw InputError("model updating: " + t.name + ": neither a measured shape nor a rule");
+    }
+    if (t.shape.size() > 0 && t.shape.squaredNorm() == 0) {
+      throw InputError("model updating: " + t.name + ": the measured shape is all zero");
+    }
+  }
+}
+
+void fill_state(const Fit& fit, const State& s, const std::vector<UpdatingTarget>& targets,
+                Vector& f, Vector& err, std::vector<Index>& mode, Vector& mac) {
+  const Index nt = fit.n_t();
+  f.resize(nt);
+  err.resize(nt);
+  mac.resize(nt);
+  mode = s.pairing;
+  for (Index j = 0; j < nt; ++j) {
+    f[j] = s.modes.frequencies_hz[s.pairing[j]];
+    err[j] = 100.0 * (f[j] - targets[j].frequency_hz) / targets[j].frequency_hz;
+    mac[j] = fit.shape_mac(s, j);
+  }
+}
+
+}  // namespace
+
+UpdatingResult update_parameters(const UpdatingModel& model,
+                                 const std::vector<UpdatingParameter>& parameters,
+                                 const std::vector<UpdatingTarget>& targets,
+                                 const UpdatingOptions& options) {
+  check_arguments(parameters, targets);
+  Fit fit(model, parameters, targets, options);
+  UpdatingResult out;
+  const Index nx = fit.n_x();
+  out.start.resize(nx);
+  for (Index k = 0; k < nx; ++k) {
+    out.names.push_back(parameters[k].name);
+    out.start[k] = parameters[k].start;
+  }
+
+  State start = fit.evaluate(out.start.cwiseQuotient(fit.scale()), nullptr);
+  fit.check_identifiable(start);
+  fill_state(fit, start, targets, out.frequency_start_hz, out.error_start_percent,
+             out.mode_start, out.shape_mac_start);
+  out.objective_start = start.J;
+
+  Ipopt::SmartPtr<UpdatingNlp> nlp = new UpdatingNlp(fit, parameters, std::move(start));
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");
+  o.SetStringValue("hessian_approximation", "exact");
+  o.SetNumericValue("tol", options.tol);
+  o.SetIntegerValue("max_iter", options.max_iterations);
+  o.SetStringValue("nlp_scaling_method", "none");  // x and J are already O(1)
+  o.SetStringValue("mu_strategy", "adaptive");
+  if (options.derivative_test) {
+    o.SetStringValue("derivative_test", "second-order");
+    o.SetNumericValue("derivative_test_perturbation", 1e-7);
+  }
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
+  if (nlp->error) std::rethrow_exception(nlp->error);
+  out.status = status_text(status);
+  out.iterations = nlp->iterations;
+  out.n_rejected_trials = nlp->rejected;
+  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+    std::string msg = "model updating failed: " + out.status + " after " +
+                      std::to_string(out.iterations) + " iterations";
+    if (!nlp->last_rejection.empty()) {
+      msg += "; " + std::to_string(nlp->rejected) +
+             " trial points were rejected for a lost mode pairing, the last: " +
+             nlp->last_rejection;
+    }
+    throw NumericalError(msg);
+  }
+
+  // The solution, tracked from the last accepted iterate (which it normally is).
+  State final_state;
+  try {
+    final_state = fit.evaluate(nlp->final_x, &nlp->reference());
+  } catch (const LostPairing& e) {
+    throw NumericalError("model updating: the mode pairing is lost at the solution: " +
+                         std::string(e.what()));
+  }
+  out.tracking_mac = nlp->tracking_mac.cwiseMin(final_state.track_mac);
+  out.solution = nlp->final_x.cwiseProduct(fit.scale());
+  fill_state(fit, final_state, targets, out.frequency_hz, out.error_percent, out.mode,
+             out.shape_mac);
+  out.objective = final_state.J;
+  for (Index k = 0; k < nx; ++k) {
+    const double tol = 1e-6 * fit.scale()[k];
+    if (out.solution[k] - parameters[k].lower <= tol) out.at_bounds.push_back(out.names[k] + "=lower");
+    if (parameters[k].upper - out.solution[k] <= tol) out.at_bounds.push_back(out.names[k] + "=upper");
+  }
+  out.n_evaluations = fit.n_evaluations();
+  return out;
+}
+
+}  // namespace tmdfe::absorber
