@@ -429,6 +429,8 @@ struct UpdateAnalysisDef {
   std::vector<Target> targets;
   double tolerance_percent = 1;  ///< reported: every |error| below it counts as matched
   int max_iterations = 100;
+  /// Smallest MAC for pairing with a measured shape and for tracking a mode between iterates.
+  double min_mac = 0.6;
 };
 
 enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate, optimise,

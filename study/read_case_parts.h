@@ -47,6 +47,10 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
                    const std::function<OutputDef(const Field&, double*)>& read_output,
                    const std::function<std::vector<std::string>(const Field&)>& read_loads);
 
+/// `type: update` (read_case_update.cpp); `read_params` reads a `parameters` list.
+void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r,
+                 const std::function<std::vector<ParameterDef>(const Field&)>& read_params);
+
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);
 

@@ -11,4 +11,5 @@ set(TMDFE_READ_CASE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_shells.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_spectrum.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/read_case_update.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_yaml.cpp)

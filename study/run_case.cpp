@@ -101,6 +101,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       out.optimise.push_back(run_optimise(c, a, m, s, log));
       continue;
     }
+    if (a.type == AnalysisType::update) {
+      out.updates.push_back(run_update(c, a, m, s, log));
+      continue;
+    }
     if (a.type == AnalysisType::static_) {
       out.statics.push_back(run_static(c, a, m, s, log));
       continue;

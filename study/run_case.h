@@ -9,6 +9,7 @@
 #include "study/run_measure.h"
 #include "study/run_optimise.h"
 #include "study/run_static.h"
+#include "study/run_update.h"
 #include "study/system.h"
 
 namespace tmdfe::study {
@@ -30,6 +31,7 @@ struct RunResults {
   std::vector<IdentifyRun> identifications;
   std::vector<EvaluateRun> evaluations;
   std::vector<OptimiseRun> optimise;
+  std::vector<UpdateRun> updates;
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 

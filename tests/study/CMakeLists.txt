@@ -5,3 +5,4 @@ tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_measure_tests identify_roundtrip_test.cpp measure_errors_test.cpp
   evaluate_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_optimise_tests run_optimise_test.cpp LIBS tmdfe::study)
+include(${CMAKE_CURRENT_SOURCE_DIR}/update_tests.cmake OPTIONAL)
