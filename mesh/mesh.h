@@ -16,6 +16,8 @@ class Mesh {
   Index add_node(const Vec3& x, const std::string& name = {});
   Index n_nodes() const { return static_cast<Index>(coords_.size()); }
   const Vec3& x(Index node) const { return coords_[node]; }
+  /// Moves a node (m), e.g. a model parameter that changes a length (fem/parameters.h).
+  void set_x(Index node, const Vec3& x) { coords_[node] = x; }
   const std::vector<Vec3>& coordinates() const { return coords_; }
   /// Name of a node: its given name, or "#<index>" for generated nodes.
   std::string node_label(Index node) const;

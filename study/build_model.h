@@ -38,6 +38,11 @@ struct BuiltModel {
   std::vector<std::pair<Index, Index>> member_elements;
   /// Shell element indices per platform and mesh name (model.shells).
   std::map<std::string, std::vector<Index>> shell_regions;
+  /// Beam element indices per platform beam or brace ("platform.edge_beam_neg_y",
+  /// "platform.brace_1") and per mesh member group ("deck_mesh.frame"), in element order.
+  std::map<std::string, std::vector<Index>> beam_regions;
+  /// First model node of each platform: the platform's node i is model node first + i.
+  std::map<std::string, Index> platform_first_node;
   std::vector<BuiltAbsorber> absorbers;  ///< lumped ones first, then bars, each in file order
 };
 

@@ -58,6 +58,7 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
   mesh::Mesh& mesh = model.mesh;
   const mesh::Platform& p = *d.generated;
   const Index base = mesh.n_nodes();
+  out.platform_first_node[name] = base;
   for (Index i = 0; i < p.mesh.n_nodes(); ++i) {
     mesh.add_node(d.origin + p.mesh.x(i));
     out.origins.push_back({d.where, "platforms." + name});
@@ -73,18 +74,22 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
   const Index beam_group = static_cast<Index>(c.members.size()) + group;
   for (const mesh::BeamMember& m : p.beams) {
     const auto& [section, material] = d.beam_sections.at(m.name);
+    std::vector<Index>& elements = out.beam_regions[name + "." + m.name];
     for (const auto& e : m.elements) {
       fem::Beam b = make_beam(c, section, material, base + e[0], base + e[1], m.up, beam_group);
       b.offset1 = b.offset2 = m.offset;
+      elements.push_back(static_cast<Index>(model.beams.size()));
       model.beams.push_back(b);
     }
   }
   for (const mesh::BraceMember& m : p.braces) {
     const auto& [section, material] = d.beam_sections.at(m.name);
+    std::vector<Index>& elements = out.beam_regions[name + "." + m.name];
     for (std::size_t k = 0; k < m.elements.size(); ++k) {
       const auto& e = m.elements[k];
       fem::Beam b = make_beam(c, section, material, base + e[0], base + e[1], m.up, beam_group);
       if (k + 1 == m.elements.size()) b.offset2 = m.top_offset;
+      elements.push_back(static_cast<Index>(model.beams.size()));
       model.beams.push_back(b);
     }
   }
@@ -128,12 +133,14 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
     }
   }
   for (const MeshDef::Members& md : d.members) {
+    std::vector<Index>& elements = out.beam_regions[name + "." + md.group];
     for (Index e : g.element_groups.at(md.group)) {
       const mesh::GmshElement& el = g.elements[e];
       if (el.type != mesh::GmshElementType::line) continue;
       fem::Beam b = make_beam(c, md.section, md.material, base + el.nodes[0], base + el.nodes[1],
                               md.up, static_cast<Index>(c.members.size()) + group);
       b.offset1 = b.offset2 = md.offset;
+      elements.push_back(static_cast<Index>(model.beams.size()));
       model.beams.push_back(b);
     }
   }

@@ -26,6 +26,7 @@ const KeysByType& analysis_keys() {
       {"optimise",
        {"type", "name", "loads", "frequency_hz", "outputs", "objective", "variables", "method",
         "constraints", "max_iterations", "size_bars"}},
+      {"sensitivity", {"type", "name", "modes", "parameters", "cluster_tolerance"}},
   };
   return keys;
 }
@@ -275,12 +276,13 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
     const MapField m(
-        item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise, ...}");
+        item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise | sensitivity, ...}");
     AnalysisDef a;
     a.where = item.where();
     const std::size_t type = choice(
         m.require("type"),
-        {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise"},
+        {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise",
+         "sensitivity"},
         "an analysis type");
     a.type = static_cast<AnalysisType>(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
@@ -315,6 +317,8 @@ void read_analyses(const Field& f, CaseReader& r) {
             m, a.optimise, r, [&](const Field& o, double* w) { return read_output(o, r, w); },
             [&](const Field& l) { return read_load_sets(l, r); });
         break;
+      case AnalysisType::sensitivity: read_sensitivity(m, a.sensitivity, r); break;
+      case AnalysisType::update: break;
     }
     r.c.analyses.push_back(a);
   }

@@ -47,6 +47,15 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
                    const std::function<OutputDef(const Field&, double*)>& read_output,
                    const std::function<std::vector<std::string>(const Field&)>& read_loads);
 
+/// Whether a parameter list takes `lower`/`upper` bounds.
+enum class ParameterBounds { forbidden, optional, required };
+/// A `parameters:` list (read_case_parameters.cpp): one ParameterDef per item, exactly one
+/// target key each, properties checked against the target, no duplicates.
+std::vector<ParameterDef> read_parameters(const Field& f, const CaseReader& r,
+                                          ParameterBounds bounds);
+/// `type: sensitivity` {modes, parameters, cluster_tolerance}.
+void read_sensitivity(const MapField& m, SensitivityAnalysisDef& d, const CaseReader& r);
+
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);
 

@@ -3,6 +3,7 @@ set(TMDFE_READ_CASE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_absorbers.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_optimise.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/read_case_parameters.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_analyses.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_defs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_case_links.cpp

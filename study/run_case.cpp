@@ -29,6 +29,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
                        "allow_rigid_modes: true for a free structure");
 }
 
+}  // namespace
+
 MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrices& g,
                                const fem::Constraints& con, const SparseMatrix& M_r) {
   MassProperties p;
@@ -46,8 +48,6 @@ MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrice
   p.free_mass = (Rr.transpose() * (M_r * Rr)).diagonal();
   return p;
 }
-
-}  // namespace
 
 System build_system(const Case& c, const BuiltModel& m) {
   const auto t0 = std::chrono::steady_clock::now();

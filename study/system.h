@@ -28,6 +28,10 @@ struct System {
   double seconds = 0.0;  ///< assembly, reduction and the mechanism check
 };
 
+/// Mass properties from the full matrices and the reduced mass matrix M_r.
+MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrices& g,
+                               const fem::Constraints& con, const SparseMatrix& M_r);
+
 /// Assembles and reduces the model; throws InputError if the model has a mechanism and some
 /// analysis does not allow rigid-body modes (names the node and DOF, at its case position).
 System build_system(const Case& c, const BuiltModel& m);
