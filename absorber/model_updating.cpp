@@ -464,6 +464,12 @@ UpdatingResult update_parameters(const UpdatingModel& model,
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("nlp_scaling_method", "none");  // x and J are already O(1)
   o.SetStringValue("mu_strategy", "adaptive");
+  // A fit that cannot match (non-zero residual at the optimum) converges only linearly
+  // under Gauss–Newton; stop it once the scaled gradient is below acceptable_tol and J has
+  // stopped changing (relative 1e-10) for three iterations.
+  o.SetNumericValue("acceptable_tol", std::max(options.tol, options.acceptable_tol));
+  o.SetIntegerValue("acceptable_iter", 3);
+  o.SetNumericValue("acceptable_obj_change_tol", 1e-10);
   if (options.derivative_test) {
     o.SetStringValue("derivative_test", "second-order");
     o.SetNumericValue("derivative_test_perturbation", 1e-7);

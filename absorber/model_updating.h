@@ -70,6 +70,10 @@ struct UpdatingOptions {
   double min_mac = 0.6;
   int max_iterations = 100;
   double tol = 1e-10;  ///< Ipopt tol (on the scaled problem: J and ∇J are dimensionless)
+  /// Ipopt's acceptable_tol: a fit whose scaled gradient stays below it while J changes by
+  /// less than 1e-10 (relative) for three iterations stops as "solved to acceptable level"
+  /// (Gauss–Newton converges only linearly when the targets cannot all be met).
+  double acceptable_tol = 1e-6;
   int print_level = 0;  ///< Ipopt's; 5 prints its iteration lines
   /// false: every target keeps the pool index it was paired with at the start (no tracking;
   /// only for showing what tracking prevents).

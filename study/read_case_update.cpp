@@ -24,11 +24,11 @@ UpdateAnalysisDef::Target read_target(const Field& item, const CaseReader& r) {
   const auto sf = m.find("shape");
   if (sf) {
     if (df) {
-      df->fail("'" + df->shown() +
-               "' given with shape; expected either direction (with order) or shape (a target "
+      df->fail(df->shown() +
+               " given with shape; expected either direction (with order) or shape (a target "
                "with a measured shape is paired by MAC)");
     }
-    if (of) of->fail("'" + of->shown() + "' given with shape; order applies to direction only");
+    if (of) of->fail(of->shown() + " given with shape; order applies to direction only");
     const std::vector<Field> points =
         sf->items("a list of measured values [{at: POINT, direction: x | y | z, value}, ...]");
     if (points.size() < 2) {
@@ -71,28 +71,16 @@ UpdateAnalysisDef::Target read_target(const Field& item, const CaseReader& r) {
 
 }  // namespace
 
-void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r,
-                 const std::function<std::vector<ParameterDef>(const Field&)>& read_params) {
+void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r) {
   const Field pf = m.require("parameters");
-  d.parameters = read_params(pf);
+  d.parameters = read_parameters(pf, r, ParameterBounds::required);
   if (d.parameters.empty()) pf.fail("an empty list; expected at least one parameter to fit");
+  // read_parameters has checked that lower and upper are given and lower < upper.
   for (const ParameterDef& p : d.parameters) {
-    if (!p.lower || !p.upper) {
-      throw InputError(p.where, p.key_path,
-                       std::string("no ") + (!p.lower && !p.upper ? "lower and upper bounds"
-                                             : !p.lower         ? "lower bound"
-                                                                : "upper bound") +
-                           "; expected lower and upper (SI) for every parameter of an update "
-                           "analysis");
-    }
     if (!(*p.lower > 0)) {
       throw InputError(p.where, p.key_path + ".lower",
                        fmt(*p.lower) + "; expected lower > 0 (updated parameters are positive "
                                        "physical quantities)");
-    }
-    if (!(*p.upper > *p.lower)) {
-      throw InputError(p.where, p.key_path + ".upper",
-                       fmt(*p.upper) + "; expected upper > lower = " + fmt(*p.lower));
     }
   }
 

@@ -223,7 +223,7 @@ TEST_F(UpdatePlatform, PairsByMeasuredShapesIncludingATorsionMode) {
 }
 
 TEST_F(UpdatePlatform, NotMatchedIsReportedNotHidden) {
-  // Two targets the two parameters cannot both meet (a y mode put 20 % above the truth):
+  // Two targets one parameter cannot both meet (the y mode put 5 % above the truth):
   // the fit converges, and the report says which targets are off.
   const Truth t = truth();
   const Index z1 = nth_along(t, 2, 1), y1 = nth_along(t, 1, 1);
@@ -236,11 +236,12 @@ TEST_F(UpdatePlatform, NotMatchedIsReportedNotHidden) {
       "      - {region: platform.deck, property: thickness, lower: 0.003, upper: 0.012}\n"
       "    targets:\n"
       "      - {frequency_hz: " + num(f[z1]) + ", direction: z}\n"
-      "      - {frequency_hz: " + num(1.2 * f[y1]) + ", direction: y}\n";
+      "      - {frequency_hz: " + num(1.05 * f[y1]) + ", direction: y}\n";
   const RunResults r = run(platform_case(kStartThickness, kTrueDepth, analyses));
   const UpdateRun& u = r.updates.at(0);
-  std::printf("not matched: errors %.3f %.3f %%\n", u.result.error_percent[0],
-              u.result.error_percent[1]);
+  std::printf("not matched: errors %.3f %.3f %%, %d iterations, %d evaluations, %s\n",
+              u.result.error_percent[0], u.result.error_percent[1], u.result.iterations,
+              u.result.n_evaluations, u.result.status.c_str());
   EXPECT_FALSE(u.matched);
   EXPECT_FALSE(u.unmatched.empty());
   EXPECT_THAT(u.snippet, HasSubstr("NOT matched"));
@@ -271,26 +272,34 @@ TEST_F(UpdatePlatform, TargetFrequencyMustBePositive) {
 TEST_F(UpdatePlatform, BoundsAreRequired) {
   EXPECT_THAT(error_of(update_with("      - {region: platform.deck, property: thickness}\n",
                                    kTwoTargets)),
-              HasSubstr("analyses[0].parameters[0]: no lower and upper bounds"));
+              HasSubstr("analyses[0].parameters[0]: a parameter without lower; expected lower and upper"));
   EXPECT_THAT(error_of(update_with(
                   "      - {region: platform.deck, property: thickness, lower: 0.003}\n",
                   kTwoTargets)),
-              HasSubstr("no upper bound"));
+              HasSubstr("a parameter without upper"));
 }
 
 TEST_F(UpdatePlatform, LowerMustBeBelowUpper) {
   EXPECT_THAT(error_of(update_with("      - {region: platform.deck, property: thickness, "
                                    "lower: 0.01, upper: 0.01}\n",
                                    kTwoTargets)),
-              HasSubstr("upper"));
+              HasSubstr("case.yaml:22:74: analyses[0].parameters[0].upper: 0.01; expected upper > "
+                        "lower = 0.01"));
+}
+
+TEST_F(UpdatePlatform, LowerMustBePositive) {
+  EXPECT_THAT(error_of(update_with("      - {region: platform.deck, property: thickness, "
+                                   "lower: 0, upper: 0.01}\n",
+                                   kTwoTargets)),
+              HasSubstr("analyses[0].parameters[0].lower: 0; expected lower > 0"));
 }
 
 TEST_F(UpdatePlatform, StartMustLieInsideTheBounds) {
   EXPECT_THAT(error_of(update_with("      - {region: platform.deck, property: thickness, "
                                    "lower: 0.008, upper: 0.012}\n",
                                    kTwoTargets)),
-              HasSubstr("analyses[0].parameters[0]: platform.deck.thickness is 0.0075 m in the "
-                        "model, outside [lower, upper] = [0.008, 0.012]"));
+              HasSubstr("case.yaml:22:9: analyses[0].parameters[0]: platform.deck.thickness = "
+                        "0.007500 m lies outside [lower, upper]"));
 }
 
 TEST_F(UpdatePlatform, MoreParametersThanTargetsIsRefused) {
@@ -339,8 +348,8 @@ TEST_F(UpdatePlatform, DuplicateDirectionTarget) {
 TEST_F(UpdatePlatform, ErrorsNameFileLineAndColumn) {
   const std::string msg =
       error_of(update_with(kThickness, "      - {frequency_hz: -3, direction: z}\n"));
-  // targets list item on line 25 (title on line 1), value at column 29.
-  EXPECT_THAT(msg, HasSubstr("case.yaml:25:29: analyses[0].targets[0].frequency_hz: -3"));
+  // the target is on line 24 (title on line 1), its value at column 24.
+  EXPECT_THAT(msg, HasSubstr("case.yaml:24:24: analyses[0].targets[0].frequency_hz: -3"));
 }
 
 }  // namespace
