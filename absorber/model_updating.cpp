@@ -318,7 +318,8 @@ class UpdatingNlp : public Ipopt::TNLP {
       tracking_mac = tracking_mac.cwiseMin(accepted_->track_mac);
       reference_ = std::move(*accepted_);
       accepted_.reset();
-      cache_.reset();
+      // A cached state elsewhere was paired against the old reference.
+      if (cache_ && cache_->x != reference_.x) cache_.reset();
     }
     return true;
   }
