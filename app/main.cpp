@@ -22,6 +22,7 @@ void print_harmonic(const study::HarmonicRun& h);
 void print_static(const study::StaticRun& st);
 void print_measure(const study::RunResults& r);
 void print_optimise(const study::OptimiseRun& o);
+void print_sensitivity(const study::SensitivityRun& r);
 void print_bars(const std::vector<study::BarReport>& bars);
 
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
@@ -98,6 +99,32 @@ void print_measure(const study::RunResults& r) {
   }
   print_bars(r.bars);
   for (const auto& o : r.optimise) print_optimise(o);
+  for (const auto& sr : r.sensitivity) print_sensitivity(sr);
+}
+
+/// Normalised sensitivities (p/f)(∂f/∂p) per mode (rows) and parameter (columns P1, P2, ...).
+void print_sensitivity(const study::SensitivityRun& r) {
+  static const char* dirs[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  std::printf("  %s: normalised sensitivities (p/f)(df/dp) of %d modes\n", r.name.c_str(),
+              static_cast<int>(r.frequencies_hz.size()));
+  for (std::size_t j = 0; j < r.parameters.size(); ++j) {
+    std::printf("    P%-3zu %-36s = %.6g %s\n", j + 1, r.parameters[j].c_str(),
+                r.values(static_cast<Index>(j)), r.units[j].c_str());
+  }
+  std::printf("    mode  frequency_hz  dir ");
+  for (std::size_t j = 0; j < r.parameters.size(); ++j) std::printf("  %8s", ("P" + std::to_string(j + 1)).c_str());
+  std::printf("\n");
+  for (Index i = 0; i < r.frequencies_hz.size(); ++i) {
+    bool repeated = false;
+    for (const auto& cl : r.clusters) {
+      for (int k : cl) repeated |= k == i;
+    }
+    std::printf("    %4d  %12.5f  %-3s%s", static_cast<int>(i + 1), r.frequencies_hz(i),
+                dirs[r.dominant[static_cast<std::size_t>(i)]], repeated ? "*" : " ");
+    for (Index j = 0; j < r.normalised.cols(); ++j) std::printf("  %8.4f", r.normalised(i, j));
+    std::printf("\n");
+  }
+  for (const auto& w : r.warnings) std::printf("    %s\n", w.c_str());
 }
 
 void print_bars(const std::vector<study::BarReport>& bars) {

@@ -113,6 +113,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       out.identifications.push_back(run_identify(c, a, m, s, log));
       continue;
     }
+    if (a.type == AnalysisType::sensitivity) {
+      out.sensitivity.push_back(run_sensitivity(c, a, m, s, log));
+      continue;
+    }
     if (a.type == AnalysisType::evaluate) {
       out.evaluations.push_back(run_evaluate(c, a, log));
       continue;

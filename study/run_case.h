@@ -8,6 +8,7 @@
 #include "study/run_harmonic.h"
 #include "study/run_measure.h"
 #include "study/run_optimise.h"
+#include "study/run_sensitivity.h"
 #include "study/run_static.h"
 #include "study/system.h"
 
@@ -30,6 +31,7 @@ struct RunResults {
   std::vector<IdentifyRun> identifications;
   std::vector<EvaluateRun> evaluations;
   std::vector<OptimiseRun> optimise;
+  std::vector<SensitivityRun> sensitivity;
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 

@@ -7,6 +7,7 @@
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
 #include "study/write_measure.h"
+#include "study/run_sensitivity.h"
 
 namespace tmdfe::study {
 
@@ -477,6 +478,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     j[run.name] = optimise_json(run);
     list.push_back({{"name", run.name}, {"type", "optimise"}});
   }
+  detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   if (!r.bars.empty()) j["bar_absorbers"] = bars_json(r.bars);
   j["analyses"] = list;
   {
