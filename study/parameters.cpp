@@ -139,18 +139,20 @@ struct Region {
 
 Region find_region(const Case& c, const BuiltModel& m, const ParameterDef& d) {
   Region r;
-  const Index n_members = static_cast<Index>(c.members.size());
-  auto group_beams = [&](Index group) {
-    for (std::size_t i = 0; i < m.model.beams.size(); ++i) {
-      if (m.model.beams[i].group == n_members + group) r.beams.push_back(static_cast<Index>(i));
+  // The beams of a platform or mesh: its beam_regions entries "<name>.<part>" (not
+  // Beam::group, which bar absorbers leave at 0).
+  auto group_beams = [&](const std::string& owner) {
+    for (const auto& [key, beams] : m.beam_regions) {
+      if (key.rfind(owner + ".", 0) == 0) append(r.beams, beams);
     }
+    std::sort(r.beams.begin(), r.beams.end());
   };
   const std::string& name = d.name;
   for (std::size_t i = 0; i < c.platforms.size(); ++i) {
     const std::string& p = c.platforms[i].first;
     if (name == p) {
       r.shells = m.shell_regions.at(p);
-      group_beams(static_cast<Index>(i));
+      group_beams(p);
       r.platform = static_cast<int>(i);
       r.deck = true;
       return r;
@@ -184,7 +186,7 @@ Region find_region(const Case& c, const BuiltModel& m, const ParameterDef& d) {
     if (const auto it = m.shell_regions.find(name); it != m.shell_regions.end()) {
       r.shells = it->second;
     }
-    group_beams(static_cast<Index>(c.platforms.size() + i));
+    group_beams(name);
     return r;
   }
   for (std::size_t i = 0; i < c.members.size(); ++i) {
@@ -304,10 +306,7 @@ fem::ModelParameter section_dim_parameter(const Case& c, const BuiltModel& m,
         append(beams, m.beam_regions.at(g->name + "." + br.name));
       }
     }
-    if (!f.members.empty()) {
-      append(beams, g->brace_beams());
-      follow.push_back(std::move(f));
-    }
+    if (!f.members.empty()) follow.push_back(std::move(f));
   }
   std::sort(beams.begin(), beams.end());
   beams.erase(std::unique(beams.begin(), beams.end()), beams.end());
@@ -328,6 +327,11 @@ fem::ModelParameter section_dim_parameter(const Case& c, const BuiltModel& m,
     return fem::section_parameter(m.model, beams, value, recompute, d.name + "." + d.property);
   });
   if (!follow.empty()) {
+    // The braces move with the deck beams they meet: listed (for the derivative), but their
+    // own section stays.
+    for (const Follow& f : follow) append(p.beams, f.g->brace_beams());
+    std::sort(p.beams.begin(), p.beams.end());
+    p.beams.erase(std::unique(p.beams.begin(), p.beams.end()), p.beams.end());
     auto base_set = p.set;
     p.set = [base_set, follow](fem::Model& model, double v) {
       base_set(model, v);

@@ -32,7 +32,11 @@ std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltMo
 /// The values of `params` in the model they were resolved on.
 Vector parameter_values(const std::vector<fem::ModelParameter>& params);
 
-/// The model with every parameter set to values(i), in order (a copy).
+/// The model with every parameter set to values(i), in order (a copy). Parameters that set
+/// the same property of the same entries (E of a platform and E of one of its beams) overlap:
+/// the later one wins, so a parameter vector with overlaps does not vary each one alone
+/// (fine for sensitivities, which differentiate one parameter at a time; an update should
+/// not fit overlapping parameters).
 fem::Model model_at(const fem::Model& model, const std::vector<fem::ModelParameter>& params,
                     const Vector& values);
 
