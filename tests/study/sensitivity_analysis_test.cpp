@@ -144,6 +144,11 @@ TEST_F(Sensitivity, BeamOffsetsAndBraceNodesFollowThicknessAndDepth) {
   b.p[1].set(m2, 0.14);
   b.p[0].set(m2, 0.010);
   EXPECT_NEAR(m2.beams[edge[0]].offset1.z(), z, 1e-15);
+  EXPECT_NEAR(m2.beams[brace.back()].offset2.z(), z, 1e-15);
+  // The thickness alone moves the braces' top too (mid_surface).
+  fem::Model m3 = b.m.model;
+  b.p[0].set(m3, 0.010);
+  EXPECT_NEAR(m3.beams[brace.back()].offset2.z(), -(0.005 + 0.06), 1e-15);
   // Underside: the deck's offset follows t/2 and the beams stay.
   const Built u = build("underside");
   fem::Model mu = u.m.model;
