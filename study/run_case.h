@@ -8,6 +8,7 @@
 #include "study/run_harmonic.h"
 #include "study/run_measure.h"
 #include "study/run_optimise.h"
+#include "study/run_sensitivity.h"
 #include "study/run_static.h"
 #include "study/run_update.h"
 #include "study/system.h"
@@ -32,6 +33,7 @@ struct RunResults {
   std::vector<EvaluateRun> evaluations;
   std::vector<OptimiseRun> optimise;
   std::vector<UpdateRun> updates;
+  std::vector<SensitivityRun> sensitivity;
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 

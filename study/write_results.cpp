@@ -8,6 +8,7 @@
 #include "mesh/vtu_writer.h"
 #include "study/write_measure.h"
 #include "study/write_update.h"
+#include "study/run_sensitivity.h"
 
 namespace tmdfe::study {
 
@@ -479,6 +480,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     list.push_back({{"name", run.name}, {"type", "optimise"}});
   }
   detail::write_update_results(r, out, j, list, names);
+  detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   if (!r.bars.empty()) j["bar_absorbers"] = bars_json(r.bars);
   j["analyses"] = list;
   {
