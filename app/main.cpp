@@ -22,7 +22,9 @@ void print_harmonic(const study::HarmonicRun& h);
 void print_static(const study::StaticRun& st);
 void print_measure(const study::RunResults& r);
 void print_optimise(const study::OptimiseRun& o);
+void print_sensitivity(const study::SensitivityRun& r);
 void print_bars(const std::vector<study::BarReport>& bars);
+void print_update(const study::UpdateRun& u);
 
 void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
 
@@ -98,6 +100,33 @@ void print_measure(const study::RunResults& r) {
   }
   print_bars(r.bars);
   for (const auto& o : r.optimise) print_optimise(o);
+  for (const auto& u : r.updates) print_update(u);
+  for (const auto& sr : r.sensitivity) print_sensitivity(sr);
+}
+
+/// Normalised sensitivities (p/f)(∂f/∂p) per mode (rows) and parameter (columns P1, P2, ...).
+void print_sensitivity(const study::SensitivityRun& r) {
+  static const char* dirs[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  std::printf("  %s: normalised sensitivities (p/f)(df/dp) of %d modes\n", r.name.c_str(),
+              static_cast<int>(r.frequencies_hz.size()));
+  for (std::size_t j = 0; j < r.parameters.size(); ++j) {
+    std::printf("    P%-3zu %-36s = %.6g %s\n", j + 1, r.parameters[j].c_str(),
+                r.values(static_cast<Index>(j)), r.units[j].c_str());
+  }
+  std::printf("    mode  frequency_hz  dir ");
+  for (std::size_t j = 0; j < r.parameters.size(); ++j) std::printf("  %8s", ("P" + std::to_string(j + 1)).c_str());
+  std::printf("\n");
+  for (Index i = 0; i < r.frequencies_hz.size(); ++i) {
+    bool repeated = false;
+    for (const auto& cl : r.clusters) {
+      for (int k : cl) repeated |= k == i;
+    }
+    std::printf("    %4d  %12.5f  %-3s%s", static_cast<int>(i + 1), r.frequencies_hz(i),
+                dirs[r.dominant[static_cast<std::size_t>(i)]], repeated ? "*" : " ");
+    for (Index j = 0; j < r.normalised.cols(); ++j) std::printf("  %8.4f", r.normalised(i, j));
+    std::printf("\n");
+  }
+  for (const auto& w : r.warnings) std::printf("    %s\n", w.c_str());
 }
 
 void print_bars(const std::vector<study::BarReport>& bars) {
@@ -164,6 +193,40 @@ void print_optimise(const study::OptimiseRun& o) {
                 ch.after_rms, ch.reduction_percent);
   }
   std::printf("    added mass %.4g kg\n", o.added_mass);
+}
+
+void print_update(const study::UpdateRun& u) {
+  const absorber::UpdatingResult& r = u.result;
+  std::printf("  %s: model updating, %s, %d iterations, %d model evaluations (%.2f s)\n",
+              u.name.c_str(), r.status.c_str(), r.iterations, r.n_evaluations, u.seconds);
+  std::printf("    parameter                        start       updated   change %%  unit\n");
+  for (std::size_t k = 0; k < u.parameters.size(); ++k) {
+    const Index i = static_cast<Index>(k);
+    std::printf("    %-28s %11.5g  %12.6g  %8.2f  %s%s\n", u.parameters[k].c_str(), r.start[i],
+                r.solution[i], 100.0 * (r.solution[i] - r.start[i]) / r.start[i],
+                u.units[k].c_str(),
+                std::find_if(r.at_bounds.begin(), r.at_bounds.end(), [&](const std::string& b) {
+                  return b.rfind(u.parameters[k] + "=", 0) == 0;
+                }) != r.at_bounds.end() ? "  (at a bound)" : "");
+  }
+  std::printf("    target               measured Hz   mode  before Hz  error %%   mode   after Hz"
+              "  error %%   MAC\n");
+  for (std::size_t j = 0; j < u.targets.size(); ++j) {
+    const Index i = static_cast<Index>(j);
+    std::printf("    %-20s %11.4f  %5d %10.4f %8.3f  %5d %10.4f %8.3f", u.targets[j].c_str(),
+                u.measured_hz[i], static_cast<int>(r.mode_start[j] + 1), r.frequency_start_hz[i],
+                r.error_start_percent[i], static_cast<int>(r.mode[j] + 1), r.frequency_hz[i],
+                r.error_percent[i]);
+    if (std::isfinite(r.shape_mac[i])) std::printf("  %5.3f", r.shape_mac[i]);
+    std::printf("\n");
+  }
+  if (u.matched) {
+    std::printf("    matched: every |error| < %g %%\n", u.tolerance_percent);
+  } else {
+    std::string which;
+    for (Index j : u.unmatched) which += (which.empty() ? "" : ", ") + u.targets[j];
+    std::printf("    NOT matched within %g %%: %s\n", u.tolerance_percent, which.c_str());
+  }
 }
 
 void print_static(const study::StaticRun& st) {

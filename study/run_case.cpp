@@ -29,6 +29,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
                        "allow_rigid_modes: true for a free structure");
 }
 
+}  // namespace
+
 MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrices& g,
                                const fem::Constraints& con, const SparseMatrix& M_r) {
   MassProperties p;
@@ -46,8 +48,6 @@ MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrice
   p.free_mass = (Rr.transpose() * (M_r * Rr)).diagonal();
   return p;
 }
-
-}  // namespace
 
 System build_system(const Case& c, const BuiltModel& m) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -101,6 +101,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
       out.optimise.push_back(run_optimise(c, a, m, s, log));
       continue;
     }
+    if (a.type == AnalysisType::update) {
+      out.updates.push_back(run_update(c, a, m, s, log));
+      continue;
+    }
     if (a.type == AnalysisType::static_) {
       out.statics.push_back(run_static(c, a, m, s, log));
       continue;
@@ -111,6 +115,10 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
     }
     if (a.type == AnalysisType::identify) {
       out.identifications.push_back(run_identify(c, a, m, s, log));
+      continue;
+    }
+    if (a.type == AnalysisType::sensitivity) {
+      out.sensitivity.push_back(run_sensitivity(c, a, m, s, log));
       continue;
     }
     if (a.type == AnalysisType::evaluate) {

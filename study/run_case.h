@@ -8,7 +8,9 @@
 #include "study/run_harmonic.h"
 #include "study/run_measure.h"
 #include "study/run_optimise.h"
+#include "study/run_sensitivity.h"
 #include "study/run_static.h"
+#include "study/run_update.h"
 #include "study/system.h"
 
 namespace tmdfe::study {
@@ -30,6 +32,8 @@ struct RunResults {
   std::vector<IdentifyRun> identifications;
   std::vector<EvaluateRun> evaluations;
   std::vector<OptimiseRun> optimise;
+  std::vector<UpdateRun> updates;
+  std::vector<SensitivityRun> sensitivity;
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 
