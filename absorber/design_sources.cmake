@@ -7,7 +7,8 @@ add_library(tmdfe_absorber
   h2_response.cpp h2_response.h
   objective.cpp objective.h
   ipopt_problem.cpp ipopt_problem.h
-  nelder_mead.cpp nelder_mead.h)
+  nelder_mead.cpp nelder_mead.h
+  reduced_design.cpp reduced_design.h)
 add_library(tmdfe::absorber ALIAS tmdfe_absorber)
 target_link_libraries(tmdfe_absorber
   PUBLIC tmdfe_absorber_interface tmdfe::solver

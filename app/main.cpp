@@ -13,6 +13,7 @@
 #include "study/case.h"
 #include "study/run_case.h"
 #include "study/write_results.h"
+#include "print_optimise_variants.h"
 
 namespace {
 
@@ -164,6 +165,7 @@ void print_optimise(const study::OptimiseRun& o) {
                 ch.after_rms, ch.reduction_percent);
   }
   std::printf("    added mass %.4g kg\n", o.added_mass);
+  print_optimise_variants(o);
 }
 
 void print_static(const study::StaticRun& st) {

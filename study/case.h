@@ -383,6 +383,30 @@ struct OptimiseAnalysisDef {
     double tip_mass = 0;
   };
   std::optional<BarSizing> size_bars;
+  /// `reduction`: the design loop on a Craig–Bampton reduction of the structure (its nodes
+  /// with no mount, absorber, load, output or body attached are the interior), then a final
+  /// check on the full model (study/optimise_reduction.h).
+  struct Reduction {
+    SourceLocation where;
+    double cutoff_hz = 0;  ///< > 0: every fixed-interface mode up to it
+    int modes = 0;         ///< else: the lowest n fixed-interface modes
+    /// Band (Hz) of the reduced-vs-full FRF check; unset: the design frequencies' span
+    /// ([0.8 f, 1.2 f] around a single tone).
+    std::optional<std::array<double, 2>> band_hz;
+  };
+  std::optional<Reduction> reduction;
+  /// `placement`: candidate mounting points (points of the body it is mounted on) per bar.
+  struct Placement {
+    SourceLocation where;
+    std::string absorber;
+    std::vector<PointRef> candidates;
+  };
+  std::vector<Placement> placement;
+  /// rank: each bar at its candidate with the largest baseline response along the bar's
+  /// working direction; enumerate: every combination designed, the best objective kept.
+  enum class PlacementRule { rank, enumerate } placement_rule = PlacementRule::rank;
+  /// Also design on the rigid-frame model (every structure DOF held) and compare.
+  bool compare_rigid = false;
 };
 
 /// One model parameter of a sensitivity or update analysis (study/parameters.h resolves it

@@ -25,7 +25,8 @@ const KeysByType& analysis_keys() {
        {"type", "name", "measurement", "duration", "tones", "random", "noise", "seed"}},
       {"optimise",
        {"type", "name", "loads", "frequency_hz", "outputs", "objective", "variables", "method",
-        "constraints", "max_iterations", "size_bars"}},
+        "constraints", "max_iterations", "size_bars", "reduction", "placement",
+        "placement_rule", "compare_rigid"}},
   };
   return keys;
 }

@@ -114,6 +114,90 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
   if (auto bf = m.find("mass_budget")) d.mass_budget = positive(*bf, "mass_budget", "kg");
 }
 
+OptimiseAnalysisDef::Reduction read_reduction(const Field& f) {
+  const MapField m(f, "a reduction {method: craig_bampton, cutoff_hz: Hz | modes: N, band_hz}");
+  m.allow_only({"method", "cutoff_hz", "modes", "band_hz"});
+  OptimiseAnalysisDef::Reduction red;
+  red.where = f.where();
+  choice(m.require("method"), {"craig_bampton"}, "a reduction method");
+  const auto cf = m.find("cutoff_hz");
+  const auto nf = m.find("modes");
+  if (cf && nf) nf->fail("given together with cutoff_hz; expected cutoff_hz or modes, not both");
+  if (!cf && !nf) m.field().fail("no cutoff_hz or modes; expected one of them");
+  if (cf) red.cutoff_hz = positive(*cf, "cutoff_hz", "Hz");
+  if (nf) {
+    red.modes = integer(*nf);
+    if (red.modes < 1) nf->fail_expected("an integer >= 1");
+  }
+  if (auto bf = m.find("band_hz")) {
+    const std::vector<double> b = numbers(*bf, {2}, "a band [f1, f2]", "Hz");
+    if (!(b[0] > 0 && b[1] > b[0])) bf->fail_expected("[f1, f2] with 0 < f1 < f2 (Hz)");
+    red.band_hz = std::array<double, 2>{b[0], b[1]};
+  }
+  return red;
+}
+
+/// The body a point reference belongs to ("" for a structural node).
+std::string body_of(const CaseReader& r, const PointRef& p) {
+  const NameInfo* info = r.names.find(p.name);
+  if (!info || (info->kind != NameKind::body && info->kind != NameKind::body_point)) return "";
+  return info->body;
+}
+
+std::vector<OptimiseAnalysisDef::Placement> read_placement(const Field& f, const CaseReader& r,
+                                                           const OptimiseAnalysisDef& d) {
+  const MapField m(f, "a mapping of bar absorber names to candidate points, e.g. {bar_x: "
+                      "[pump.a1, pump.a4]}");
+  std::vector<OptimiseAnalysisDef::Placement> out;
+  std::vector<std::string> bars;
+  for (const AbsorberDef& a : r.c.absorbers)
+    if (a.kind == AbsorberDef::Kind::bar) bars.push_back(a.name);
+  for (const auto& e : m.entries()) {
+    const auto it = std::find_if(r.c.absorbers.begin(), r.c.absorbers.end(),
+                                 [&](const AbsorberDef& a) { return a.name == e.key; });
+    if (it == r.c.absorbers.end() || it->kind != AbsorberDef::Kind::bar) {
+      m.key(e).fail("'" + e.key + "' is not a bar absorber" +
+                    known_list(e.key, bars, "bar absorbers", "; the case has no bar absorbers"));
+    }
+    const bool designed =
+        std::any_of(d.variables.begin(), d.variables.end(),
+                    [&](const DesignVariableDef& v) { return v.absorber == e.key; });
+    if (!designed) {
+      m.key(e).fail("'" + e.key + "' has no design variable in this analysis; expected a bar "
+                    "whose parameters are designed here");
+    }
+    if (it->root) {
+      m.key(e).fail("'" + e.key + "' has an explicit root position (absorbers." + e.key +
+                    ".root); expected a bar rooted at its mounting point when it is placed");
+    }
+    const std::string body = body_of(r, it->at);
+    if (body.empty()) {
+      m.key(e).fail("'" + e.key + "' is mounted on '" + it->at.name +
+                    "', not on a body; expected a bar mounted on a body point");
+    }
+    OptimiseAnalysisDef::Placement p;
+    p.where = e.value.where();
+    p.absorber = e.key;
+    const std::vector<Field> items =
+        e.value.items("a list of candidate points of body '" + body + "'");
+    if (items.empty()) e.value.fail("an empty list; expected at least one candidate point");
+    for (const Field& item : items) {
+      PointRef ref;
+      r.names.resolve(item, RefUse::output, ref);
+      if (body_of(r, ref) != body) {
+        item.fail("'" + ref.name + "' is not a point of body '" + body + "' (which '" + e.key +
+                  "' is mounted on); expected " + body + ".POINT");
+      }
+      for (const PointRef& q : p.candidates)
+        if (q.name == ref.name) item.fail("'" + ref.name + "' is listed twice; expected once");
+      p.candidates.push_back(ref);
+    }
+    out.push_back(p);
+  }
+  if (out.empty()) m.field().fail("an empty mapping; expected at least one bar with candidates");
+  return out;
+}
+
 }  // namespace
 
 void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
@@ -196,6 +280,27 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
     z.tip_mass = positive(s.require("tip_mass"), "tip_mass", "kg");
     d.size_bars = z;
   }
+  if (auto rf = m.find("reduction")) d.reduction = read_reduction(*rf);
+  if (auto pf = m.find("placement")) {
+    if (lumped) pf->fail("given with lumped-absorber variables; expected bar absorbers");
+    d.placement = read_placement(*pf, r, d);
+  }
+  if (auto rf = m.find("placement_rule")) {
+    if (d.placement.empty()) rf->fail("given without placement; expected both");
+    d.placement_rule = static_cast<OptimiseAnalysisDef::PlacementRule>(
+        choice(*rf, {"rank", "enumerate"}, "a placement rule"));
+    std::size_t combinations = 1;
+    for (const auto& p : d.placement) combinations *= p.candidates.size();
+    constexpr std::size_t kMaxCombinations = 64;
+    if (d.placement_rule == OptimiseAnalysisDef::PlacementRule::enumerate &&
+        combinations > kMaxCombinations) {
+      rf->fail("enumerate over " + std::to_string(combinations) +
+               " combinations of candidate points; expected at most " +
+               std::to_string(kMaxCombinations) + " (each is a full design). Use rank, or fewer "
+               "candidates");
+    }
+  }
+  if (auto cf = m.find("compare_rigid")) d.compare_rigid = boolean(*cf);
 }
 
 }  // namespace tmdfe::study::detail

@@ -11,7 +11,8 @@
 #include "absorber/ipopt_problem.h"
 #include "absorber/nelder_mead.h"
 #include "absorber/objective.h"
-#include "study/absorber_design.h"
+#include "study/optimise_placement.h"
+#include "study/optimise_reduction.h"
 #include "study/run_harmonic.h"
 
 namespace tmdfe::study {
@@ -29,78 +30,7 @@ const BuiltAbsorber& built(const BuiltModel& m, const std::string& name) {
   throw std::logic_error("absorber '" + name + "' was not built");
 }
 
-absorber::BarParameter bar_parameter(const std::string& p) {
-  using P = absorber::BarParameter;
-  if (p == "width") return P::width;
-  if (p == "depth") return P::depth;
-  if (p == "diameter") return P::diameter;
-  if (p == "length") return P::length;
-  if (p == "tip_mass") return P::tip_mass;
-  if (p == "tip_length") return P::tip_length;
-  if (p == "loss_factor") return P::loss_factor;
-  return P::damper;
-}
-
-/// Response points: the load sets at each frequency, taken to reduced coordinates by T.
-/// `n_model` ≤ T.rows(): the loads live on the first n_model full DOFs (bars come after).
-std::vector<absorber::ResponsePoint> response_points(const Case& c, const OptimiseAnalysisDef& d,
-                                                     const BuiltModel& loads_model,
-                                                     const SparseMatrix& T) {
-  std::vector<absorber::ResponsePoint> pts;
-  const SparseMatrix Tt = T.transpose();
-  for (double f : d.frequencies_hz) {
-    const double omega = kTwoPi * f;
-    Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
-    F.head(loads_model.model.n_dofs()) = load_vector(c, d.loads, loads_model, omega);
-    pts.push_back({omega, 0.0, Tt * F, 1.0 / static_cast<double>(d.frequencies_hz.size())});
-  }
-  return pts;
-}
-
-/// The analysis outputs as ℓ rows of T (node indices of `labels` are those of T's model).
-std::vector<absorber::Output> outputs_for(const OptimiseAnalysisDef& d, const BuiltModel& labels,
-                                          const SparseMatrix& T) {
-  std::vector<absorber::Output> out;
-  for (std::size_t i = 0; i < d.outputs.size(); ++i) {
-    const Index node = resolve_node(labels, d.outputs[i].at);
-    for (int dir : d.outputs[i].directions) {
-      out.push_back({d.outputs[i].at.name + "." + direction_name(dir),
-                     t_row(T, fem::dof_index(node, dir)), -1, d.output_weights[i]});
-    }
-  }
-  return out;
-}
-
-/// Objective value from output amplitudes (n_outputs × n_points), as DesignProblem poses it.
-double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
-                       const std::vector<absorber::Output>& outs) {
-  double sum = 0, peak = 0;
-  for (Index j = 0; j < amp.cols(); ++j)
-    for (Index k = 0; k < amp.rows(); ++k) {
-      sum += outs[static_cast<std::size_t>(k)].weight * amp(k, j) * amp(k, j) / amp.cols();
-      peak = std::max(peak, amp(k, j) * amp(k, j));
-    }
-  return kind == OptimiseAnalysisDef::Objective::peak ? peak : std::sqrt(sum);
-}
-
-Matrix amplitudes(const absorber::DesignModel& model, const Vector& p,
-                  const std::vector<absorber::ResponsePoint>& pts,
-                  const std::vector<absorber::Output>& outs) {
-  return absorber::harmonic_outputs(model, p, pts, outs, false).y.cwiseAbs();
-}
-
-/// White noises with the load sets' force distributions at the first frequency (real and
-/// imaginary parts as independent unit noises).
-absorber::WhiteNoiseLoad noise_of(const std::vector<absorber::ResponsePoint>& pts) {
-  std::vector<Vector> cols;
-  const Eigen::VectorXcd& F = pts.front().force;
-  if (F.real().norm() > 0) cols.push_back(F.real());
-  if (F.imag().norm() > 0) cols.push_back(F.imag());
-  absorber::WhiteNoiseLoad w;
-  w.forces.resize(F.size(), static_cast<Index>(cols.size()));
-  for (std::size_t i = 0; i < cols.size(); ++i) w.forces.col(static_cast<Index>(i)) = cols[i];
-  return w;
-}
+using detail::amplitudes;
 
 /// A bar of b × d with a steel-cylinder tip of the given mass (diameter = length), clamped
 /// on the ground: the study's sizing bar.
@@ -140,6 +70,43 @@ std::vector<BarReport> bar_reports(const BuiltModel& m) {
   return out;
 }
 
+namespace {
+
+/// The optimiser runs on one design setup, on its full model or on its reduction.
+struct Designed {
+  std::unique_ptr<detail::ReducedSetup> reduced;
+  std::unique_ptr<absorber::DesignProblem> problem;  ///< on the model designed on
+  std::vector<OptimiseMethodRun> runs;
+  const Vector& design() const { return runs.front().result.design; }
+};
+
+Designed design_on(const Case& c, const OptimiseAnalysisDef& d, const detail::DesignSetup& st,
+                   bool reduce, const std::string& name, const Log& log,
+                   const Vector* start = nullptr) {
+  Designed out;
+  const Vector& x0 = start ? *start : st.start;
+  if (reduce) {
+    out.reduced = std::make_unique<detail::ReducedSetup>(detail::reduce_setup(c, d, st));
+    const absorber::ReducedDesign& r = *out.reduced->model;
+    if (log) {
+      std::ostringstream msg;
+      msg << name << ": Craig-Bampton " << st.model->n_dofs() << " -> " << r.n_dofs() << " DOF ("
+          << r.n_boundary() << " boundary + " << r.n_modes() << " modes) in " << r.seconds()
+          << " s";
+      log(msg.str());
+    }
+    out.problem = std::make_unique<absorber::DesignProblem>(r, out.reduced->objective,
+                                                            out.reduced->constraints, x0);
+  } else {
+    out.problem =
+        std::make_unique<absorber::DesignProblem>(*st.model, st.objective, st.constraints, x0);
+  }
+  out.runs = detail::run_methods(*out.problem, d, name, log);
+  return out;
+}
+
+}  // namespace
+
 OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                          const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -150,121 +117,80 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
                   : d.objective == OptimiseAnalysisDef::Objective::peak ? "peak"
                                                                         : "h2";
   run.frequencies_hz = d.frequencies_hz;
+  const std::vector<std::string> designed = detail::designed_absorbers(d);
+  const bool reduce = d.reduction.has_value();
 
-  std::vector<std::string> designed;
-  for (const DesignVariableDef& v : d.variables)
-    if (std::find(designed.begin(), designed.end(), v.absorber) == designed.end())
-      designed.push_back(v.absorber);
-  const bool bars = built(m, designed.front()).def->kind == AbsorberDef::Kind::bar;
-
-  // Baseline: the model without the designed absorbers.
-  const BuiltModel base = build_model(c, designed);
-  const System base_sys = build_system(c, base);
-
-  std::unique_ptr<absorber::DesignModel> model;
-  const absorber::BarAbsorberDesign* bar_design = nullptr;
-  Vector start;
-  SparseMatrix T;
-  if (!bars) {
-    std::vector<SpringParameter> params;
-    for (const DesignVariableDef& v : d.variables) {
-      const BuiltAbsorber& b = built(m, v.absorber);
-      const auto& dirs = b.def->directions;
-      const std::size_t i =
-          static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), v.direction) - dirs.begin());
-      params.push_back({v.absorber + "." + v.parameter, b.springs[i], v.direction, v.stiffness,
-                        v.lower, v.upper});
+  // Mounting points: the case with the bars where the placement rule puts them.
+  Case placed;
+  const Case* cc = &c;
+  if (!d.placement.empty()) {
+    if (d.placement_rule == OptimiseAnalysisDef::PlacementRule::rank) {
+      const detail::DesignSetup probe = detail::make_setup(c, d, false, &m, &s);
+      run.placement = detail::rank_placement(c, d, probe);
+    } else {
+      run.placement = detail::enumerate_placement(
+          c, d,
+          [&](const Case& pc) {
+            const detail::DesignSetup st = detail::make_setup(pc, d, false);
+            const Designed r = design_on(pc, d, st, reduce, a.name, {});
+            return r.runs.front().result.objective;
+          },
+          log, a.name);
     }
-    auto lumped = std::make_unique<SpringAbsorberDesign>(s, m.model, c.rayleigh.beta, params);
-    start = lumped->initial();
-    model = std::move(lumped);
-    T = s.constraints.T();
-  } else {
-    std::vector<absorber::BarDesignBar> list;
-    for (const std::string& name : designed) {
-      absorber::BarDesignBar bar;
-      bar.spec = built(m, name).spec;
-      for (const DesignVariableDef& v : d.variables)
-        if (v.absorber == name) bar.parameters.push_back(bar_parameter(v.parameter));
-      if (auto it = d.space.find(name); it != d.space.end()) bar.available_length = it->second;
-      bar.min_section = d.min_section;
-      list.push_back(bar);
+    placed = detail::placed_case(c, run.placement->chosen);
+    cc = &placed;
+    if (log) {
+      std::string where;
+      for (const auto& [bar, point] : run.placement->chosen)
+        where += (where.empty() ? "" : ", ") + bar + " at " + point;
+      log(a.name + ": placement (" + run.placement->rule + "): " + where);
     }
-    auto design = std::make_unique<absorber::BarAbsorberDesign>(
-        base.model, list, d.mass_budget.value_or(std::numeric_limits<double>::infinity()));
-    for (const DesignVariableDef& v : d.variables) {
-      const std::string key =
-          v.absorber + "." + absorber::parameter_name(bar_parameter(v.parameter));
-      const auto& info = design->parameters();
-      for (std::size_t i = 0; i < info.size(); ++i)
-        if (info[i].name == key) design->set_bounds(static_cast<Index>(i), v.lower, v.upper);
-    }
-    start = design->initial_parameters();
-    T = design->constraints().T();
-    bar_design = design.get();
-    model = std::move(design);
   }
+
+  const detail::DesignSetup flex =
+      cc == &c ? detail::make_setup(c, d, false, &m, &s) : detail::make_setup(*cc, d, false);
+  const absorber::DesignModel* model = flex.model.get();
+  const absorber::BarAbsorberDesign* bar_design = flex.bar_design;
+  const bool bars = flex.bars;
+  const Vector& start = flex.start;
+  const SparseMatrix& T = flex.T;
+  const absorber::Objective& objective = flex.objective;
   for (const auto& p : model->parameters()) {
     run.variables.push_back(p.name);
     run.units.push_back(p.unit);
   }
   run.start = start;
 
-  const BuiltModel& labels = bars ? base : m;
-  absorber::Objective objective;
-  objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms ? absorber::ObjectiveKind::rms
-                   : d.objective == OptimiseAnalysisDef::Objective::peak
-                       ? absorber::ObjectiveKind::peak
-                       : absorber::ObjectiveKind::h2;
-  objective.response.points = response_points(c, d, labels, T);
-  objective.response.outputs = outputs_for(d, labels, T);
-  if (objective.kind == absorber::ObjectiveKind::h2) {
-    objective.noise = noise_of(objective.response.points);
-    objective.h2_outputs = objective.response.outputs;
-  }
-
-  std::vector<absorber::AmplitudeConstraint> constraints;
-  if (bars && (d.allowable_stress > 0 || d.tip_clearance > 0)) {
-    const auto outs = model->outputs(start);
-    absorber::ResponseSet stress{objective.response.points, {}}, tip{objective.response.points, {}};
-    for (std::size_t k = 0; k < outs.size(); ++k) {
-      const absorber::Output o{outs[k].name, Vector(), static_cast<Index>(k), 1.0};
-      (k % 4 < 2 ? stress : tip).outputs.push_back(o);
+  Designed fd = design_on(*cc, d, flex, reduce, a.name, log);
+  // compare_rigid: the rigid-frame design, and a second flexible-frame run started from it
+  // (a local optimiser keeps the better of the two starts).
+  std::optional<detail::DesignSetup> rig;
+  std::optional<Designed> rd;
+  bool from_rigid = false;
+  if (d.compare_rigid) {
+    rig.emplace(detail::make_setup(*cc, d, true));
+    rd.emplace(design_on(*cc, d, *rig, false, a.name + " (rigid frame)", log));
+    try {
+      Designed second = design_on(*cc, d, flex, reduce, a.name + " (from the rigid design)", log,
+                                  &rd->design());
+      if (second.runs.front().result.objective < fd.runs.front().result.objective) {
+        fd = std::move(second);
+        from_rigid = true;
+      }
+    } catch (const NumericalError&) {
+      // the first start's design stands
     }
-    if (d.allowable_stress > 0)
-      constraints.push_back({"root_stress", stress, d.allowable_stress / d.safety_factor});
-    if (d.tip_clearance > 0) constraints.push_back({"tip_clearance", tip, d.tip_clearance});
   }
-
-  absorber::DesignProblem problem(*model, objective, constraints, start);
-  run.constraint_names = problem.constraint_names();
-  using Method = OptimiseAnalysisDef::Method;
-  if (d.method != Method::nelder_mead) {
-    if (log) log(a.name + ": Ipopt on " + std::to_string(model->n_parameters()) + " variables");
-    absorber::IpoptOptions opt;
-    opt.max_iter = d.max_iterations;
-    run.runs.push_back({"ipopt", absorber::optimise_ipopt(problem, opt)});
+  run.runs = fd.runs;
+  run.constraint_names = fd.problem->constraint_names();
+  // The final check is on the full model: its own problem when the loop ran reduced.
+  std::unique_ptr<absorber::DesignProblem> full_own;
+  if (reduce) {
+    full_own = std::make_unique<absorber::DesignProblem>(*flex.model, flex.objective,
+                                                         flex.constraints, start);
   }
-  if (d.method != Method::ipopt) {
-    if (log)
-      log(a.name + ": Nelder-Mead on " + std::to_string(model->n_parameters()) + " variables");
-    absorber::NelderMeadOptions opt;
-    run.runs.push_back({"nelder_mead", absorber::optimise_nelder_mead(problem, opt)});
-  }
-  for (const OptimiseMethodRun& r : run.runs) {
-    if (r.result.ok()) continue;
-    std::string binding;
-    for (const std::string& n : r.result.active_constraints)
-      binding += (binding.empty() ? "" : ", ") + n;
-    for (const std::string& n : r.result.active_bounds)
-      binding += (binding.empty() ? "" : ", ") + n;
-    throw NumericalError(a.name + ": " + r.method + " " + absorber::to_string(r.result.status) +
-                         ": " + r.result.message +
-                         (binding.empty() || r.result.message.find("binding") != std::string::npos
-                              ? ""
-                              : "; binding constraints: " + binding));
-  }
-  const Vector& p = run.runs.front().result.design;
+  absorber::DesignProblem& problem = reduce ? *full_own : *fd.problem;
+  const Vector& p = fd.design();
   if (!bars && d.mass_budget) {
     // lumped masses are not design variables: the budget is a check of the given masses
     double mass = 0;
@@ -280,46 +206,64 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     }
   }
 
-  // Responses before (baseline system), at the start and at the design.
-  const FixedSystem before_model(
-      solver::DynamicSystem{base_sys.K, base_sys.M, base_sys.C, base_sys.Kh, SparseMatrix()});
-  const auto before_pts = response_points(c, d, base, base_sys.constraints.T());
-  const auto before_outs = outputs_for(d, base, base_sys.constraints.T());
-  const Matrix y_before = amplitudes(before_model, Vector(), before_pts, before_outs);
+  // Responses before (baseline system), at the start and at the design, on the full model.
+  const Matrix y_before = detail::baseline_amplitudes(*cc, d, flex, &run.objective_before);
   const Matrix y_start =
       amplitudes(*model, start, objective.response.points, objective.response.outputs);
-  const Matrix y_after =
-      amplitudes(*model, p, objective.response.points, objective.response.outputs);
-  if (objective.kind == absorber::ObjectiveKind::h2) {
-    try {
-      run.objective_before =
-          absorber::h2_response(before_model, Vector(), noise_of(before_pts), before_outs);
-    } catch (const NumericalError&) {
-      // an undamped baseline has an infinite mean-square response
-      run.objective_before = std::numeric_limits<double>::infinity();
-    }
-  } else {
-    run.objective_before = objective_value(d.objective, y_before, before_outs);
-  }
+  const Matrix y_after = amplitudes(*model, p, objective.response.points, objective.response.outputs);
   run.objective_start = problem.objective_at(start);
   run.objective_after = problem.objective_at(p);
-  std::size_t k = 0;
-  for (const OutputDef& o : d.outputs) {
-    for (int dir : o.directions) {
-      OptimiseChannel ch;
-      ch.point = o.at.name;
-      ch.direction = dir;
-      const Index kk = static_cast<Index>(k++);
-      for (Index j = 0; j < y_after.cols(); ++j) {
-        ch.before.push_back(y_before(kk, j));
-        ch.start.push_back(y_start(kk, j));
-        ch.after.push_back(y_after(kk, j));
+  run.channels = detail::channels_of(d, y_before, y_start, y_after);
+  if (reduce) {
+    run.reduction = detail::check_reduction(*cc, d, flex, *fd.reduced, p, problem, *fd.problem);
+    if (log) {
+      const ReductionReport& r = *run.reduction;
+      std::ostringstream msg;
+      msg << a.name << ": reduced vs full FRF error " << r.frf_error_percent << " % (at "
+          << r.frf_error_frequency_hz << " Hz, " << r.frf_error_output << "); "
+          << r.seconds_per_evaluation_reduced << " s vs " << r.seconds_per_evaluation_full
+          << " s per evaluation";
+      log(msg.str());
+      if (!r.frf_within_tolerance) {
+        log("WARNING: " + a.name + ": the reduced model's FRF error " +
+            std::to_string(r.frf_error_percent) +
+            " % is not below 1 %; raise reduction.cutoff_hz (or modes) and rerun");
       }
-      ch.before_rms = std::sqrt(y_before.row(kk).squaredNorm() / y_before.cols());
-      ch.after_rms = std::sqrt(y_after.row(kk).squaredNorm() / y_after.cols());
-      ch.reduction_percent = ch.before_rms > 0 ? 100.0 * (1.0 - ch.after_rms / ch.before_rms) : 0.0;
-      run.channels.push_back(ch);
     }
+  }
+
+
+  if (d.compare_rigid) {
+    const Vector& pr = rd->design();
+    RigidComparison cmp;
+    cmp.rigid_design = pr;
+    cmp.flexible_design = p;
+    cmp.flexible_started_from_rigid = from_rigid;
+    const Matrix yb_rigid = detail::baseline_amplitudes(*cc, d, *rig);
+    const Matrix y_rr = amplitudes(*rig->model, pr, rig->objective.response.points,
+                                   rig->objective.response.outputs);
+    const Matrix y_rf = amplitudes(*model, pr, objective.response.points, objective.response.outputs);
+    const auto ch_rr = detail::channels_of(d, yb_rigid, Matrix(), y_rr);
+    const auto ch_rf = detail::channels_of(d, y_before, Matrix(), y_rf);
+    for (std::size_t k = 0; k < ch_rr.size(); ++k) {
+      cmp.rows.push_back({ch_rr[k].point + "." + direction_name(ch_rr[k].direction),
+                          ch_rr[k].reduction_percent, ch_rf[k].reduction_percent,
+                          run.channels[k].reduction_percent});
+    }
+    cmp.objective_rigid_on_rigid = rd->problem->objective_at(pr);
+    cmp.objective_rigid_on_flexible = problem.objective_at(pr);
+    cmp.objective_flexible_on_flexible = run.objective_after;
+    {
+      Vector x(problem.n_variables());
+      x.head(pr.size()) = pr;
+      if (problem.epigraph()) x(pr.size()) = problem.objective_at(pr);
+      absorber::DesignResult check;
+      cmp.rigid_on_flexible_violation = absorber::describe_constraints(problem, x, 1e-6, check);
+      if (cmp.rigid_on_flexible_violation > 0) {
+        cmp.rigid_on_flexible_violated = check.active_constraints;
+      }
+    }
+    run.rigid = cmp;
   }
 
   // Design table.

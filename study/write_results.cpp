@@ -7,6 +7,7 @@
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
 #include "study/write_measure.h"
+#include "study/write_optimise_variants.h"
 
 namespace tmdfe::study {
 
@@ -358,7 +359,7 @@ json optimise_json(const OptimiseRun& run) {
                      {"relative_amplitude", t.relative_amplitude},
                      {"root_stress", t.root_stress}});
   }
-  return {{"type", "optimise"},
+  json out = {{"type", "optimise"},
           {"objective", run.objective},
           {"frequencies_hz", run.frequencies_hz},
           {"variables", run.variables},
@@ -373,6 +374,8 @@ json optimise_json(const OptimiseRun& run) {
           {"design_table", table},
           {"added_mass", run.added_mass},
           {"seconds", run.seconds}};
+  add_optimise_variants_json(run, out);
+  return out;
 }
 
 json bars_json(const std::vector<BarReport>& bars) {

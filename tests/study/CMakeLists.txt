@@ -5,3 +5,5 @@ tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_measure_tests identify_roundtrip_test.cpp measure_errors_test.cpp
   evaluate_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_optimise_tests run_optimise_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
+  read_case_reduction_test.cpp LIBS tmdfe::study)
