@@ -26,6 +26,7 @@ bench: build
 	@./$(BUILD)/bench/harmonic_bench
 	@./$(BUILD)/bench/absorber_bench
 	@./$(BUILD)/bench/shell_bench
+	@./$(BUILD)/bench/reduced_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log
