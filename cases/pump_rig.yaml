@@ -16,7 +16,8 @@
 #     cases/rig_platform.yaml (`type: update`) so that the bare frame has the study's three
 #     frequencies within 1 %; the drawing values before updating are noted beside them.
 #   - the pump: 65 kg (study), a 0.6 m tall, 0.15 m radius cylinder standing on a base plate
-#     with four mounts 0.3 m apart, CG 0.35 m above the deck; speed 2820 rpm = 47 Hz.
+#     with four mounts 0.3 m apart, CG 0.35 m above the deck; speed 2820 rpm = 47 Hz (the
+#     study misprints 2280), its rotor's gyroscopic coupling in the harmonic analysis.
 #   - mounts: a quarter of the study's Table 1 totals each (k 4e5, 9.5e5, 9.5e5 N/m;
 #     c 356, 725, 677 N s/m).
 #   - unbalance: the study's identified 47 Hz amplitudes (3.0 N x, 1.8 N y, 2.0 N z) at the
@@ -82,7 +83,9 @@ bodies:
   pump:
     mass: 65
     cg: [1.8, 0.0, 0.356]
-    inertia: [2.32, 2.32, 0.73]
+    inertia: [2.32, 2.32, 0.73]   # m (3r^2 + h^2)/12, m r^2/2 of the 0.6 m x 0.15 m cylinder
+    # motor armature and impeller spinning about the vertical axis at 2820 rpm (assumed J_p)
+    rotor: {polar_inertia: 0.015, axis: [0, 0, 1]}
     points:
       m1: [1.65, -0.15, 0.056]
       m2: [1.65, 0.15, 0.056]
@@ -151,6 +154,7 @@ analyses:
     frequency_hz: {from: 5, to: 100, points: 96, include: [47]}
     method: modal
     modes: 60
+    spin_hz: 47
     outputs:
       - {at: pump, directions: [x, y, z]}
       - {at: platform.tip, directions: [z]}

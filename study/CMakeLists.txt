@@ -4,7 +4,8 @@ add_library(tmdfe_study ${TMDFE_READ_CASE_SOURCES} build_model.cpp build_model_s
   run_simulate.cpp run_identify.cpp run_evaluate.cpp write_measure.cpp
   build_absorbers.cpp run_optimise.cpp absorber_design.cpp parameters.cpp
   run_update.cpp write_update.cpp
-  run_sensitivity.cpp write_sensitivity.cpp)
+  run_sensitivity.cpp write_sensitivity.cpp
+  optimise_setup.cpp optimise_reduction.cpp optimise_placement.cpp write_optimise_variants.cpp)
 add_library(tmdfe::study ALIAS tmdfe_study)
 target_include_directories(tmdfe_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tmdfe_study PUBLIC tmdfe::fem tmdfe::meshgen tmdfe::solver tmdfe::signal

@@ -8,3 +8,5 @@ tmdfe_add_test(study_optimise_tests run_optimise_test.cpp LIBS tmdfe::study)
 include(${CMAKE_CURRENT_SOURCE_DIR}/update_tests.cmake OPTIONAL)
 tmdfe_add_test(study_sensitivity_tests sensitivity_analysis_test.cpp
   LIBS tmdfe::study nlohmann_json::nlohmann_json)
+tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
+  read_case_reduction_test.cpp LIBS tmdfe::study)
