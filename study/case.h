@@ -388,6 +388,7 @@ struct OptimiseAnalysisDef {
   /// check on the full model (study/optimise_reduction.h).
   struct Reduction {
     SourceLocation where;
+    std::string key_path;  ///< "analyses[i].reduction"
     double cutoff_hz = 0;  ///< > 0: every fixed-interface mode up to it
     int modes = 0;         ///< else: the lowest n fixed-interface modes
     /// Band (Hz) of the reduced-vs-full FRF check; unset: the design frequencies' span

@@ -101,7 +101,9 @@ ReducedSetup reduce_setup(const Case& c, const OptimiseAnalysisDef& d, const Des
     out.model = std::make_unique<absorber::ReducedDesign>(*setup.model, setup.start,
                                                           reduction_boundary(c, d, setup), opt);
   } catch (const InputError& e) {
-    throw InputError(r.where, "reduction", e.what());
+    std::string what = e.what();
+    if (what.rfind("reduction: ", 0) == 0) what = what.substr(11);
+    throw InputError(r.where, r.key_path, what);
   }
   const absorber::ReducedDesign& red = *out.model;
   auto outputs = [&](std::vector<absorber::Output> outs) {

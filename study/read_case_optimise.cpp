@@ -119,6 +119,7 @@ OptimiseAnalysisDef::Reduction read_reduction(const Field& f) {
   m.allow_only({"method", "cutoff_hz", "modes", "band_hz"});
   OptimiseAnalysisDef::Reduction red;
   red.where = f.where();
+  red.key_path = f.path();
   choice(m.require("method"), {"craig_bampton"}, "a reduction method");
   const auto cf = m.find("cutoff_hz");
   const auto nf = m.find("modes");

@@ -8,8 +8,6 @@
 #include <sstream>
 
 #include "absorber/bar_absorber_design.h"
-#include "absorber/ipopt_problem.h"
-#include "absorber/nelder_mead.h"
 #include "absorber/objective.h"
 #include "study/optimise_placement.h"
 #include "study/optimise_reduction.h"
@@ -74,7 +72,7 @@ namespace {
 
 /// The optimiser runs on one design setup, on its full model or on its reduction.
 struct Designed {
-  std::unique_ptr<detail::ReducedSetup> reduced;
+  std::shared_ptr<detail::ReducedSetup> reduced;
   std::unique_ptr<absorber::DesignProblem> problem;  ///< on the model designed on
   std::vector<OptimiseMethodRun> runs;
   const Vector& design() const { return runs.front().result.design; }
@@ -82,13 +80,15 @@ struct Designed {
 
 Designed design_on(const Case& c, const OptimiseAnalysisDef& d, const detail::DesignSetup& st,
                    bool reduce, const std::string& name, const Log& log,
-                   const Vector* start = nullptr) {
+                   const Vector* start = nullptr,
+                   std::shared_ptr<detail::ReducedSetup> reuse = nullptr) {
   Designed out;
   const Vector& x0 = start ? *start : st.start;
   if (reduce) {
-    out.reduced = std::make_unique<detail::ReducedSetup>(detail::reduce_setup(c, d, st));
+    out.reduced =
+        reuse ? reuse : std::make_shared<detail::ReducedSetup>(detail::reduce_setup(c, d, st));
     const absorber::ReducedDesign& r = *out.reduced->model;
-    if (log) {
+    if (log && !reuse) {
       std::ostringstream msg;
       msg << name << ": Craig-Bampton " << st.model->n_dofs() << " -> " << r.n_dofs() << " DOF ("
           << r.n_boundary() << " boundary + " << r.n_modes() << " modes) in " << r.seconds()
@@ -172,7 +172,7 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     rd.emplace(design_on(*cc, d, *rig, false, a.name + " (rigid frame)", log));
     try {
       Designed second = design_on(*cc, d, flex, reduce, a.name + " (from the rigid design)", log,
-                                  &rd->design());
+                                  &rd->design(), fd.reduced);
       if (second.runs.front().result.objective < fd.runs.front().result.objective) {
         fd = std::move(second);
         from_rigid = true;

@@ -3,7 +3,7 @@
 # pump, one per direction, each tuned to 47 Hz on a rigid base. The optimise analysis sizes
 # the three free lengths for the 47 Hz unbalance on a Craig–Bampton model of the platform
 # and compares with the design on the rigid-frame model (platform held: pump on its mounts
-# to ground).
+# to ground). The bars have 4 elements each (8 by default) to keep the tests fast.
 title: Coarse pump rig with three bars (reduced design loop tests)
 
 materials:
@@ -75,6 +75,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     tune: {frequency_hz: 47}
     material: steel
+    elements: 4
     tip: {cylinder: {diameter: 0.047, length: 0.0477}, offset: 0}
   bar_y:
     type: bar
@@ -84,6 +85,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     tune: {frequency_hz: 47}
     material: steel
+    elements: 4
     tip: {cylinder: {diameter: 0.047, length: 0.0477}, offset: 0}
   bar_z:
     type: bar
@@ -93,6 +95,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     tune: {frequency_hz: 47}
     material: steel
+    elements: 4
     tip: {cylinder: {diameter: 0.047, length: 0.0477}, offset: 0}
 
 loads:

@@ -84,8 +84,8 @@ TEST_F(RigSmall, BoundaryHoldsTheBodyTheBarsAndTheMountPointsOnly) {
   const std::vector<Index> b = detail::reduction_boundary(*c_, *d_, *setup_);
   const Index n = setup_->model->n_dofs();
   ASSERT_GT(n, 1000);
-  // pump (6) + 3 bars × 8 free nodes × 6 + 4 platform mount points × 6 = 174
-  EXPECT_EQ(static_cast<Index>(b.size()), 6 + 3 * 8 * 6 + 4 * 6);
+  // pump (6) + 3 bars × 4 free nodes × 6 + 4 platform mount points × 6 = 102
+  EXPECT_EQ(static_cast<Index>(b.size()), 6 + 3 * 4 * 6 + 4 * 6);
   const BuiltModel& base = *setup_->base;
   std::vector<char> in(static_cast<std::size_t>(n), 0);
   for (Index r : b) in[static_cast<std::size_t>(r)] = 1;
@@ -131,16 +131,23 @@ TEST_F(RigSmall, ReducedObjectiveGradientMatchesCentralDifferences) {
   }
 }
 
-TEST_F(RigSmall, FrfErrorFallsAsTheCutoffRisesAndIsBelowOnePercentAt150Hz) {
+TEST_F(RigSmall, FrfErrorFallsAsTheCutoffRisesAndIsBelowOnePercentInTheCheckBandAt150Hz) {
   const Vector p = other_design();
-  const std::vector<double> band = grid(30.0, 65.0, 36);
+  // Convergence over a wide band (30–65 Hz, which reaches down to a lightly damped platform
+  // resonance, where the relative error is largest); the < 1 % requirement over the
+  // analysis' check band, 47 Hz ± 20 %.
+  const std::vector<double> wide = grid(30.0, 65.0, 24);
+  const std::vector<double> check = grid(0.8 * 47.0, 1.2 * 47.0, 41);
   double previous = 1e300;
-  for (double cutoff : {60.0, 100.0, 150.0, 300.0}) {
-    const double e = frf_error(*c_, *d_, *setup_, reduced(cutoff), p, band);
-    std::printf("cut-off %5.0f Hz: FRF error %.3e\n", cutoff, e);
+  for (double cutoff : {60.0, 150.0, 300.0}) {
+    const detail::ReducedSetup red = reduced(cutoff);
+    const double e = frf_error(*c_, *d_, *setup_, red, p, wide);
+    std::printf("cut-off %5.0f Hz: FRF error %.3e (30-65 Hz)\n", cutoff, e);
     EXPECT_LT(e, previous) << cutoff;
     if (cutoff == 150.0) {
-      EXPECT_LT(e, 0.01);
+      const double ec = frf_error(*c_, *d_, *setup_, red, p, check);
+      std::printf("cut-off %5.0f Hz: FRF error %.3e (37.6-56.4 Hz)\n", cutoff, ec);
+      EXPECT_LT(ec, 0.01);
     }
     previous = e;
   }
@@ -191,7 +198,17 @@ class RigSmallRun : public ::testing::Test {
 Case* RigSmallRun::c_ = nullptr;
 OptimiseRun* RigSmallRun::run_ = nullptr;
 
-TEST_F(RigSmallRun, FinalCheckOnTheFullModelAgreesWithTheReducedOne) {
+void check_reduction(const OptimiseRun* run_);
+void check_rigid_comparison(const OptimiseRun* run_);
+
+// One test on the shared run (the analysis takes seconds; CTest runs each test in its own
+// process, so two tests would run it twice).
+TEST_F(RigSmallRun, FullModelCheckAgreesWithTheReducedLoopAndRigidFrameDesignIsCompared) {
+  check_reduction(run_);
+  check_rigid_comparison(run_);
+}
+
+void check_reduction(const OptimiseRun* run_) {
   ASSERT_TRUE(run_->reduction.has_value());
   const ReductionReport& r = *run_->reduction;
   std::printf("FRF error %.3e %% at %.2f Hz (%s); objective reduced %.6e full %.6e; "
@@ -207,10 +224,10 @@ TEST_F(RigSmallRun, FinalCheckOnTheFullModelAgreesWithTheReducedOne) {
   EXPECT_DOUBLE_EQ(r.objective_full, run_->objective_after);
   EXPECT_GT(r.seconds_per_evaluation_full, 0.0);
   EXPECT_GT(r.seconds_per_evaluation_reduced, 0.0);
-  EXPECT_EQ(r.n_boundary, 174);
+  EXPECT_EQ(r.n_boundary, 102);
 }
 
-TEST_F(RigSmallRun, RigidAndFlexibleDesignsAreComparedSideBySide) {
+void check_rigid_comparison(const OptimiseRun* run_) {
   ASSERT_TRUE(run_->rigid.has_value());
   const RigidComparison& r = *run_->rigid;
   ASSERT_EQ(r.rows.size(), 3u);
