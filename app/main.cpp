@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "study/build_model.h"
 #include "study/case.h"
+#include "study/parameters.h"
 #include "study/run_case.h"
 #include "study/write_results.h"
 
@@ -292,6 +293,7 @@ int main(int argc, char** argv) {
       const study::Case c = study::read_case(check_path);
       const study::BuiltModel m = study::build_model(c);
       const study::System s = study::build_system(c, m);
+      study::check_parameters(c, m);
       std::printf("%s: ok (%d nodes, %d free DOF, %zu analyses)\n", check_path.c_str(),
                   m.model.mesh.n_nodes(), s.constraints.n_reduced(), c.analyses.size());
     });

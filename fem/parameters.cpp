@@ -10,8 +10,7 @@ namespace {
 
 /// The one value shared by every listed entry (relative spread ≤ 1e-12), else
 /// std::invalid_argument naming what differs.
-double common_value(const std::vector<double>& values, const std::string& name,
-                    const char* what) {
+double common_value(const std::vector<double>& values, const std::string& name, const char* what) {
   if (values.empty()) throw std::invalid_argument(name + ": no element to act on");
   const double v0 = values.front();
   for (double v : values) {
@@ -163,8 +162,7 @@ ModelParameter shell_thickness_parameter(const Model& model, const std::vector<I
   return p;
 }
 
-ModelParameter section_parameter(const Model& model, const std::vector<Index>& beams,
-                                 double value,
+ModelParameter section_parameter(const Model& model, const std::vector<Index>& beams, double value,
                                  std::function<SectionProperties(Index, double)> recompute,
                                  std::string name) {
   if (beams.empty()) throw std::invalid_argument(name + ": no beam to act on");

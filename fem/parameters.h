@@ -76,8 +76,7 @@ ModelParameter shell_thickness_parameter(const Model& model, const std::vector<I
 /// rect_hollow: `recompute(beam_index, value)` returns the beam's new SectionProperties
 /// (it may use the beam's own material, e.g. ν for the shear areas). `value` is the
 /// dimension's current value (sections carry no dimensions).
-ModelParameter section_parameter(const Model& model, const std::vector<Index>& beams,
-                                 double value,
+ModelParameter section_parameter(const Model& model, const std::vector<Index>& beams, double value,
                                  std::function<SectionProperties(Index, double)> recompute,
                                  std::string name);
 /// Local stiffness component k(component) of the listed springs (0..2: N/m, 3..5: N·m/rad).

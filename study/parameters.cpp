@@ -221,7 +221,8 @@ fem::ModelParameter region_parameter(const Case& c, const BuiltModel& m, const P
   }
   // thickness
   if (r.shells.empty()) {
-    fail(d, "region '" + d.name + "' has no shell elements; expected a platform, its deck or "
+    fail(d, "region '" + d.name +
+                "' has no shell elements; expected a platform, its deck or "
                 "a mesh with shells for property thickness");
   }
   if (r.platform < 0 || !r.deck) {
@@ -253,10 +254,13 @@ const char* depth_dimension(SectionShape s) {
   switch (s) {
     case SectionShape::rectangle:
     case SectionShape::rect_hollow:
-    case SectionShape::i_section: return "h";
+    case SectionShape::i_section:
+      return "h";
     case SectionShape::circle:
-    case SectionShape::tube: return "d";
-    case SectionShape::general: return "";
+    case SectionShape::tube:
+      return "d";
+    case SectionShape::general:
+      return "";
   }
   return "";
 }
@@ -359,12 +363,12 @@ fem::ModelParameter mount_parameter(const Case& c, const ParameterDef& d, const 
   }
   if (springs.empty()) fail(d, "the case has no mounts");
   const auto& props = mount_properties();
-  const int comp = static_cast<int>(std::find(props.begin(), props.end(), d.property) -
-                                    props.begin());
+  const int comp =
+      static_cast<int>(std::find(props.begin(), props.end(), d.property) - props.begin());
   return at_def(d, [&] {
-    return fem::spring_parameter(m.model, springs, comp,
-                                 "mounts" + (d.name == "all" ? "" : "[" + d.name + "]") + "." +
-                                     d.property);
+    return fem::spring_parameter(
+        m.model, springs, comp,
+        "mounts" + (d.name == "all" ? "" : "[" + d.name + "]") + "." + d.property);
   });
 }
 
@@ -376,7 +380,8 @@ fem::ModelParameter body_parameter(const Case& c, const ParameterDef& d, const B
   }
   TMDFE_ASSERT(index >= 0);
   const std::string name = d.name + "." + d.property;
-  if (d.property == "mass") return at_def(d, [&] { return fem::mass_parameter(m.model, {index}, name); });
+  if (d.property == "mass")
+    return at_def(d, [&] { return fem::mass_parameter(m.model, {index}, name); });
   const int axis = d.property == "Ixx" ? 0 : d.property == "Iyy" ? 1 : 2;
   return at_def(d, [&] { return fem::inertia_parameter(m.model, index, axis, name); });
 }
@@ -477,15 +482,26 @@ std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltMo
   for (const ParameterDef& d : defs) {
     fem::ModelParameter p;
     switch (d.target) {
-      case ParameterDef::Target::region: p = region_parameter(c, m, d); break;
-      case ParameterDef::Target::section: p = section_dim_parameter(c, m, d); break;
-      case ParameterDef::Target::mounts: p = mount_parameter(c, d, m); break;
-      case ParameterDef::Target::body: p = body_parameter(c, d, m); break;
-      case ParameterDef::Target::absorber: p = absorber_parameter(d, m); break;
+      case ParameterDef::Target::region:
+        p = region_parameter(c, m, d);
+        break;
+      case ParameterDef::Target::section:
+        p = section_dim_parameter(c, m, d);
+        break;
+      case ParameterDef::Target::mounts:
+        p = mount_parameter(c, d, m);
+        break;
+      case ParameterDef::Target::body:
+        p = body_parameter(c, d, m);
+        break;
+      case ParameterDef::Target::absorber:
+        p = absorber_parameter(d, m);
+        break;
     }
     if (p.value == 0) {
-      fail(d, p.name + " = 0 in the model; expected a non-zero value (sensitivities are "
-                       "normalised by p, and updating scales by it)");
+      fail(d, p.name +
+                  " = 0 in the model; expected a non-zero value (sensitivities are "
+                  "normalised by p, and updating scales by it)");
     }
     if (d.lower && d.upper && !(*d.lower <= p.value && p.value <= *d.upper)) {
       fail(d, p.name + " = " + std::to_string(p.value) + " " + p.unit +
@@ -494,6 +510,13 @@ std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltMo
     out.push_back(std::move(p));
   }
   return out;
+}
+
+void check_parameters(const Case& c, const BuiltModel& m) {
+  for (const AnalysisDef& a : c.analyses) {
+    if (a.type == AnalysisType::sensitivity) resolve_parameters(c, m, a.sensitivity.parameters);
+    if (a.type == AnalysisType::update) resolve_parameters(c, m, a.update.parameters);
+  }
 }
 
 Vector parameter_values(const std::vector<fem::ModelParameter>& params) {
@@ -526,9 +549,10 @@ ParameterSystem system_at(const Case& c, const fem::Model& model, const System& 
   return ParameterSystem{std::move(at), std::move(s)};
 }
 
-std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(
-    const fem::Model& model, const fem::Constraints& con, const fem::ModelParameter& p,
-    double value) {
+std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(const fem::Model& model,
+                                                                   const fem::Constraints& con,
+                                                                   const fem::ModelParameter& p,
+                                                                   double value) {
   const fem::GlobalMatrices d = fem::parameter_derivative(model, p, value);
   return {con.reduce(d.K), con.reduce(d.M)};
 }
@@ -563,8 +587,7 @@ ParameterModes modes_and_sensitivities(const fem::Model& model, const System& s,
   out.cluster = solver::eigenvalue_clusters(out.lambda, cluster_tolerance,
                                             nm ? out.lambda.cwiseAbs().maxCoeff() * 1e-12 : 0.0);
   for (Index j = 0; j < np; ++j) {
-    const auto [dK, dM] =
-        reduced_parameter_derivative(model, s.constraints, params[j], values(j));
+    const auto [dK, dM] = reduced_parameter_derivative(model, s.constraints, params[j], values(j));
     const solver::EigenSensitivity e =
         solver::eigen_sensitivity(out.lambda, out.modes, dK, dM, cluster_tolerance);
     out.dlambda.col(j) = e.dlambda;

@@ -29,6 +29,10 @@ namespace tmdfe::study {
 std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltModel& m,
                                                     const std::vector<ParameterDef>& defs);
 
+/// Resolves the parameters of every sensitivity and update analysis (discarding them), so
+/// that a bad definition stops the run before any solve (`tmdfe check` and run_analyses).
+void check_parameters(const Case& c, const BuiltModel& m);
+
 /// The values of `params` in the model they were resolved on.
 Vector parameter_values(const std::vector<fem::ModelParameter>& params);
 
@@ -57,8 +61,8 @@ struct ParameterModes {
   Matrix modes;           ///< reduced, mass-normalised, n_reduced × n_modes
   Matrix effective_mass;  ///< n_modes × 6 (kg, kg·m²): x y z rx ry rz about the centre of mass
   std::vector<int> dominant;  ///< per mode: direction 0..5 of the largest effective mass
-  Matrix dlambda;         ///< ∂λ/∂p, n_modes × n_params (rad²/s² per unit p)
-  Matrix dfreq_hz;        ///< ∂f/∂p, n_modes × n_params (Hz per unit p)
+  Matrix dlambda;             ///< ∂λ/∂p, n_modes × n_params (rad²/s² per unit p)
+  Matrix dfreq_hz;            ///< ∂f/∂p, n_modes × n_params (Hz per unit p)
   /// Cluster id per mode (modes sharing an id are repeated within the tolerance); -1 simple.
   /// Within a cluster, column j of dfreq_hz holds the sorted branch slopes for parameter j
   /// (solver::eigen_sensitivity), not per-mode values.
@@ -75,9 +79,10 @@ ParameterModes modes_and_sensitivities(const fem::Model& model, const System& s,
                                        double cluster_tolerance = 1e-4);
 
 /// Reduced ∂K/∂p and ∂M/∂p (Tᵀ A T) of one parameter at `value` (the model's current value).
-std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(
-    const fem::Model& model, const fem::Constraints& con, const fem::ModelParameter& p,
-    double value);
+std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(const fem::Model& model,
+                                                                   const fem::Constraints& con,
+                                                                   const fem::ModelParameter& p,
+                                                                   double value);
 
 /// Mode tracking: for each column of modes0 (at p₀), the column of modes1 (at p₁) that it
 /// pairs with by M-weighted MAC (greedy on the largest MAC, each used once), or -1 when the

@@ -35,12 +35,18 @@ std::vector<std::string> region_names(const Case& c) {
 /// Dimensions a section shape has (SectionDef's doc).
 std::vector<std::string> section_dimensions(SectionShape s) {
   switch (s) {
-    case SectionShape::rectangle: return {"b", "h"};
-    case SectionShape::circle: return {"d"};
-    case SectionShape::tube: return {"d", "t"};
-    case SectionShape::rect_hollow: return {"b", "h", "t"};
-    case SectionShape::i_section: return {"b", "h", "tw", "tf"};
-    case SectionShape::general: return {};
+    case SectionShape::rectangle:
+      return {"b", "h"};
+    case SectionShape::circle:
+      return {"d"};
+    case SectionShape::tube:
+      return {"d", "t"};
+    case SectionShape::rect_hollow:
+      return {"b", "h", "t"};
+    case SectionShape::i_section:
+      return {"b", "h", "tw", "tf"};
+    case SectionShape::general:
+      return {};
   }
   return {};
 }
@@ -71,8 +77,7 @@ ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBou
   if (bounds == ParameterBounds::forbidden) {
     m.allow_only({"region", "section", "mounts", "body", "absorber", "property"});
   } else {
-    m.allow_only({"region", "section", "mounts", "body", "absorber", "property", "lower",
-                  "upper"});
+    m.allow_only({"region", "section", "mounts", "body", "absorber", "property", "lower", "upper"});
   }
   ParameterDef d;
   d.where = item.where();
@@ -89,8 +94,9 @@ ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBou
     d.target = static_cast<ParameterDef::Target>(k);
   }
   if (!target) {
-    item.fail("a parameter without a target; expected exactly one of region, section, mounts, "
-              "body, absorber");
+    item.fail(
+        "a parameter without a target; expected exactly one of region, section, mounts, "
+        "body, absorber");
   }
   const Field pf = m.require("property");
   using T = ParameterDef::Target;
@@ -151,9 +157,8 @@ ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBou
       std::vector<std::string> known;
       for (const AbsorberDef& a : c.absorbers) known.push_back(a.name);
       d.name = reference(*target, known, "absorber");
-      const AbsorberDef& a =
-          *std::find_if(c.absorbers.begin(), c.absorbers.end(),
-                        [&](const AbsorberDef& x) { return x.name == d.name; });
+      const AbsorberDef& a = *std::find_if(c.absorbers.begin(), c.absorbers.end(),
+                                           [&](const AbsorberDef& x) { return x.name == d.name; });
       if (a.kind != AbsorberDef::Kind::bar) {
         target->fail("'" + d.name +
                      "' is a lumped absorber; expected a bar absorber (lumped k and c are "

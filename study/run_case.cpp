@@ -7,6 +7,7 @@
 
 #include "fem/mass_element.h"
 #include "solver/cholmod_solver.h"
+#include "study/parameters.h"
 
 namespace tmdfe::study {
 
@@ -91,6 +92,7 @@ RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, con
   const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
   const Matrix Rr = s.constraints.restrict(R);
   out.bars = bar_reports(m);
+  check_parameters(c, m);  // every parameter definition valid before the first solve
 
   for (const AnalysisDef& a : c.analyses) {
     if (a.type == AnalysisType::harmonic) {

@@ -63,8 +63,7 @@ SensitivityRun run_sensitivity(const Case& c, const AnalysisDef& a, const BuiltM
     run.warnings.push_back(w.str());
     if (log) log(w.str());
   }
-  run.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
 

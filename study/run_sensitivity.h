@@ -14,13 +14,13 @@ namespace tmdfe::study {
 struct SensitivityRun {
   std::string name;
   std::vector<std::string> parameters, units;  ///< per parameter
-  Vector values;                              ///< p (SI) per parameter
-  Vector frequencies_hz;                      ///< per mode
-  Matrix effective_mass;                      ///< n_modes × 6 (x y z rx ry rz, about the CG)
-  Vector free_mass;                           ///< the 6 rigid-body masses of the free DOFs
-  std::vector<int> dominant;                  ///< per mode: direction 0..5 of largest effective mass
-  Matrix raw;         ///< ∂f/∂p (Hz per unit p), n_modes × n_params
-  Matrix normalised;  ///< (p/f)(∂f/∂p), dimensionless; 0 for a mode at f ≈ 0
+  Vector values;                               ///< p (SI) per parameter
+  Vector frequencies_hz;                       ///< per mode
+  Matrix effective_mass;                       ///< n_modes × 6 (x y z rx ry rz, about the CG)
+  Vector free_mass;                            ///< the 6 rigid-body masses of the free DOFs
+  std::vector<int> dominant;  ///< per mode: direction 0..5 of largest effective mass
+  Matrix raw;                 ///< ∂f/∂p (Hz per unit p), n_modes × n_params
+  Matrix normalised;          ///< (p/f)(∂f/∂p), dimensionless; 0 for a mode at f ≈ 0
   /// Repeated eigenvalues: 0-based mode indices of each cluster. Within a cluster a column of
   /// raw/normalised holds the sorted slopes of the branches that split off under that
   /// parameter alone (a subspace derivative), not values belonging to individual modes.

@@ -53,9 +53,9 @@ json sensitivity_json(const SensitivityRun& r) {
   for (const auto& cl : r.clusters) {
     json m = json::array();
     for (int i : cl) m.push_back(i + 1);
-    clusters.push_back({{"modes", m},
-                        {"frequencies_hz",
-                         {r.frequencies_hz(cl.front()), r.frequencies_hz(cl.back())}}});
+    clusters.push_back(
+        {{"modes", m},
+         {"frequencies_hz", {r.frequencies_hz(cl.front()), r.frequencies_hz(cl.back())}}});
   }
   return {{"type", "sensitivity"},
           {"parameters", params},

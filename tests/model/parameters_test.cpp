@@ -2,12 +2,13 @@
 // eigenvalue sensitivities against re-solved eigenvalues (modes tracked by MAC); closed
 // forms: f ∝ √(E/ρ) for a uniform structure, f ∝ t for a thin homogeneous plate, a rigid
 // body on springs; a repeated eigenvalue (square-section cantilever).
+#include "fem/parameters.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "fem/parameters.h"
 #include "fem/section.h"
 #include "model_fixtures.h"
 #include "plate_fixtures.h"
@@ -25,8 +26,7 @@ double rel(const SparseMatrix& a, const SparseMatrix& b) {
 
 /// One matrix's error: ‖d − FD‖/‖FD‖, or ‖d‖/scale when FD is rounding noise (below
 /// 1e-8·scale, scale = ‖A(p)‖/|p|): a matrix that does not depend on p must come out zero.
-double one_error(const SparseMatrix& d, const SparseMatrix& fd, const SparseMatrix& a0,
-                 double p0) {
+double one_error(const SparseMatrix& d, const SparseMatrix& fd, const SparseMatrix& a0, double p0) {
   const double scale = a0.norm() / std::abs(p0);
   return fd.norm() > 1e-8 * scale ? rel(d, fd) : d.norm() / std::max(scale, 1e-300);
 }
@@ -66,8 +66,7 @@ solver::EigenSensitivity sensitivity(const fem::Model& m, const fem::ModelParame
 
 /// Largest |analytic − FD| of dλ/dp over the lowest n modes, relative to the largest |FD|;
 /// FD = central difference of re-solved eigenvalues, each mode followed by M-weighted MAC.
-double eigen_error(const fem::Model& m, const fem::ModelParameter& p, int n,
-                   double step = 1e-4) {
+double eigen_error(const fem::Model& m, const fem::ModelParameter& p, int n, double step = 1e-4) {
   const Reduced r0(m);
   const Modes md = modes_of(r0, n);
   const solver::EigenSensitivity s = sensitivity(m, p, r0, md);
@@ -84,8 +83,7 @@ double eigen_error(const fem::Model& m, const fem::ModelParameter& p, int n,
     fd(i) = (plus.lambda(ip[i]) - minus.lambda(im[i])) / (2 * h);
   }
   const double err = (s.dlambda - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
-  std::printf("    %-22s dλ/dp vs FD over %d modes: max rel err %.2e\n", p.name.c_str(), n,
-              err);
+  std::printf("    %-22s dλ/dp vs FD over %d modes: max rel err %.2e\n", p.name.c_str(), n, err);
   return err;
 }
 
@@ -218,8 +216,7 @@ fem::Model clamped_plate(double t) {
 
 TEST(EigenSensitivity, ShellPlateThicknessMatchesReSolvedEigenvalues) {
   const fem::Model m = clamped_plate(0.004);
-  EXPECT_LT(eigen_error(m, fem::shell_thickness_parameter(m, all_shells(m), 0.0, "t"), 6),
-            1e-5);
+  EXPECT_LT(eigen_error(m, fem::shell_thickness_parameter(m, all_shells(m), 0.0, "t"), 6), 1e-5);
 }
 
 TEST(EigenSensitivity, ThinHomogeneousPlateFrequencyIsProportionalToThickness) {
@@ -276,8 +273,7 @@ TEST(EigenSensitivity, RepeatedPairOfSquareCantileverSplitsAsTheClusterDerivativ
   const double a = 0.03;
   const fem::Model m = cantilever(fem::rectangle_section(a, a, 0.3));
   const auto p = fem::section_parameter(
-      m, all_beams(m), a, [a](Index, double v) { return fem::rectangle_section(a, v, 0.3); },
-      "h");
+      m, all_beams(m), a, [a](Index, double v) { return fem::rectangle_section(a, v, 0.3); }, "h");
   const Reduced r(m);
   const Modes md = modes_of(r, 4);
   const solver::EigenSensitivity s = sensitivity(m, p, r, md);
@@ -294,8 +290,8 @@ TEST(EigenSensitivity, RepeatedPairOfSquareCantileverSplitsAsTheClusterDerivativ
   for (int i = 0; i < 2; ++i) fd(i) = (plus.lambda(i) - minus.lambda(pair[i])) / (2 * h);
   std::sort(fd.data(), fd.data() + 2);
   const double err = (s.dlambda.head(2) - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
-  std::printf("    cluster slopes %.6e %.6e, FD branches %.6e %.6e, rel err %.2e\n",
-              s.dlambda(0), s.dlambda(1), fd(0), fd(1), err);
+  std::printf("    cluster slopes %.6e %.6e, FD branches %.6e %.6e, rel err %.2e\n", s.dlambda(0),
+              s.dlambda(1), fd(0), fd(1), err);
   EXPECT_LT(err, 1e-6);
   // Closed form (Euler–Bernoulli): λ_y ∝ E Iz/(ρA) = E b²/12ρ does not depend on h, and
   // λ_z ∝ E Iy/(ρA) ∝ h²: slopes 0 and 2λ/h (shear deformation aside, ~1e-3 here).

@@ -392,8 +392,8 @@ TEST_F(ReadCase, GroundOnlyInMounts) {
 TEST_F(ReadCase, UnknownAnalysisType) {
   const std::string msg = error_of(kMaterials + kSections + kNodes + "analyses: [{type: modl}]\n");
   EXPECT_THAT(msg, HasSubstr("case.yaml:4:19: analyses[0].type: 'modl'; expected one of: modal, "
-                             "harmonic, static, identify, evaluate, simulate, optimise. Did you "
-                             "mean 'modal'?"));
+                             "harmonic, static, identify, evaluate, simulate, optimise, "
+                             "sensitivity. Did you mean 'modal'?"));
 }
 
 TEST_F(ReadCase, UnknownAnalysisKeySuggestsTheLongerKey) {

@@ -35,7 +35,9 @@ std::string platform_case(const std::string& node_plane, const std::string& para
          "    width: 0.8\n"
          "    shell: plate\n"
          "    element_size: 0.2\n"
-         "    node_plane: " + node_plane + "\n"
+         "    node_plane: " +
+         node_plane +
+         "\n"
          "    edge_beams: {section: rhs, material: steel}\n"
          "    cross_beams: [{name: cross_tip, x: 1.2, section: rhs100, material: steel}]\n"
          "    braces: [{name: brace, wall_point: [0, 0.4, -0.6], x: 0.6, y: 0.4, section: "
@@ -61,19 +63,19 @@ std::string platform_case(const std::string& node_plane, const std::string& para
 }
 
 const std::string kAllParameters =
-    "      - {region: platform.deck, property: thickness}\n"     // 0
-    "      - {section: rhs, property: h}\n"                      // 1
-    "      - {section: tube, property: d}\n"                     // 2
-    "      - {region: platform, property: E}\n"                  // 3
-    "      - {region: platform.edge_beams, property: rho}\n"     // 4
-    "      - {mounts: all, property: k_z}\n"                     // 5
-    "      - {mounts: 2, property: k_x}\n"                       // 6
-    "      - {body: pump, property: mass}\n"                     // 7
-    "      - {body: pump, property: Izz}\n"                      // 8
-    "      - {absorber: bar_z, property: length}\n"              // 9
-    "      - {absorber: bar_z, property: width}\n"               // 10
-    "      - {absorber: bar_z, property: tip_mass}\n"            // 11
-    "      - {region: platform.cross_tip, property: E}\n";       // 12
+    "      - {region: platform.deck, property: thickness}\n"  // 0
+    "      - {section: rhs, property: h}\n"                   // 1
+    "      - {section: tube, property: d}\n"                  // 2
+    "      - {region: platform, property: E}\n"               // 3
+    "      - {region: platform.edge_beams, property: rho}\n"  // 4
+    "      - {mounts: all, property: k_z}\n"                  // 5
+    "      - {mounts: 2, property: k_x}\n"                    // 6
+    "      - {body: pump, property: mass}\n"                  // 7
+    "      - {body: pump, property: Izz}\n"                   // 8
+    "      - {absorber: bar_z, property: length}\n"           // 9
+    "      - {absorber: bar_z, property: width}\n"            // 10
+    "      - {absorber: bar_z, property: tip_mass}\n"         // 11
+    "      - {region: platform.cross_tip, property: E}\n";    // 12
 
 class Sensitivity : public ReadCase {
  protected:
@@ -110,7 +112,9 @@ TEST_F(Sensitivity, MatrixDerivativesMatchCentralDifferencesOfTheWholeAssembly) 
       std::printf("    %-11s %-28s dK err %.2e  dM err %.2e\n", plane, p.name.c_str(), ek, em);
       EXPECT_LT(ek, 1e-7) << plane << " " << p.name;
       EXPECT_LT(em, 1e-7) << plane << " " << p.name;
-      if (fc.norm() > 0) EXPECT_LT(rel(d.C, fc), 1e-7) << plane << " " << p.name;
+      if (fc.norm() > 0) {
+        EXPECT_LT(rel(d.C, fc), 1e-7) << plane << " " << p.name;
+      }
     }
   }
 }
@@ -190,8 +194,8 @@ TEST_F(Sensitivity, EigenvalueDerivativesMatchReSolvedEigenvaluesWithMacTracking
       err = std::max(err, std::abs(fd - pm.dlambda(i, static_cast<Index>(j))));
       scale = std::max(scale, std::abs(fd));
     }
-    std::printf("    %-28s dλ/dp vs FD (8 modes): max err / max |FD| = %.2e\n",
-                b.p[j].name.c_str(), err / scale);
+    std::printf("    %-28s dλ/dp vs FD (8 modes): max err / max |FD| = %.2e\n", b.p[j].name.c_str(),
+                err / scale);
     EXPECT_LT(err / scale, 1e-5) << b.p[j].name;
   }
 }
@@ -217,22 +221,24 @@ TEST_F(Sensitivity, ReaderErrorsNameTheFileLineKeyAndRule) {
                     HasSubstr("expected one of: b, h, t")));
   EXPECT_THAT(err("      - {mounts: 4, property: k_z}\n"),
               AllOf(HasSubstr("parameters[0].mounts"), HasSubstr("all or a mount index 0..3")));
-  EXPECT_THAT(err("      - {mounts: all, property: kz}\n"),
-              AllOf(HasSubstr("parameters[0].property"), HasSubstr("expected one of: k_x, k_y, k_z")));
+  EXPECT_THAT(
+      err("      - {mounts: all, property: kz}\n"),
+      AllOf(HasSubstr("parameters[0].property"), HasSubstr("expected one of: k_x, k_y, k_z")));
   EXPECT_THAT(err("      - {body: pump, property: Ixy}\n"),
               AllOf(HasSubstr("parameters[0].property"), HasSubstr("mass, Ixx, Iyy, Izz")));
-  EXPECT_THAT(err("      - {absorber: bar_z, property: diameter}\n"),
-              AllOf(HasSubstr("parameters[0].property"),
-                    HasSubstr("width, depth, length, tip_mass")));
+  EXPECT_THAT(
+      err("      - {absorber: bar_z, property: diameter}\n"),
+      AllOf(HasSubstr("parameters[0].property"), HasSubstr("width, depth, length, tip_mass")));
   EXPECT_THAT(err("      - {body: pump, property: mass, lower: 50}\n"),
               AllOf(HasSubstr("parameters[0].lower"), HasSubstr("unknown key")));
   EXPECT_THAT(err("      - {body: pump, property: mass}\n      - {body: pump, property: mass}\n"),
               AllOf(HasSubstr("case.yaml:32:"), HasSubstr("parameters[1]"),
                     HasSubstr("the same parameter as analyses[0].parameters[0]")));
   EXPECT_THAT(err("      []\n"), HasSubstr("expected at least one parameter"));
-  EXPECT_THAT(error_of(platform_case("underside", "      - {body: pump, property: mass}\n") +
-                       "    cluster_tolerance: 0.5\n"),
-              AllOf(HasSubstr("analyses[0].cluster_tolerance"), HasSubstr("0 < cluster_tolerance")));
+  EXPECT_THAT(
+      error_of(platform_case("underside", "      - {body: pump, property: mass}\n") +
+               "    cluster_tolerance: 0.5\n"),
+      AllOf(HasSubstr("analyses[0].cluster_tolerance"), HasSubstr("0 < cluster_tolerance")));
 }
 
 TEST_F(Sensitivity, ResolveRejectsMixedMaterialRegions) {
@@ -253,7 +259,8 @@ TEST_F(Sensitivity, ResolveRejectsMixedMaterialRegions) {
 }
 
 TEST(SensitivityAnalysis, CaseFileEndToEnd) {
-  const std::string file = std::string(TMDFE_SOURCE_DIR) + "/tests/study/sensitivity_cantilever.yaml";
+  const std::string file =
+      std::string(TMDFE_SOURCE_DIR) + "/tests/study/sensitivity_cantilever.yaml";
   const Case c = read_case(file);
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
