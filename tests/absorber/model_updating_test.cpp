@@ -169,8 +169,12 @@ TEST(ModelUpdating, BoundsHoldAndTheBoundedFitAgreesWithTheReducedFit) {
   }
   std::vector<UpdatingParameter> params = params_around(Vector{{1.5e4, 1.2e4, 1.2e4}}, 0.2, 5.0);
   params[0].upper = 1.6e4;
+  // The residual is not zero here: converge past the default acceptable stop (1e-6) so the
+  // two routes can be compared well below the 1e-6 asserted.
+  UpdatingOptions tight;
+  tight.acceptable_tol = 1e-10;
   const UpdatingResult r = update_parameters([&](const Vector& p) { return c.modes(p); },
-                                             params, targets);
+                                             params, targets, tight);
   for (Index k = 0; k < 3; ++k) {
     EXPECT_GE(r.solution[k], params[k].lower);
     EXPECT_LE(r.solution[k], params[k].upper);
@@ -187,11 +191,12 @@ TEST(ModelUpdating, BoundsHoldAndTheBoundedFitAgreesWithTheReducedFit) {
         m.dfreq_hz = Matrix(m.dfreq_hz.rightCols(2));
         return m;
       },
-      two, targets);
+      two, targets, tight);
   const double diff = std::max(std::abs(r.solution[1] / r2.solution[0] - 1),
                                std::abs(r.solution[2] / r2.solution[1] - 1));
-  std::printf("bounded fit: k0 = %.9g (bound 1.6e4), k1, k2 vs fixed-k0 fit: %.2e relative\n",
-              r.solution[0], diff);
+  std::printf("bounded fit: k0 = %.9g (bound 1.6e4), k1, k2 vs fixed-k0 fit: %.2e relative "
+              "(%s, %d iterations)\n",
+              r.solution[0], diff, r.status.c_str(), r.iterations);
   EXPECT_LT(diff, 1e-6);
 }
 
