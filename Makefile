@@ -1,8 +1,8 @@
 # The two set-up commands of the README. Both install missing Debian packages first.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
-CASE  ?= cases/pump_on_frame.yaml
-OUT   ?= results/pump_on_frame
+CASE  ?= cases/pump_rig.yaml
+OUT   ?= results/pump_rig
 
 .PHONY: run test deps configure build clean bench
 

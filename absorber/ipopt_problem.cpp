@@ -222,7 +222,14 @@ DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options)
   o.SetStringValue("nlp_scaling_method", options.scaling == IpoptScaling::typical_and_gradient
                                              ? "gradient-based"
                                              : "none");
-  o.SetStringValue("mu_strategy", "adaptive");
+  if (options.warm_start) {
+    o.SetStringValue("mu_strategy", "monotone");
+    o.SetNumericValue("mu_init", 1e-6);
+    o.SetNumericValue("bound_push", 1e-6);
+    o.SetNumericValue("bound_frac", 1e-6);
+  } else {
+    o.SetStringValue("mu_strategy", "adaptive");
+  }
   if (options.derivative_test) {
     o.SetStringValue("derivative_test", "first-order");
     o.SetNumericValue("derivative_test_tol", options.derivative_test_tol);

@@ -32,6 +32,11 @@ struct IpoptOptions {
   int capture_level = 4;
   /// A constraint is reported active when within this of its bound (relative to g_typical).
   double active_tol = 1e-6;
+  /// Start from a design already near an optimum (e.g. one found on another model): a
+  /// monotone barrier from mu_init = 1e-6 and the start pushed only 1e-6 into the bounds, so
+  /// the first iterations do not pull the iterate towards the middle of wide bounds (Ipopt's
+  /// default mu_init 0.1 and bound_push 0.01 do).
+  bool warm_start = false;
 };
 
 /// Solves the problem with Ipopt (MUMPS). Never returns a design that is not a solution:

@@ -54,8 +54,11 @@ void print_placement(const study::PlacementReport& p) {
 }
 
 void print_rigid(const study::OptimiseRun& o, const study::RigidComparison& r) {
-  std::printf("    rigid-frame vs flexible-frame design (flexible: better of two starts, %s)\n",
-              r.flexible_started_from_rigid ? "the rigid design's won" : "the case's won");
+  std::printf(
+      "    rigid-frame vs flexible-frame design (each the better of two starts: rigid %s, "
+      "flexible %s)\n",
+      r.rigid_started_from_flexible ? "from the flexible design" : "from the case's start",
+      r.flexible_started_from_rigid ? "from the rigid design" : "from the case's start");
   std::printf("      %-28s %14s %14s\n", "variable", "rigid frame", "flexible frame");
   for (std::size_t i = 0; i < o.variables.size(); ++i) {
     const Index k = static_cast<Index>(i);

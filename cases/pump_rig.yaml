@@ -10,11 +10,13 @@
 #     sections wide across (b, along y) and shallow along x (h): their bending along x is
 #     the x mode; fixed at the floor;
 #   - two vertical props (tube 60 x 4) from the floor to the edge beams at x = 0.6 m;
-#   - deck 2.4 m x 1.6 m steel plate on edge beams, two flat-bar stiffeners, cross beams at
-#     the root, middle and tip; the deck nodes on the beams' tops (node_plane: underside);
-#   - the column depth, the edge-beam depth and the deck thickness are the values updated by
+#   - deck 2.4 m x 1.6 m, 6 mm steel plate on edge beams and two flat-bar stiffeners, the
+#     deck nodes on the beams' tops (node_plane: underside);
+#   - cross beams at the root, the props (x = 0.6), the middle, under the pump (x = 1.8) and
+#     at the tip;
+#   - the depths of the columns, edge beams and cross beams are the values updated by
 #     cases/rig_platform.yaml (`type: update`) so that the bare frame has the study's three
-#     frequencies within 1 %; the drawing values before updating are noted beside them.
+#     frequencies within 1 % (the drawing values before updating are noted beside them).
 #   - the pump: 65 kg (study), a 0.6 m tall, 0.15 m radius cylinder standing on a base plate
 #     with four mounts 0.3 m apart, CG 0.35 m above the deck; speed 2820 rpm = 47 Hz (the
 #     study misprints 2280), its rotor's gyroscopic coupling in the harmonic analysis.
@@ -28,14 +30,17 @@ materials:
   steel: {E: 210e9, nu: 0.3, rho: 7850, loss_factor: 0.002}
 
 sections:
-  column: {shape: rect_hollow, b: 0.20, h: 0.06, t: 0.006}   # updated (drawing: h 0.06)
-  edge: {shape: rect_hollow, b: 0.05, h: 0.10, t: 0.004}     # updated (drawing: h 0.10)
+  # h of column, edge and cross: the values cases/rig_platform.yaml's update analysis fits to
+  # the rap-test frequencies (drawing values 0.06, 0.10, 0.10 m). They are equivalent depths
+  # that also absorb what the model leaves out (welds, bolted joints, the floor).
+  column: {shape: rect_hollow, b: 0.20, h: 0.05998, t: 0.006}
+  edge: {shape: rect_hollow, b: 0.05, h: 0.09121, t: 0.004}
+  cross: {shape: rect_hollow, b: 0.05, h: 0.09192, t: 0.004}
   flat80: {shape: rectangle, b: 0.01, h: 0.08}
-  cross: {shape: rect_hollow, b: 0.05, h: 0.10, t: 0.004}
   prop: {shape: tube, d: 0.06, t: 0.004}
 
 shell_sections:
-  deck: {thickness: 0.006, material: steel}                 # updated (drawing: 6 mm)
+  deck: {thickness: 0.006, material: steel}
 
 platforms:
   platform:
@@ -50,7 +55,9 @@ platforms:
       - {name: stiffener_pos, y: 0.4, section: flat80, material: steel}
     cross_beams:
       - {name: cross_root, x: 0.0, section: cross, material: steel}
+      - {name: cross_prop, x: 0.6, section: cross, material: steel}
       - {name: cross_mid, x: 1.2, section: cross, material: steel}
+      - {name: cross_pump, x: 1.8, section: cross, material: steel}
       - {name: cross_tip, x: 2.4, section: cross, material: steel}
     root: free
     points:
@@ -111,8 +118,10 @@ mounts:
 
 # The study's three cantilever bars screwed directly into the pump (its Fig. 16): 6 x 6 mm
 # steel, a steel cylinder of about 0.65 kg (47 mm diameter, 47.7 mm long) on the free end,
-# each bar working across its axis along one direction; lengths tuned to 47 Hz on a rigid
-# base (FE bar). The optimise analysis below re-sizes them on the flexible rig.
+# each bar working across its axis along one direction; free length 80.55 mm, the length that
+# tunes the FE bar to 47 Hz on a rigid base (`tune: {frequency_hz: 47}` finds it; the study's
+# formula l = (3EI/k)^(1/3) gives 106 mm, see the bar table of `tmdfe run`). The optimise
+# analysis below re-sizes them on the flexible rig.
 absorbers:
   bar_x:
     type: bar
@@ -120,7 +129,7 @@ absorbers:
     axis: [0, 1, 0]
     y_reference: [1, 0, 0]
     section: {b: 0.006, d: 0.006}
-    tune: {frequency_hz: 47}
+    length: 0.08055
     material: steel
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
   bar_y:
@@ -129,7 +138,7 @@ absorbers:
     axis: [1, 0, 0]
     y_reference: [0, 1, 0]
     section: {b: 0.006, d: 0.006}
-    tune: {frequency_hz: 47}
+    length: 0.08055
     material: steel
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
   bar_z:
@@ -138,7 +147,7 @@ absorbers:
     axis: [-1, 0, 0]
     y_reference: [0, 0, 1]
     section: {b: 0.006, d: 0.006}
-    tune: {frequency_hz: 47}
+    length: 0.08055
     material: steel
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
 
@@ -148,6 +157,18 @@ loads:
 
 analyses:
   - {type: modal, modes: 16}
+  # How the rig's modes move with the mounts, the pump and the absorber bars.
+  - type: sensitivity
+    modes: 12
+    parameters:
+      - {mounts: all, property: k_z}
+      - {mounts: all, property: k_x}
+      - {body: pump, property: mass}
+      - {region: platform.deck, property: thickness}
+      - {section: edge, property: h}
+      - {absorber: bar_x, property: length}
+      - {absorber: bar_x, property: width}
+  # The response to the 47 Hz unbalance with the bars as tuned (direct: exact at every point).
   - type: harmonic
     name: response
     loads: [unbalance_47hz]
@@ -158,3 +179,40 @@ analyses:
     outputs:
       - {at: pump, directions: [x, y, z]}
       - {at: platform.tip, directions: [z]}
+  # The bars re-sized on the flexible rig for the 47 Hz tones, as the study did: free length,
+  # tip-cylinder length (its mass) and a tip dashpot per bar under the space, root-stress and
+  # added-mass limits; each bar's mounting point chosen among three heights by the baseline
+  # response; on a Craig-Bampton model of the platform (checked on the full model); and the
+  # same design done on a rigid frame (the study's assumption) for comparison. A single tone
+  # wants no damping. (The design is narrow-band: RMS over 46/47/48 Hz drops the reductions
+  # to about 10/16/33 %; a larger tip mass widens the band.)
+  - type: optimise
+    name: design
+    loads: [unbalance_47hz]
+    frequency_hz: {tones: [47]}
+    outputs:
+      - {at: pump, directions: [x, y, z]}
+    objective: rms
+    variables:
+      - {absorber: bar_x, parameter: length, lower: 0.06, upper: 0.10}
+      - {absorber: bar_y, parameter: length, lower: 0.06, upper: 0.10}
+      - {absorber: bar_z, parameter: length, lower: 0.06, upper: 0.10}
+      - {absorber: bar_x, parameter: tip_length, lower: 0.03, upper: 0.06}
+      - {absorber: bar_y, parameter: tip_length, lower: 0.03, upper: 0.06}
+      - {absorber: bar_z, parameter: tip_length, lower: 0.03, upper: 0.06}
+      - {absorber: bar_x, parameter: damper, lower: 0.0, upper: 20}
+      - {absorber: bar_y, parameter: damper, lower: 0.0, upper: 20}
+      - {absorber: bar_z, parameter: damper, lower: 0.0, upper: 20}
+    constraints:
+      space: {bar_x: 0.10, bar_y: 0.10, bar_z: 0.10}
+      allowable_stress: 250.0e6
+      safety_factor: 2
+      mass_budget: 2.4
+    method: ipopt
+    reduction: {method: craig_bampton, cutoff_hz: 300}
+    placement:
+      bar_x: [pump.y_high, pump.y_mid, pump.y_low]
+      bar_y: [pump.x_high, pump.x_mid, pump.x_low]
+      bar_z: [pump.back_high, pump.back_mid, pump.back_low]
+    placement_rule: rank
+    compare_rigid: true

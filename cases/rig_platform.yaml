@@ -1,6 +1,6 @@
 # The bare frame of the pump rig (cases/pump_rig.yaml) before the pump is mounted: the
 # study's rap test found 14.8 and 70 Hz vertical and 23.5 Hz along x (seed text, Table 2).
-# `type: update` fits the column depth, the edge-beam depth and the deck thickness (Ipopt
+# `type: update` fits the depths of the columns, edge beams and cross beams (Ipopt
 # least squares on the frequencies, analytic sensitivities) starting from the drawing
 # values below; the updated values are the ones cases/pump_rig.yaml uses (a test checks that
 # they agree). Geometry and assumptions as in cases/pump_rig.yaml.
@@ -32,7 +32,9 @@ platforms:
       - {name: stiffener_pos, y: 0.4, section: flat80, material: steel}
     cross_beams:
       - {name: cross_root, x: 0.0, section: cross, material: steel}
+      - {name: cross_prop, x: 0.6, section: cross, material: steel}
       - {name: cross_mid, x: 1.2, section: cross, material: steel}
+      - {name: cross_pump, x: 1.8, section: cross, material: steel}
       - {name: cross_tip, x: 2.4, section: cross, material: steel}
     root: free
     points:
@@ -60,18 +62,20 @@ supports:
 analyses:
   - {type: modal, modes: 12}
   - type: sensitivity
-    modes: 12
+    modes: 10
     parameters:
       - {section: column, property: h}
       - {section: edge, property: h}
+      - {section: cross, property: h}
+      - {section: flat80, property: h}
       - {region: platform.deck, property: thickness}
-      - {region: platform, property: E}
+      - {section: prop, property: d}
   - type: update
-    modes: 16
+    modes: 12
     parameters:
       - {section: column, property: h, lower: 0.04, upper: 0.12}
       - {section: edge, property: h, lower: 0.06, upper: 0.20}
-      - {region: platform.deck, property: thickness, lower: 0.004, upper: 0.012}
+      - {section: cross, property: h, lower: 0.06, upper: 0.20}
     targets:
       - {frequency_hz: 14.8, direction: z, order: 1}
       - {frequency_hz: 70.0, direction: z, order: 2}

@@ -263,7 +263,8 @@ Matrix baseline_amplitudes(const Case& c, const OptimiseAnalysisDef& d, const De
 
 std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
                                            const OptimiseAnalysisDef& d,
-                                           const std::string& name, const Log& log) {
+                                           const std::string& name, const Log& log,
+                                           bool warm_start) {
   std::vector<OptimiseMethodRun> runs;
   using Method = OptimiseAnalysisDef::Method;
   const std::string n = std::to_string(problem.n_parameters());
@@ -271,6 +272,7 @@ std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
     if (log) log(name + ": Ipopt on " + n + " variables");
     absorber::IpoptOptions opt;
     opt.max_iter = d.max_iterations;
+    opt.warm_start = warm_start;
     runs.push_back({"ipopt", absorber::optimise_ipopt(problem, opt)});
   }
   if (d.method != Method::ipopt) {

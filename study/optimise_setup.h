@@ -70,10 +70,12 @@ double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
                        const std::vector<absorber::Output>& outs);
 
 /// Runs the analysis' method(s) on the problem. Throws NumericalError naming the method and
-/// the binding constraints when one does not succeed.
+/// the binding constraints when one does not succeed. warm_start: the problem's start is a
+/// design found elsewhere (absorber::IpoptOptions::warm_start).
 std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
                                            const OptimiseAnalysisDef& d,
-                                           const std::string& name, const Log& log);
+                                           const std::string& name, const Log& log,
+                                           bool warm_start = false);
 
 /// Channels (before / start / after per output) from amplitude tables.
 std::vector<OptimiseChannel> channels_of(const OptimiseAnalysisDef& d, const Matrix& before,

@@ -101,7 +101,7 @@ Designed design_on(const Case& c, const OptimiseAnalysisDef& d, const detail::De
     out.problem =
         std::make_unique<absorber::DesignProblem>(*st.model, st.objective, st.constraints, x0);
   }
-  out.runs = detail::run_methods(*out.problem, d, name, log);
+  out.runs = detail::run_methods(*out.problem, d, name, log, start != nullptr);
   return out;
 }
 
@@ -166,7 +166,7 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
   // (a local optimiser keeps the better of the two starts).
   std::optional<detail::DesignSetup> rig;
   std::optional<Designed> rd;
-  bool from_rigid = false;
+  bool from_rigid = false, rigid_from_flexible = false;
   if (d.compare_rigid) {
     rig.emplace(detail::make_setup(*cc, d, true));
     rd.emplace(design_on(*cc, d, *rig, false, a.name + " (rigid frame)", log));
@@ -179,6 +179,19 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
       }
     } catch (const NumericalError&) {
       // the first start's design stands
+    }
+    // And the rigid-frame design from the flexible one: both designs are then the better of
+    // the same two starts, so the comparison is not one local optimum against another.
+    try {
+      Designed second =
+          design_on(*cc, d, *rig, false, a.name + " (rigid frame, from the flexible design)", log,
+                    &fd.design());
+      if (second.runs.front().result.objective < rd->runs.front().result.objective) {
+        rd = std::move(second);
+        rigid_from_flexible = true;
+      }
+    } catch (const NumericalError&) {
+      // the rigid frame's first design stands
     }
   }
   run.runs = fd.runs;
@@ -239,6 +252,7 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     cmp.rigid_design = pr;
     cmp.flexible_design = p;
     cmp.flexible_started_from_rigid = from_rigid;
+    cmp.rigid_started_from_flexible = rigid_from_flexible;
     const Matrix yb_rigid = detail::baseline_amplitudes(*cc, d, *rig);
     const Matrix y_rr = amplitudes(*rig->model, pr, rig->objective.response.points,
                                    rig->objective.response.outputs);
@@ -259,7 +273,7 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
       if (problem.epigraph()) x(pr.size()) = problem.objective_at(pr);
       absorber::DesignResult check;
       cmp.rigid_on_flexible_violation = absorber::describe_constraints(problem, x, 1e-6, check);
-      if (cmp.rigid_on_flexible_violation > 0) {
+      if (cmp.rigid_on_flexible_violation > 1e-6) {  // rounding-level excess is not a violation
         cmp.rigid_on_flexible_violated = check.active_constraints;
       }
     }

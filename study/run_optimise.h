@@ -99,6 +99,8 @@ struct RigidComparison {
   /// The flexible-frame design is the better of two starts: the case's values and the
   /// rigid-frame design; true when the latter won.
   bool flexible_started_from_rigid = false;
+  /// The rigid-frame design likewise: from the case's start or from the flexible design.
+  bool rigid_started_from_flexible = false;
   double objective_rigid_on_rigid = 0, objective_rigid_on_flexible = 0,
          objective_flexible_on_flexible = 0;
   /// Largest scaled constraint violation (stress, clearance, ...) of the rigid-frame design

@@ -70,6 +70,7 @@ json rigid_json(const OptimiseRun& run, const RigidComparison& r) {
   }
   return {{"design", design},
           {"flexible_started_from_rigid", r.flexible_started_from_rigid},
+          {"rigid_started_from_flexible", r.rigid_started_from_flexible},
           {"reductions", rows},
           {"objective_rigid_design_on_rigid", r.objective_rigid_on_rigid},
           {"objective_rigid_design_on_flexible", r.objective_rigid_on_flexible},

@@ -1,0 +1,184 @@
+// End-to-end: the flexible-platform rig of issue 7 through the tmdfe executable.
+//  - cases/rig_platform.yaml: the bare frame updated to the study's rap-test frequencies
+//    (14.8, 70 Hz vertical, 23.5 Hz along x) within 1 %, and the updated values are the
+//    ones cases/pump_rig.yaml carries;
+//  - cases/pump_rig.yaml (the default case) on a coarser deck mesh: modes, sensitivities,
+//    the response, the bar design on the Craig–Bampton model with its full-model check,
+//    the placement and the rigid-frame comparison.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "study/case.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::path(::testing::TempDir()) / ("tmdfe_rig_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct CmdRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CmdRun tmdfe(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" +
+                          out.string() + "\" 2>\"" + err.string() + "\"";
+  const int status = std::system(cmd.c_str());
+  CmdRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string case_path(const std::string& name) {
+  return std::string(TMDFE_SOURCE_DIR) + "/cases/" + name;
+}
+
+// One run of each case shared by the tests below.
+class Rig : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const fs::path d = scratch("platform");
+    platform_run_ = new CmdRun(tmdfe("run " + case_path("rig_platform.yaml") + " -o " +
+                                      (d / "out").string(), d));
+    if (platform_run_->code == 0) {
+      platform_ = new nlohmann::json(nlohmann::json::parse(slurp(d / "out" / "results.json")));
+    }
+    // The rig on a coarser deck (0.2 m elements instead of 0.1 m): every analysis as shipped.
+    const fs::path r = scratch("pump");
+    std::string text = slurp(case_path("pump_rig.yaml"));
+    const std::string fine = "element_size: 0.1";
+    const auto at = text.find(fine);
+    if (at != std::string::npos) text.replace(at, fine.size(), "element_size: 0.2");
+    std::ofstream(r / "pump_rig.yaml") << text;
+    rig_run_ = new CmdRun(tmdfe("run " + (r / "pump_rig.yaml").string() + " -o " +
+                                 (r / "out").string(), r));
+    if (rig_run_->code == 0) {
+      rig_ = new nlohmann::json(nlohmann::json::parse(slurp(r / "out" / "results.json")));
+    }
+  }
+  static void TearDownTestSuite() {
+    delete platform_run_;
+    delete platform_;
+    delete rig_run_;
+    delete rig_;
+  }
+  static CmdRun* platform_run_;
+  static nlohmann::json* platform_;
+  static CmdRun* rig_run_;
+  static nlohmann::json* rig_;
+};
+CmdRun* Rig::platform_run_ = nullptr;
+nlohmann::json* Rig::platform_ = nullptr;
+CmdRun* Rig::rig_run_ = nullptr;
+nlohmann::json* Rig::rig_ = nullptr;
+
+TEST_F(Rig, BareFrameIsUpdatedToTheRapTestWithinOnePercent) {
+  ASSERT_EQ(platform_run_->code, 0) << platform_run_->err;
+  const auto& u = (*platform_)["update"];
+  EXPECT_TRUE(u["matched"].get<bool>());
+  ASSERT_EQ(u["targets"].size(), 3u);
+  const double measured[3] = {14.8, 70.0, 23.5};
+  for (int k = 0; k < 3; ++k) {
+    const auto& t = u["targets"][k];
+    EXPECT_EQ(t["measured_hz"].get<double>(), measured[k]);
+    EXPECT_LT(std::abs(t["error_percent"].get<double>()), 1.0) << t.dump();
+    // the drawing values were off by more than the tolerance: the update did something
+    EXPECT_GT(std::abs(t["error_start_percent"].get<double>()), k == 2 ? 0.5 : 5.0);
+    EXPECT_GT(t["tracking_mac"].get<double>(), 0.9);
+  }
+  EXPECT_THAT(platform_run_->out, HasSubstr("matched: every |error| < 1 %"));
+  EXPECT_TRUE(fs::exists(fs::path(::testing::TempDir()) / "tmdfe_rig_platform" / "out" /
+                         "update_updated.yaml"));
+}
+
+TEST_F(Rig, PumpRigCarriesTheUpdatedFrame) {
+  ASSERT_EQ(platform_run_->code, 0) << platform_run_->err;
+  const tmdfe::study::Case rig = tmdfe::study::read_case(case_path("pump_rig.yaml"));
+  const tmdfe::study::Case bare = tmdfe::study::read_case(case_path("rig_platform.yaml"));
+  for (const auto& p : (*platform_)["update"]["parameters"]) {
+    const std::string key = p["case_key"];  // sections.NAME.h
+    ASSERT_EQ(key.rfind("sections.", 0), 0u) << key;
+    const std::string name = key.substr(9, key.size() - 9 - 2);
+    ASSERT_EQ(key.substr(key.size() - 2), ".h");
+    EXPECT_NEAR(rig.sections.at(name).h / p["updated"].get<double>(), 1.0, 2e-4) << name;
+    EXPECT_EQ(bare.sections.at(name).h, p["start"].get<double>());
+  }
+  // Everything else of the frame is the same in both files.
+  ASSERT_EQ(rig.platforms.size(), 1u);
+  const auto& a = rig.platforms[0].second.params;
+  const auto& b = bare.platforms[0].second.params;
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.thickness, b.thickness);
+  EXPECT_EQ(a.cross_beams.size(), b.cross_beams.size());
+  EXPECT_EQ(rig.members.size(), bare.members.size());
+  EXPECT_EQ(rig.sections.at("prop").d, bare.sections.at("prop").d);
+}
+
+TEST_F(Rig, PumpRigRunsEndToEnd) {
+  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
+  const auto& j = *rig_;
+  EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
+  EXPECT_EQ(j["modal"]["modes"].size(), 16u);
+  // The pump on its mounts: the first modes are the pump's rocking, a few Hz.
+  const double f1 = j["modal"]["modes"][0]["frequency_hz"].get<double>();
+  EXPECT_GT(f1, 3.0);
+  EXPECT_LT(f1, 10.0);
+  EXPECT_TRUE(j.contains("sensitivity"));
+  EXPECT_TRUE(j.contains("response"));
+  EXPECT_THAT(rig_run_->out, HasSubstr("normalised sensitivities"));
+}
+
+TEST_F(Rig, DesignOnTheReducedModelIsCheckedOnTheFullOne) {
+  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
+  const auto& d = (*rig_)["design"];
+  const auto& r = d["reduction"];
+  EXPECT_EQ(r["method"], "craig_bampton");
+  EXPECT_LT(r["boundary_dofs"].get<int>() + r["modes"].get<int>(), r["full_dofs"].get<int>() / 5);
+  EXPECT_TRUE(r["frf_within_tolerance"].get<bool>());
+  EXPECT_LT(r["frf_error_percent"].get<double>(), 1.0);
+  // the reduced model's objective at the design is the full model's
+  EXPECT_NEAR(r["objective_reduced"].get<double>() / r["objective_full"].get<double>(), 1.0,
+              1e-2);
+  // the design reduces every output at the tones, and the objective is below the baseline
+  EXPECT_LT(d["objective_after"].get<double>(), d["objective_before"].get<double>());
+  for (const auto& o : d["outputs"]) {
+    EXPECT_GT(o["reduction_percent"].get<double>(), 20.0) << o.dump();
+  }
+  // each bar got one of its candidates
+  EXPECT_EQ(d["placement"]["rule"], "rank");
+  EXPECT_EQ(d["placement"]["chosen"].size(), 3u);
+  // the rigid-frame comparison: the flexible design is at least as good on the flexible model
+  const auto& c = d["rigid_comparison"];
+  EXPECT_LE(c["objective_flexible_design_on_flexible"].get<double>(),
+            c["objective_rigid_design_on_flexible"].get<double>() * (1 + 1e-6));
+  EXPECT_THAT(rig_run_->out, HasSubstr("rigid-frame vs flexible-frame design"));
+}
+
+}  // namespace
