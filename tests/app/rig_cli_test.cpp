@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -32,7 +33,9 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("tmdfe_rig_" + name);
+  // one folder per process: ctest runs each test of this file in its own process, in parallel
+  fs::path d = fs::path(::testing::TempDir()) /
+               ("tmdfe_rig_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -64,6 +67,7 @@ class Rig : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const fs::path d = scratch("platform");
+    platform_dir_ = new fs::path(d);
     platform_run_ = new CmdRun(tmdfe("run " + case_path("rig_platform.yaml") + " -o " +
                                       (d / "out").string(), d));
     if (platform_run_->code == 0) {
@@ -71,6 +75,7 @@ class Rig : public ::testing::Test {
     }
     // The rig on a coarser deck (0.2 m elements instead of 0.1 m): every analysis as shipped.
     const fs::path r = scratch("pump");
+    rig_dir_ = new fs::path(r);
     std::string text = slurp(case_path("pump_rig.yaml"));
     const std::string fine = "element_size: 0.1";
     const auto at = text.find(fine);
@@ -83,16 +88,24 @@ class Rig : public ::testing::Test {
     }
   }
   static void TearDownTestSuite() {
+    fs::remove_all(*platform_dir_);
+    fs::remove_all(*rig_dir_);
+    delete platform_dir_;
+    delete rig_dir_;
     delete platform_run_;
     delete platform_;
     delete rig_run_;
     delete rig_;
   }
+  static fs::path* platform_dir_;
+  static fs::path* rig_dir_;
   static CmdRun* platform_run_;
   static nlohmann::json* platform_;
   static CmdRun* rig_run_;
   static nlohmann::json* rig_;
 };
+fs::path* Rig::platform_dir_ = nullptr;
+fs::path* Rig::rig_dir_ = nullptr;
 CmdRun* Rig::platform_run_ = nullptr;
 nlohmann::json* Rig::platform_ = nullptr;
 CmdRun* Rig::rig_run_ = nullptr;
@@ -113,8 +126,7 @@ TEST_F(Rig, BareFrameIsUpdatedToTheRapTestWithinOnePercent) {
     EXPECT_GT(t["tracking_mac"].get<double>(), 0.9);
   }
   EXPECT_THAT(platform_run_->out, HasSubstr("matched: every |error| < 1 %"));
-  EXPECT_TRUE(fs::exists(fs::path(::testing::TempDir()) / "tmdfe_rig_platform" / "out" /
-                         "update_updated.yaml"));
+  EXPECT_TRUE(fs::exists(*platform_dir_ / "out" / "update_updated.yaml"));
 }
 
 TEST_F(Rig, PumpRigCarriesTheUpdatedFrame) {
