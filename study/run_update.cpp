@@ -1,5 +1,6 @@
 #include "study/run_update.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +95,30 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   run.tolerance_percent = def.tolerance_percent;
 
   const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, def.parameters);
+  // Two parameters writing the same property of the same elements (E of "platform" and of
+  // "platform.cross_tip") cannot be fitted together: the later setter would win.
+  const auto overlap = [](const std::vector<Index>& x, const std::vector<Index>& y) {
+    for (Index i : x) {
+      if (std::find(y.begin(), y.end(), i) != y.end()) return true;
+    }
+    return false;
+  };
+  for (std::size_t j = 1; j < params.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      const ParameterDef& di = def.parameters[i];
+      const ParameterDef& dj = def.parameters[j];
+      if (di.property != dj.property) continue;
+      const fem::ModelParameter& pi = params[i];
+      const fem::ModelParameter& pj = params[j];
+      if (overlap(pi.beams, pj.beams) || overlap(pi.shells, pj.shells) ||
+          overlap(pi.masses, pj.masses) || overlap(pi.springs, pj.springs)) {
+        throw InputError(dj.where, dj.key_path,
+                         pj.name + " sets " + dj.property + " of elements that " + pi.name +
+                             " (parameters[" + std::to_string(i) +
+                             "]) also sets; expected parameters on disjoint elements");
+      }
+    }
+  }
   const Vector start = parameter_values(params);
   std::vector<absorber::UpdatingParameter> fit_params;
   const Index np = static_cast<Index>(params.size());

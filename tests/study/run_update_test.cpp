@@ -310,6 +310,17 @@ TEST_F(UpdatePlatform, MoreParametersThanTargetsIsRefused) {
       HasSubstr("analyses[0].parameters: 2 parameters for 1 targets"));
 }
 
+TEST_F(UpdatePlatform, OverlappingParametersAreRefused) {
+  // E of the whole platform and E of its deck write the same shells
+  EXPECT_THAT(error_of(update_with("      - {region: platform, property: E, lower: 1e11, "
+                                   "upper: 3e11}\n"
+                                   "      - {region: platform.deck, property: E, lower: 1e11, "
+                                   "upper: 3e11}\n",
+                                   kTwoTargets)),
+              HasSubstr("analyses[0].parameters[1]: platform.deck.E sets E of elements that "
+                        "platform.E (parameters[0]) also sets"));
+}
+
 TEST_F(UpdatePlatform, TargetNeedsDirectionOrShape) {
   EXPECT_THAT(error_of(update_with(kThickness, "      - {frequency_hz: 14.8}\n")),
               HasSubstr("analyses[0].targets[0]: a target without direction or shape"));
