@@ -73,7 +73,7 @@ void print_rigid(const study::OptimiseRun& o, const study::RigidComparison& r) {
   }
   std::printf("      objective      %12.4e %15.4e %15.4e\n", r.objective_rigid_on_rigid,
               r.objective_rigid_on_flexible, r.objective_flexible_on_flexible);
-  if (r.rigid_on_flexible_violation > 0) {
+  if (!r.rigid_on_flexible_violated.empty()) {
     std::string names;
     for (const auto& n : r.rigid_on_flexible_violated) names += (names.empty() ? "" : ", ") + n;
     std::printf("      the rigid-frame design violates on the flexible model: %s\n",
