@@ -251,13 +251,28 @@ void print_static(const study::StaticRun& st) {
 void print_harmonic(const study::HarmonicRun& h) {
   std::printf("  %s: %zu frequencies, %s method (%s)\n", h.name.c_str(), h.frequencies_hz.size(),
               h.method.c_str(), h.method_reason.c_str());
-  std::printf("    output                          peak        at Hz      band RMS\n");
+  // |value| at the case's `include` frequencies (e.g. the running speed), up to three
+  std::vector<std::size_t> at;
+  for (double f : h.include_hz) {
+    const auto it = std::find(h.frequencies_hz.begin(), h.frequencies_hz.end(), f);
+    if (it != h.frequencies_hz.end() && at.size() < 3) {
+      at.push_back(static_cast<std::size_t>(it - h.frequencies_hz.begin()));
+    }
+  }
+  std::printf("    output                          peak        at Hz      band RMS");
+  for (std::size_t k : at) std::printf("   at %6.2f Hz", h.frequencies_hz[k]);
+  std::printf("\n");
   for (const auto& ch : h.channels) {
     static const char* kQuantity[] = {"disp", "vel", "acc"};
     const std::string label = ch.point + " " + study::direction_name(ch.direction) + " " +
                               kQuantity[static_cast<int>(ch.quantity)];
     std::printf("    %-28s %11.4e  %9.3f  ", label.c_str(), ch.peak, ch.peak_hz);
-    if (ch.rms_band >= 0) std::printf("%11.4e", ch.rms_band);
+    if (ch.rms_band >= 0) {
+      std::printf("%11.4e", ch.rms_band);
+    } else {
+      std::printf("%11s", "");
+    }
+    for (std::size_t k : at) std::printf("   %12.4e", std::abs(ch.values[k]));
     std::printf("\n");
   }
 }

@@ -224,6 +224,7 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
                                               resonances, h.resonance_points,
                                               std::max(h.modal_damping, 0.01));
   for (double f : h.extra_hz) run.frequencies_hz.push_back(f);
+  run.include_hz = h.extra_hz;
   std::sort(run.frequencies_hz.begin(), run.frequencies_hz.end());
   run.frequencies_hz.erase(std::unique(run.frequencies_hz.begin(), run.frequencies_hz.end()),
                            run.frequencies_hz.end());

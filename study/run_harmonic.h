@@ -40,6 +40,7 @@ struct HarmonicRun {
   double modal_check_error = -1;  ///< max relative error vs direct at check points (auto)
   double spin_hz = 0;
   std::vector<double> frequencies_hz;
+  std::vector<double> include_hz;  ///< the case's `include` frequencies (on the grid exactly)
   std::vector<HarmonicChannel> channels;
   std::vector<OdsShape> ods;
   std::vector<DampedMode> damped_modes;  ///< when modes were computed (modal method or grid)
