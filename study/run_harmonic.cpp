@@ -200,10 +200,11 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
       const fem::Rotor& r = m.model.rotors.front();
       Index axis = 0;
       r.axis.cwiseAbs().maxCoeff(&axis);
-      const int a = 3 + static_cast<int>((axis + 1) % 3), b = 3 + static_cast<int>((axis + 2) % 3);
+      const int rot_a = 3 + static_cast<int>((axis + 1) % 3);
+      const int rot_b = 3 + static_cast<int>((axis + 2) % 3);
       for (Index i = 0; i < s.constraints.n_reduced(); ++i) {
-        if (s.constraints.full_dof(i) == fem::dof_index(r.node, a)) whirl.dof_a = i;
-        if (s.constraints.full_dof(i) == fem::dof_index(r.node, b)) whirl.dof_b = i;
+        if (s.constraints.full_dof(i) == fem::dof_index(r.node, rot_a)) whirl.dof_a = i;
+        if (s.constraints.full_dof(i) == fem::dof_index(r.node, rot_b)) whirl.dof_b = i;
       }
       judge = whirl.dof_a >= 0 && whirl.dof_b >= 0;
     }
