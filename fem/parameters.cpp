@@ -93,49 +93,42 @@ GlobalMatrices parameter_derivative(const Model& model, const ModelParameter& p,
   return d;
 }
 
-ModelParameter youngs_modulus_parameter(const Model& model, const std::vector<Index>& beams,
-                                        const std::vector<Index>& shells, std::string name) {
+namespace {
+/// E or ρ of the listed beams and shells: K (E) or M (ρ) is linear in it.
+ModelParameter material_parameter(const Model& model, const std::vector<Index>& beams,
+                                  const std::vector<Index>& shells, double Material::*field,
+                                  std::string name, const char* unit, const char* what) {
   std::vector<double> v;
-  for (Index i : beams) v.push_back(model.beams[i].material.E);
-  for (Index i : shells) v.push_back(model.shells[i].material.E);
+  for (Index i : beams) v.push_back(model.beams[i].material.*field);
+  for (Index i : shells) v.push_back(model.shells[i].material.*field);
   ModelParameter p;
   p.name = std::move(name);
-  p.unit = "Pa";
-  p.value = common_value(v, p.name, "E");
+  p.unit = unit;
+  p.value = common_value(v, p.name, what);
   p.beams = beams;
   p.shells = shells;
   p.linear = true;
-  p.set = [beams, shells](Model& m, double E) {
-    for (Index i : beams) m.beams[i].material.E = E;
-    for (Index i : shells) m.shells[i].material.E = E;
+  p.set = [beams, shells, field](Model& m, double x) {
+    for (Index i : beams) m.beams[i].material.*field = x;
+    for (Index i : shells) m.shells[i].material.*field = x;
   };
-  p.get = [beams, shells](const Model& m) {
-    return beams.empty() ? m.shells[shells.front()].material.E : m.beams[beams.front()].material.E;
+  p.get = [beams, shells, field](const Model& m) {
+    return beams.empty() ? m.shells[shells.front()].material.*field
+                         : m.beams[beams.front()].material.*field;
   };
   return p;
+}
+}  // namespace
+
+ModelParameter youngs_modulus_parameter(const Model& model, const std::vector<Index>& beams,
+                                        const std::vector<Index>& shells, std::string name) {
+  return material_parameter(model, beams, shells, &Material::E, std::move(name), "Pa", "E");
 }
 
 ModelParameter density_parameter(const Model& model, const std::vector<Index>& beams,
                                  const std::vector<Index>& shells, std::string name) {
-  std::vector<double> v;
-  for (Index i : beams) v.push_back(model.beams[i].material.rho);
-  for (Index i : shells) v.push_back(model.shells[i].material.rho);
-  ModelParameter p;
-  p.name = std::move(name);
-  p.unit = "kg/m^3";
-  p.value = common_value(v, p.name, "densities");
-  p.beams = beams;
-  p.shells = shells;
-  p.linear = true;
-  p.set = [beams, shells](Model& m, double rho) {
-    for (Index i : beams) m.beams[i].material.rho = rho;
-    for (Index i : shells) m.shells[i].material.rho = rho;
-  };
-  p.get = [beams, shells](const Model& m) {
-    return beams.empty() ? m.shells[shells.front()].material.rho
-                         : m.beams[beams.front()].material.rho;
-  };
-  return p;
+  return material_parameter(model, beams, shells, &Material::rho, std::move(name), "kg/m^3",
+                            "densities");
 }
 
 ModelParameter shell_thickness_parameter(const Model& model, const std::vector<Index>& shells,
