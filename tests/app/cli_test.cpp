@@ -1,7 +1,6 @@
 // End-to-end: the tmdfe executable on the shipped cases and on bad inputs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,41 +11,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using tmdfe::test::CmdResult;
+using tmdfe::test::slurp;
+using tmdfe::test::tmdfe;
+fs::path scratch(const std::string& name) { return tmdfe::test::scratch("tmdfe_cli_", name); }
 using ::testing::HasSubstr;
-
-struct CmdResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("tmdfe_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-CmdResult tmdfe(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" +
-                          out.string() + "\" 2>\"" + err.string() + "\"";
-  const int status = std::system(cmd.c_str());
-  CmdResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 std::string case_path(const std::string& name) {
   return std::string(TMDFE_SOURCE_DIR) + "/cases/" + name;
@@ -93,7 +67,8 @@ TEST(Cli, PortalFrameCaseRuns) {
   const auto j = run_case("portal_frame.yaml", dir);
   EXPECT_EQ(j["modal"]["modes"].size(), 15u);
   double sum_x = 0;
-  for (const auto& m : j["modal"]["modes"]) sum_x += m["effective_mass_fraction"]["x"].get<double>();
+  for (const auto& m : j["modal"]["modes"])
+    sum_x += m["effective_mass_fraction"]["x"].get<double>();
   EXPECT_GT(sum_x, 0.5);
   EXPECT_LE(sum_x, 1.0 + 1e-9);
 }
@@ -136,8 +111,8 @@ TEST(Cli, VersionAndHelp) {
 }
 
 /// A bad case: exit code 1, the location in the message, and no output folder at all.
-void expect_rejected(const std::string& name, const std::string& yaml,
-                     const std::string& where, const std::string& what) {
+void expect_rejected(const std::string& name, const std::string& yaml, const std::string& where,
+                     const std::string& what) {
   const auto dir = scratch(name);
   const fs::path file = dir / "case.yaml";
   std::ofstream(file) << yaml;
@@ -158,8 +133,8 @@ const char* kBeam =
 
 TEST(Cli, YamlSyntaxErrorIsRejectedWithLocation) {
   // yaml-cpp notices the unclosed flow sequence at the end of the file (line 6, column 1)
-  expect_rejected("syntax", std::string(kBeam) + "supports: [{nodes: [A], fix: all}\n", "6:1:",
-                  "YAML syntax error");
+  expect_rejected("syntax", std::string(kBeam) + "supports: [{nodes: [A], fix: all}\n",
+                  "6:1:", "YAML syntax error");
 }
 
 TEST(Cli, UnknownKeyIsRejectedWithLocation) {
@@ -171,8 +146,8 @@ TEST(Cli, UnknownKeyIsRejectedWithLocation) {
 
 TEST(Cli, MechanismIsRejectedNamingTheNode) {
   // No support at all: the free beam is a mechanism unless rigid modes are allowed.
-  expect_rejected("mechanism", std::string(kBeam) + "analyses: [{type: modal, modes: 3}]\n",
-                  "", "mechanism");
+  expect_rejected("mechanism", std::string(kBeam) + "analyses: [{type: modal, modes: 3}]\n", "",
+                  "mechanism");
 }
 
 TEST(Cli, FreeStructureRunsWhenRigidModesAreAllowed) {
@@ -191,17 +166,19 @@ TEST(Cli, FinelyMeshedSlenderBeamIsNotAMechanism) {
   // must not be mistaken for a zero-energy mode.
   const auto dir = scratch("fine");
   const fs::path file = dir / "case.yaml";
-  std::ofstream(file) << "materials: {steel: {E: 200e9, nu: 0.3, rho: 7850}}\n"
-                         "sections: {bar: {shape: rectangle, b: 0.006, h: 0.006}}\n"
-                         "nodes: {A: [0, 0, 0], B: [2, 0, 0]}\n"
-                         "members: [{from: A, to: B, section: bar, material: steel, elements: 400}]\n"
-                         "supports: [{nodes: [A], fix: all}]\n"
-                         "analyses: [{type: modal, modes: 4}]\n";
+  std::ofstream(file)
+      << "materials: {steel: {E: 200e9, nu: 0.3, rho: 7850}}\n"
+         "sections: {bar: {shape: rectangle, b: 0.006, h: 0.006}}\n"
+         "nodes: {A: [0, 0, 0], B: [2, 0, 0]}\n"
+         "members: [{from: A, to: B, section: bar, material: steel, elements: 400}]\n"
+         "supports: [{nodes: [A], fix: all}]\n"
+         "analyses: [{type: modal, modes: 4}]\n";
   const CmdResult r = tmdfe("run -q " + file.string() + " -o " + (dir / "out").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   const double I = 0.006 * 0.006 * 0.006 * 0.006 / 12, A = 0.006 * 0.006;
-  const double f1 = 1.8751040687 * 1.8751040687 / (2 * M_PI * 4.0) * std::sqrt(200e9 * I / (7850 * A));
+  const double f1 =
+      1.8751040687 * 1.8751040687 / (2 * M_PI * 4.0) * std::sqrt(200e9 * I / (7850 * A));
   EXPECT_NEAR(j["modal"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-4);
 }
 
@@ -229,10 +206,10 @@ TEST(Cli, PlatformCaseReactionIsTheTotalWeight) {
   // tube 60x4 braces from (0, y, -1) to the edge-beam centroid (1.2, y, -0.06); the pump.
   const double brace = std::hypot(1.2, 1.0 - 0.06);
   const double tube = M_PI / 4 * (0.06 * 0.06 - 0.052 * 0.052);
-  const double mass = kRho * (2.4 * 1.6 * 0.006 + 2 * 2.4 * rhs_area(0.06, 0.12, 0.004) +
-                              2 * 2.4 * 0.08 * 0.01 + 2 * 1.6 * rhs_area(0.05, 0.10, 0.004) +
-                              2 * brace * tube) +
-                      65.0;
+  const double mass =
+      kRho * (2.4 * 1.6 * 0.006 + 2 * 2.4 * rhs_area(0.06, 0.12, 0.004) + 2 * 2.4 * 0.08 * 0.01 +
+              2 * 1.6 * rhs_area(0.05, 0.10, 0.004) + 2 * brace * tube) +
+      65.0;
   EXPECT_NEAR(j["model"]["total_mass"].get<double>() / mass, 1.0, 1e-12);
   const auto& st = j["dead_weight"];
   EXPECT_NEAR(st["applied_resultant"]["force"][2].get<double>() / (-mass * kG), 1.0, 1e-12);
@@ -255,8 +232,8 @@ TEST(Cli, PlatformFrequenciesConvergeWithElementSize) {
   text.replace(size, 18, "element_size: 0.05\n");
   text = text.substr(0, text.find("\nanalyses:")) + "\nanalyses: [{type: modal, modes: 6}]\n";
   std::ofstream(dir / "fine.yaml") << text;
-  const CmdResult r = tmdfe("run -q " + (dir / "fine.yaml").string() + " -o " +
-                                (dir / "fine").string(), dir);
+  const CmdResult r =
+      tmdfe("run -q " + (dir / "fine.yaml").string() + " -o " + (dir / "fine").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto fine = nlohmann::json::parse(slurp(dir / "fine" / "results.json"));
   EXPECT_GT(fine["model"]["shell_elements"].get<int>(), 3 * 450);
@@ -274,8 +251,7 @@ TEST(Cli, GmshPlatformWeightAndPressureResultants) {
   EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
   const double area = 6.0 * 3.0 - 1.0 * 0.8;  // outline minus hatch (platform.geo)
   const double weight = (kRho * 0.05 * area + 65.0) * kG;
-  EXPECT_NEAR(j["dead_weight"]["reaction_resultant"]["force"][2].get<double>() / weight, 1.0,
-              1e-9);
+  EXPECT_NEAR(j["dead_weight"]["reaction_resultant"]["force"][2].get<double>() / weight, 1.0, 1e-9);
   // 2 kPa downward on the deck: the wall carries p·A upward.
   EXPECT_NEAR(j["crowd"]["applied_resultant"]["force"][2].get<double>() / (-2000 * area), 1.0,
               1e-12);
@@ -286,8 +262,8 @@ TEST(Cli, GmshPlatformWeightAndPressureResultants) {
 
 TEST(Cli, StudyAbsorbersCaseTunesTo47HzAndPrintsTable4) {
   const auto dir = scratch("study_absorbers");
-  const CmdResult r = tmdfe("run -q " + case_path("study_absorbers.yaml") + " -o " +
-                                (dir / "out").string(), dir);
+  const CmdResult r =
+      tmdfe("run -q " + case_path("study_absorbers.yaml") + " -o " + (dir / "out").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Table 4 form"));
   EXPECT_THAT(r.out, HasSubstr("nelder_mead  solved"));
@@ -306,8 +282,8 @@ TEST(Cli, StudyAbsorbersCaseTunesTo47HzAndPrintsTable4) {
 
 TEST(Cli, StudyBarsCaseSizesTheBarsWithIpopt) {
   const auto dir = scratch("study_bars");
-  const CmdResult r = tmdfe("run -q " + case_path("study_bars_ipopt.yaml") + " -o " +
-                                (dir / "out").string(), dir);
+  const CmdResult r =
+      tmdfe("run -q " + case_path("study_bars_ipopt.yaml") + " -o " + (dir / "out").string(), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   EXPECT_EQ(j["sizing"]["methods"][0]["method"], "ipopt");

@@ -1,7 +1,6 @@
 // End-to-end: tmdfe simulate, and tmdfe run on the identify/evaluate cases of cases/study_rig.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -10,37 +9,18 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
-struct CmdResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
+using tmdfe::test::CmdResult;
+using tmdfe::test::slurp;
+using tmdfe::test::tmdfe;
 fs::path scratch(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("tmdfe_measure_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return tmdfe::test::scratch("tmdfe_measure_cli_", name);
 }
-
-CmdResult tmdfe(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" + out.string() +
-                          "\" 2>\"" + err.string() + "\"";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using ::testing::HasSubstr;
 
 std::string rig(const std::string& name) {
   return std::string(TMDFE_SOURCE_DIR) + "/cases/study_rig/" + name;

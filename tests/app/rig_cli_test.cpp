@@ -7,8 +7,6 @@
 //    the placement and the rigid-frame comparison.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -18,45 +16,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.h"
 #include "study/case.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using tmdfe::test::CmdResult;
+using tmdfe::test::slurp;
+using tmdfe::test::tmdfe;
+fs::path scratch(const std::string& name) { return tmdfe::test::scratch("tmdfe_rig_", name, true); }
 using ::testing::HasSubstr;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  // one folder per process: ctest runs each test of this file in its own process, in parallel
-  fs::path d = fs::path(::testing::TempDir()) /
-               ("tmdfe_rig_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-struct CmdRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CmdRun tmdfe(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("\"") + TMDFE_EXE + "\" " + args + " >\"" +
-                          out.string() + "\" 2>\"" + err.string() + "\"";
-  const int status = std::system(cmd.c_str());
-  CmdRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 std::string case_path(const std::string& name) {
   return std::string(TMDFE_SOURCE_DIR) + "/cases/" + name;
@@ -68,8 +38,8 @@ class Rig : public ::testing::Test {
   static void SetUpTestSuite() {
     const fs::path d = scratch("platform");
     platform_dir_ = new fs::path(d);
-    platform_run_ = new CmdRun(tmdfe("run " + case_path("rig_platform.yaml") + " -o " +
-                                      (d / "out").string(), d));
+    platform_run_ = new CmdResult(
+        tmdfe("run " + case_path("rig_platform.yaml") + " -o " + (d / "out").string(), d));
     if (platform_run_->code == 0) {
       platform_ = new nlohmann::json(nlohmann::json::parse(slurp(d / "out" / "results.json")));
     }
@@ -81,8 +51,8 @@ class Rig : public ::testing::Test {
     const auto at = text.find(fine);
     if (at != std::string::npos) text.replace(at, fine.size(), "element_size: 0.2");
     std::ofstream(r / "pump_rig.yaml") << text;
-    rig_run_ = new CmdRun(tmdfe("run " + (r / "pump_rig.yaml").string() + " -o " +
-                                 (r / "out").string(), r));
+    rig_run_ = new CmdResult(
+        tmdfe("run " + (r / "pump_rig.yaml").string() + " -o " + (r / "out").string(), r));
     if (rig_run_->code == 0) {
       rig_ = new nlohmann::json(nlohmann::json::parse(slurp(r / "out" / "results.json")));
     }
@@ -99,16 +69,16 @@ class Rig : public ::testing::Test {
   }
   static fs::path* platform_dir_;
   static fs::path* rig_dir_;
-  static CmdRun* platform_run_;
+  static CmdResult* platform_run_;
   static nlohmann::json* platform_;
-  static CmdRun* rig_run_;
+  static CmdResult* rig_run_;
   static nlohmann::json* rig_;
 };
 fs::path* Rig::platform_dir_ = nullptr;
 fs::path* Rig::rig_dir_ = nullptr;
-CmdRun* Rig::platform_run_ = nullptr;
+CmdResult* Rig::platform_run_ = nullptr;
 nlohmann::json* Rig::platform_ = nullptr;
-CmdRun* Rig::rig_run_ = nullptr;
+CmdResult* Rig::rig_run_ = nullptr;
 nlohmann::json* Rig::rig_ = nullptr;
 
 TEST_F(Rig, BareFrameIsUpdatedToTheRapTestWithinOnePercent) {
@@ -176,8 +146,7 @@ TEST_F(Rig, DesignOnTheReducedModelIsCheckedOnTheFullOne) {
   EXPECT_TRUE(r["frf_within_tolerance"].get<bool>());
   EXPECT_LT(r["frf_error_percent"].get<double>(), 1.0);
   // the reduced model's objective at the design is the full model's
-  EXPECT_NEAR(r["objective_reduced"].get<double>() / r["objective_full"].get<double>(), 1.0,
-              1e-2);
+  EXPECT_NEAR(r["objective_reduced"].get<double>() / r["objective_full"].get<double>(), 1.0, 1e-2);
   // the design reduces every output at the tones, and the objective is below the baseline
   EXPECT_LT(d["objective_after"].get<double>(), d["objective_before"].get<double>());
   for (const auto& o : d["outputs"]) {
