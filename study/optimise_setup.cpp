@@ -16,14 +16,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 
-/// Row `full_dof` of T as a dense vector (ℓ of that DOF in reduced coordinates).
-Vector t_row(const SparseMatrix& T, Index full_dof) { return Matrix(T.row(full_dof)).transpose(); }
-
-const BuiltAbsorber& built(const BuiltModel& m, const std::string& name) {
-  for (const BuiltAbsorber& b : m.absorbers)
-    if (b.name == name) return b;
-  throw std::logic_error("absorber '" + name + "' was not built");
-}
 
 absorber::BarParameter bar_parameter(const std::string& p) {
   using P = absorber::BarParameter;
@@ -82,6 +74,14 @@ absorber::WhiteNoiseLoad noise_of(const std::vector<absorber::ResponsePoint>& pt
 }
 
 }  // namespace
+
+Vector t_row(const SparseMatrix& T, Index full_dof) { return Matrix(T.row(full_dof)).transpose(); }
+
+const BuiltAbsorber& built(const BuiltModel& m, const std::string& name) {
+  for (const BuiltAbsorber& b : m.absorbers)
+    if (b.name == name) return b;
+  throw std::logic_error("absorber '" + name + "' was not built");
+}
 
 std::vector<char> structural_nodes(const BuiltModel& m) {
   std::vector<char> s(static_cast<std::size_t>(m.model.mesh.n_nodes()), 0);

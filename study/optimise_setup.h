@@ -15,6 +15,12 @@
 
 namespace tmdfe::study::detail {
 
+/// Row `full_dof` of T as a dense vector (ℓ of that DOF in reduced coordinates).
+Vector t_row(const SparseMatrix& T, Index full_dof);
+
+/// The built absorber of that name (a logic_error when the reader let an unknown one by).
+const BuiltAbsorber& built(const BuiltModel& m, const std::string& name);
+
 /// Per model node: 1 for the structure (case nodes, platform, mesh and member nodes), 0 for
 /// body and absorber nodes.
 std::vector<char> structural_nodes(const BuiltModel& m);

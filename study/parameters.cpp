@@ -536,16 +536,7 @@ fem::Model model_at(const fem::Model& model, const std::vector<fem::ModelParamet
 ParameterSystem system_at(const Case& c, const fem::Model& model, const System& base,
                           const std::vector<fem::ModelParameter>& params, const Vector& values) {
   fem::Model at = model_at(model, params, values);
-  System s{fem::assemble(at), base.constraints, {}, {}, {}, {}, {}, {}, 0.0};
-  s.K = s.constraints.reduce(s.full.K);
-  s.M = s.constraints.reduce(s.full.M);
-  s.C = s.constraints.reduce(s.full.C);
-  if (c.rayleigh.alpha != 0 || c.rayleigh.beta != 0) {
-    s.C += c.rayleigh.alpha * s.M + c.rayleigh.beta * s.K;
-  }
-  s.Kh = s.constraints.reduce(s.full.Kh);
-  s.G = s.constraints.reduce(s.full.G);
-  s.mass = mass_properties(at, s.full, s.constraints, s.M);
+  System s = reduced_system(c, at, base.constraints);
   return ParameterSystem{std::move(at), std::move(s)};
 }
 

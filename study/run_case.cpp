@@ -50,9 +50,8 @@ MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrice
   return p;
 }
 
-System build_system(const Case& c, const BuiltModel& m) {
-  const auto t0 = std::chrono::steady_clock::now();
-  System s{fem::assemble(m.model), fem::Constraints(m.model), {}, {}, {}, {}, {}, {}, 0.0};
+System reduced_system(const Case& c, const fem::Model& model, fem::Constraints constraints) {
+  System s{fem::assemble(model), std::move(constraints), {}, {}, {}, {}, {}, {}, 0.0};
   s.K = s.constraints.reduce(s.full.K);
   s.M = s.constraints.reduce(s.full.M);
   s.C = s.constraints.reduce(s.full.C);
@@ -61,7 +60,13 @@ System build_system(const Case& c, const BuiltModel& m) {
   }
   s.Kh = s.constraints.reduce(s.full.Kh);
   s.G = s.constraints.reduce(s.full.G);
-  s.mass = mass_properties(m.model, s.full, s.constraints, s.M);
+  s.mass = mass_properties(model, s.full, s.constraints, s.M);
+  return s;
+}
+
+System build_system(const Case& c, const BuiltModel& m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  System s = reduced_system(c, m.model, fem::Constraints(m.model));
   if (s.K.rows() == 0) {
     throw InputError(SourceLocation{c.file}, "model", "no free degrees of freedom are left");
   }

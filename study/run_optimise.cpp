@@ -19,14 +19,8 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 
-/// Row `full_dof` of T as a dense vector (ℓ of that DOF in reduced coordinates).
-Vector t_row(const SparseMatrix& T, Index full_dof) { return Matrix(T.row(full_dof)).transpose(); }
-
-const BuiltAbsorber& built(const BuiltModel& m, const std::string& name) {
-  for (const BuiltAbsorber& b : m.absorbers)
-    if (b.name == name) return b;
-  throw std::logic_error("absorber '" + name + "' was not built");
-}
+using detail::built;
+using detail::t_row;
 
 using detail::amplitudes;
 

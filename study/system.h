@@ -36,6 +36,11 @@ MassProperties mass_properties(const fem::Model& model, const fem::GlobalMatrice
 /// analysis does not allow rigid-body modes (names the node and DOF, at its case position).
 System build_system(const Case& c, const BuiltModel& m);
 
+/// The reduced matrices (global Rayleigh damping of the case in C) and mass properties of
+/// `model` under `constraints`: the part of build_system without its checks. Also used to
+/// rebuild the system at other parameter values (study/parameters.h).
+System reduced_system(const Case& c, const fem::Model& model, fem::Constraints constraints);
+
 /// Progress messages go to `log` (may be empty).
 using Log = std::function<void(const std::string&)>;
 
