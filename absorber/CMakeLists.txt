@@ -1,8 +1,21 @@
-# Two libraries, each with its own source list (design_sources.cmake: absorber components,
-# objectives, gradients, Ipopt and NLopt; identification_sources.cmake: force identification).
-add_library(tmdfe_absorber_interface INTERFACE)
-target_link_libraries(tmdfe_absorber_interface INTERFACE tmdfe::solver)
-include(${CMAKE_CURRENT_SOURCE_DIR}/design_sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/identification_sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/bar_sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/updating_sources.cmake OPTIONAL)
+# Absorber design core: lumped absorbers, harmonic/H2 objectives with adjoint gradients,
+# the Ipopt adapter and the NLopt Nelder–Mead baseline, Craig–Bampton design models.
+tmdfe_library(tmdfe_absorber tmdfe::absorber absorber
+  SOURCES design_result.cpp lumped_absorber.cpp adjoint.cpp h2_response.cpp objective.cpp
+          ipopt_problem.cpp nelder_mead.cpp reduced_design.cpp
+  PUBLIC tmdfe::solver
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+# Cantilever-bar absorbers as FE components (bar_absorber.*) and their DesignModel
+# (bar_absorber_design.*).
+tmdfe_library(tmdfe_bar_absorber tmdfe::bar_absorber absorber
+  SOURCES bar_absorber.cpp bar_absorber_design.cpp
+  PUBLIC tmdfe::fem tmdfe::solver)
+# Force identification from measured response spectra.
+tmdfe_library(tmdfe_identification tmdfe::identification absorber
+  SOURCES identification.cpp
+  PUBLIC tmdfe::solver)
+# Model updating: least-squares fit of parameters to measured frequencies (Ipopt).
+tmdfe_library(tmdfe_model_updating tmdfe::model_updating absorber
+  SOURCES model_updating.cpp
+  PUBLIC tmdfe::solver
+  PRIVATE PkgConfig::IPOPT)

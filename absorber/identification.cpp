@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <string>
 
@@ -14,7 +15,7 @@ namespace tmdfe::absorber {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 std::string num(double v) {
   char buf[32];

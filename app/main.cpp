@@ -7,13 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 
 #include "common/error.h"
-#include "study/build_model.h"
-#include "study/case.h"
-#include "study/parameters.h"
-#include "study/run_case.h"
-#include "study/write_results.h"
+#include "study/build/build_model.h"
+#include "study/case/case.h"
+#include "study/build/parameters.h"
+#include "study/analyses/run_case.h"
+#include "study/results/write_results.h"
 #include "print_optimise_variants.h"
 
 namespace {
@@ -83,7 +84,7 @@ void print_measure(const study::RunResults& r) {
     for (const auto& t : id.tones) {
       std::printf("    %-10s %13.4f %12.5g %11.2f\n",
                   study::direction_name(id.directions[static_cast<std::size_t>(t.input)]),
-                  t.frequency_hz, t.amplitude, t.phase * 180.0 / M_PI);
+                  t.frequency_hz, t.amplitude, t.phase * 180.0 / std::numbers::pi);
     }
   }
   for (const auto& ev : r.evaluations) {

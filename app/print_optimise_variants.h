@@ -1,7 +1,7 @@
 #pragma once
 // `tmdfe run` summary lines of the optimise analysis' reduced design loop, placement and
 // rigid-frame comparison.
-#include "study/run_optimise.h"
+#include "study/analyses/optimise/run_optimise.h"
 
 namespace tmdfe {
 

@@ -6,8 +6,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 
-#include "bench/bench_util.h"
+#include "bench_util.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/section.h"
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
   const auto grid = solver::frequency_grid(1.0, f_max, points, false);
   t = now();
   solver::ComplexMatrix Q;
-  for (double f : grid) modal.solve(2 * M_PI * f, 0.0, F, Q);
+  for (double f : grid) modal.solve(2 * std::numbers::pi * f, 0.0, F, Q);
   const double t_modal = now() - t;
 
   t = now();
@@ -110,9 +111,9 @@ int main(int argc, char** argv) {
     const double f = grid[(k * (grid.size() - 1)) / (checks - 1)];
     solver::ComplexMatrix qd, qm;
     const double t0 = now();
-    direct.solve(2 * M_PI * f, 0.0, F, qd);
+    direct.solve(2 * std::numbers::pi * f, 0.0, F, qd);
     t_direct += now() - t0;
-    modal.solve(2 * M_PI * f, 0.0, F, qm);
+    modal.solve(2 * std::numbers::pi * f, 0.0, F, qm);
     worst = std::max(worst, (qm - qd).norm() / qd.norm());
   }
 

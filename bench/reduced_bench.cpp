@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bench_util.h"
-#include "study/optimise_reduction.h"
+#include "study/analyses/optimise/optimise_reduction.h"
 
 using namespace tmdfe;
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "bench/bench_util.h"
+#include "bench_util.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/section.h"

@@ -1,5 +1,4 @@
-add_library(tmdfe_common error.cpp atomic_output.cpp)
-add_library(tmdfe::common ALIAS tmdfe_common)
-target_include_directories(tmdfe_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tmdfe_common PUBLIC Eigen3::Eigen PRIVATE tmdfe_warnings)
+tmdfe_library(tmdfe_common tmdfe::common common
+  SOURCES error.cpp atomic_output.cpp
+  PUBLIC Eigen3::Eigen)
 target_compile_features(tmdfe_common PUBLIC cxx_std_20)

@@ -1,7 +1,9 @@
-add_library(tmdfe_mesh mesh.cpp vtu_writer.cpp)
-add_library(tmdfe::mesh ALIAS tmdfe_mesh)
-target_link_libraries(tmdfe_mesh PUBLIC tmdfe::common PRIVATE tmdfe_warnings)
-# Structured generators (plates, beam lines, cylindrical panels): structured_sources.cmake.
-# Gmsh import, node selection, parametric platform: meshgen_sources.cmake (tmdfe::meshgen).
-include(${CMAKE_CURRENT_SOURCE_DIR}/structured_sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/meshgen_sources.cmake OPTIONAL)
+# Nodes, named sets, the VTU writer and the structured generators (plates, beam lines,
+# cylindrical panels).
+tmdfe_library(tmdfe_mesh tmdfe::mesh mesh
+  SOURCES mesh.cpp vtu_writer.cpp structured.cpp
+  PUBLIC tmdfe::common)
+# Gmsh MSH 4.1 import, node selection and the parametric cantilevered-platform generator.
+tmdfe_library(tmdfe_meshgen tmdfe::meshgen mesh
+  SOURCES gmsh_reader.cpp select.cpp platform.cpp
+  PUBLIC tmdfe::mesh)

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libspectra-dev libmetis-dev libopenblas-dev
   coinor-libipopt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libfftw3-dev libnlopt-cxx-dev libmumps-seq-dev libgtest-dev googletest
+  ccache
 )
 
 missing=()

@@ -1,16 +1,8 @@
-add_library(tmdfe_solver
-  cholmod_solver.cpp cholmod_solver.h
-  cholmod_shift_invert_op.h
-  modal_lanczos.cpp modal_lanczos.h
-  modal_solver.cpp modal_solver.h)
-add_library(tmdfe::solver ALIAS tmdfe_solver)
-target_link_libraries(tmdfe_solver
+# Matrices in, vectors out: factorisations (CHOLMOD, UMFPACK, MUMPS inertia), eigen
+# (Spectra Lanczos, dense), harmonic response, sensitivities, Craig–Bampton.
+tmdfe_library(tmdfe_solver tmdfe::solver solver
+  SOURCES cholmod_solver.cpp modal_lanczos.cpp modal_solver.cpp dense_modal.cpp
+          mumps_inertia.cpp umfpack_solver.cpp harmonic_solver.cpp complex_modes.cpp
+          frequency_grid.cpp modal_sensitivity.cpp craig_bampton.cpp
   PUBLIC tmdfe::common
-  PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra tmdfe_warnings)
-target_sources(tmdfe_solver PRIVATE umfpack_solver.cpp harmonic_solver.cpp complex_modes.cpp frequency_grid.cpp)
-target_link_libraries(tmdfe_solver PRIVATE SuiteSparse::UMFPACK)
-target_sources(tmdfe_solver PRIVATE dense_modal.cpp)
-target_sources(tmdfe_solver PRIVATE mumps_inertia.cpp)
-target_link_libraries(tmdfe_solver PRIVATE MUMPS::dmumps_seq)
-target_sources(tmdfe_solver PRIVATE modal_sensitivity.cpp)
-target_sources(tmdfe_solver PRIVATE craig_bampton.cpp)
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK Spectra::Spectra MUMPS::dmumps_seq)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "solver/cholmod_solver.h"
@@ -68,9 +69,9 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
   const bool band = opts.band_hz_max > 0;
   // A band from 0 Hz includes the rigid-body modes, whose λ come out at rounding level on
   // either side of zero.
-  const double lo = opts.band_hz_min > 0 ? std::pow(2 * M_PI * opts.band_hz_min, 2)
+  const double lo = opts.band_hz_min > 0 ? std::pow(2 * std::numbers::pi * opts.band_hz_min, 2)
                                          : -std::numeric_limits<double>::infinity();
-  const double hi = std::pow(2 * M_PI * opts.band_hz_max, 2);
+  const double hi = std::pow(2 * std::numbers::pi * opts.band_hz_max, 2);
   for (Index i : finite) {
     const double lambda = sigma + 1.0 / es.eigenvalues()(i);
     if (band ? (lambda >= lo && lambda <= hi) : static_cast<int>(pick.size()) < opts.n_modes) {
@@ -94,7 +95,7 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
     if (phi(big) < 0) phi = -phi;
     res.eigenvalues(j) = lambda;
     res.modes.col(j) = phi;
-    res.frequencies_hz(j) = std::copysign(std::sqrt(std::abs(lambda)), lambda) / (2 * M_PI);
+    res.frequencies_hz(j) = std::copysign(std::sqrt(std::abs(lambda)), lambda) / (2 * std::numbers::pi);
     const Vector kphi = K * phi, mphi = M * phi;
     const double scale = std::max(kphi.norm(), std::abs(sigma) * mphi.norm());
     res.relative_residuals(j) = (kphi - lambda * mphi).norm() / scale;

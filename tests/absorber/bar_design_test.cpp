@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "bar_test_helpers.h"
@@ -199,11 +200,11 @@ TEST(BarAbsorberDesign, ExplicitConstraintsAndGradients) {
   double m = 0;
   for (Index j = 0; j < d.n_bars(); ++j) {
     const BarAbsorberSpec s = d.spec_at(p, j);
-    const double area = s.section == BarSectionShape::round ? M_PI * s.diameter * s.diameter / 4
+    const double area = s.section == BarSectionShape::round ? std::numbers::pi * s.diameter * s.diameter / 4
                                                             : s.b * s.d;
     const double tip = s.tip.shape == TipShape::lumped
                            ? s.tip.mass
-                           : s.tip.density * M_PI * s.tip.diameter * s.tip.diameter / 4 *
+                           : s.tip.density * std::numbers::pi * s.tip.diameter * s.tip.diameter / 4 *
                                  s.tip.length;
     m += s.material.rho * area * s.length + tip;
   }

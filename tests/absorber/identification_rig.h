@@ -4,6 +4,7 @@
 /// inertia 2.32, 2.32, 0.73 kg·m²) on four mounts to ground at (±0.15, ±0.15, 0) with
 /// k = (1.0e5, 2.375e5, 2.375e5) N/m and c = (89, 181.25, 169.25) N·s/m each. Sensor points
 /// are rigid-link slaves of the body; constraints eliminate them, leaving the body's 6 DOFs.
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -102,7 +103,7 @@ inline ComplexMatrix synthesise(const Rig& rig, const Matrix& sensors,
   for (std::size_t j = 0; j < frequency_hz.size(); ++j) {
     ComplexMatrix q;
     const Index c = static_cast<Index>(j);
-    direct.solve(2 * M_PI * frequency_hz[j], 0.0, loads.col(c), q);
+    direct.solve(2 * std::numbers::pi * frequency_hz[j], 0.0, loads.col(c), q);
     y.col(c) = sensors.cast<Complex>() * q;
   }
   return y;

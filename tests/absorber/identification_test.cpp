@@ -3,6 +3,7 @@
 // F = D(ω) q route, weights, size and rank errors.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "common/error.h"
 #include "identification_rig.h"
@@ -40,7 +41,7 @@ TEST(Identification, ReceptanceAtCgEqualsSdofClosedForm) {
   const Rig rig = make_rig({});
   const std::vector<ComplexMatrix> h = receptance(rig.sys, rig.reference(), rig.inputs, kLines);
   for (std::size_t j = 0; j < kLines.size(); ++j) {
-    const double w = 2 * M_PI * kLines[j];
+    const double w = 2 * std::numbers::pi * kLines[j];
     const Complex expected = 1.0 / Complex(test::kKx - w * w * test::kMass, w * test::kCx);
     EXPECT_LT(std::abs(h[j](0, 0) - expected), 1e-12 * std::abs(expected)) << kLines[j];
     EXPECT_LT(std::abs(h[j](0, 1)) + std::abs(h[j](0, 4)), 1e-12 * std::abs(expected));
@@ -124,7 +125,7 @@ TEST(Identification, DofLoadsReproduceTheMeasuredResponse) {
   solver::DirectHarmonicSolver direct(rig.sys);
   for (Index j = 0; j < id.n_lines(); ++j) {
     ComplexMatrix q;
-    ASSERT_EQ(direct.solve(2 * M_PI * kLines[static_cast<std::size_t>(j)], 0, loads.col(j), q),
+    ASSERT_EQ(direct.solve(2 * std::numbers::pi * kLines[static_cast<std::size_t>(j)], 0, loads.col(j), q),
               solver::HarmonicStatus::success);
     EXPECT_LT(rel_err(s.cast<Complex>() * q, y.col(j)), 1e-10);
   }

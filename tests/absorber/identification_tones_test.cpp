@@ -2,6 +2,7 @@
 // 10–20 Hz unstable-flow forces, identified from four triaxial sensors; interpolation.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "identification_rig.h"
@@ -17,7 +18,7 @@ TEST(IdentificationTones, UnbalanceTonesStandOutOfBroadbandFlowForces) {
   for (int k = 1; k <= 200; ++k) lines.push_back(0.5 * k);  // 0.5 … 100 Hz
   ComplexMatrix f = ComplexMatrix::Zero(6, 200);
   std::mt19937 gen(7);
-  std::uniform_real_distribution<double> amp(0.2, 0.8), phase(-M_PI, M_PI);
+  std::uniform_real_distribution<double> amp(0.2, 0.8), phase(-std::numbers::pi, std::numbers::pi);
   for (Index j = 0; j < 200; ++j) {
     const double hz = lines[static_cast<std::size_t>(j)];
     if (hz >= 10.0 && hz <= 20.0) {

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "common/error.h"
@@ -44,7 +45,7 @@ struct Chain {
     UpdatingModes out;
     const Vector& lam = es.eigenvalues();
     const Matrix& phi = es.eigenvectors();  // M-normalised
-    out.frequencies_hz = lam.cwiseSqrt() / (2 * M_PI);
+    out.frequencies_hz = lam.cwiseSqrt() / (2 * std::numbers::pi);
     out.dfreq_hz = Matrix::Zero(n(), p.size());
     for (std::size_t i = 0; i < springs.size(); ++i) {
       if (param_of[i] < 0) continue;
@@ -52,7 +53,7 @@ struct Chain {
       for (Index m = 0; m < n(); ++m) {
         // df/dk = dλ/dk / (8π² f)
         const double dlam = phi.col(m).dot(dK * phi.col(m));
-        out.dfreq_hz(m, param_of[i]) += dlam / (8 * M_PI * M_PI * out.frequencies_hz[m]);
+        out.dfreq_hz(m, param_of[i]) += dlam / (8 * std::numbers::pi * std::numbers::pi * out.frequencies_hz[m]);
       }
     }
     out.shapes = phi;
@@ -107,8 +108,8 @@ TEST(ModelUpdatingFixture, ChainMatchesTwoDofClosedForm) {
   const Chain c{{3.0, 3.0}, {{0, -1}, {1, 0}}, {0, 1}, {0, 0}};
   const double k = 1.2e4, m = 3.0;
   const UpdatingModes modes = c.modes(Vector::Constant(2, k));
-  const double f1 = std::sqrt((3 - std::sqrt(5.0)) / 2 * k / m) / (2 * M_PI);
-  const double f2 = std::sqrt((3 + std::sqrt(5.0)) / 2 * k / m) / (2 * M_PI);
+  const double f1 = std::sqrt((3 - std::sqrt(5.0)) / 2 * k / m) / (2 * std::numbers::pi);
+  const double f2 = std::sqrt((3 + std::sqrt(5.0)) / 2 * k / m) / (2 * std::numbers::pi);
   EXPECT_NEAR(modes.frequencies_hz[0] / f1, 1.0, 1e-13);
   EXPECT_NEAR(modes.frequencies_hz[1] / f2, 1.0, 1e-13);
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "cli_helpers.h"
@@ -40,7 +41,7 @@ TEST(Cli, CantileverCaseGivesEulerBernoulliFrequencies) {
   const auto j = run_case("cantilever_beam.yaml", dir);
   // 10 × 20 mm steel, L = 1 m: weak axis f1 = 1.8751² / 2π · √(EI/ρA)
   const double b = 0.010, h = 0.020, E = 210e9, rho = 7850;
-  const double f1 = 1.8751040687 * 1.8751040687 / (2 * M_PI) *
+  const double f1 = 1.8751040687 * 1.8751040687 / (2 * std::numbers::pi) *
                     std::sqrt(E * (h * b * b * b / 12) / (rho * b * h));
   EXPECT_NEAR(j["modal"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-3);
   EXPECT_LT(j["modal"]["modes"][0]["relative_residual"].get<double>(), 1e-8);
@@ -84,7 +85,7 @@ TEST(Cli, PumpOnMountsUnbalanceAmplitudeMatchesTheStudy) {
   const auto k = static_cast<std::size_t>(it - f.begin());
   const double x = h["outputs"][0]["magnitude"][k].get<double>();
   EXPECT_NEAR(x / 5.69e-7, 1.0, 0.005);
-  const double w = 2 * M_PI * 47.0;
+  const double w = 2 * std::numbers::pi * 47.0;
   EXPECT_NEAR(x, 3.0 / std::abs(std::complex<double>(4e5 - 65 * w * w, 356 * w)), 1e-12);
   // y and z are not excited by an x force on this decoupled layout
   EXPECT_LT(h["outputs"][1]["magnitude"][k].get<double>(), 1e-6 * x);
@@ -178,7 +179,7 @@ TEST(Cli, FinelyMeshedSlenderBeamIsNotAMechanism) {
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   const double I = 0.006 * 0.006 * 0.006 * 0.006 / 12, A = 0.006 * 0.006;
   const double f1 =
-      1.8751040687 * 1.8751040687 / (2 * M_PI * 4.0) * std::sqrt(200e9 * I / (7850 * A));
+      1.8751040687 * 1.8751040687 / (2 * std::numbers::pi * 4.0) * std::sqrt(200e9 * I / (7850 * A));
   EXPECT_NEAR(j["modal"]["modes"][0]["frequency_hz"].get<double>() / f1, 1.0, 1e-4);
 }
 
@@ -205,7 +206,7 @@ TEST(Cli, PlatformCaseReactionIsTheTotalWeight) {
   // 120x60x4 and stiffeners 80x10 along 2.4 m; cross beams RHS 100x50x4 along 1.6 m; two
   // tube 60x4 braces from (0, y, -1) to the edge-beam centroid (1.2, y, -0.06); the pump.
   const double brace = std::hypot(1.2, 1.0 - 0.06);
-  const double tube = M_PI / 4 * (0.06 * 0.06 - 0.052 * 0.052);
+  const double tube = std::numbers::pi / 4 * (0.06 * 0.06 - 0.052 * 0.052);
   const double mass =
       kRho * (2.4 * 1.6 * 0.006 + 2 * 2.4 * rhs_area(0.06, 0.12, 0.004) + 2 * 2.4 * 0.08 * 0.01 +
               2 * 1.6 * rhs_area(0.05, 0.10, 0.004) + 2 * brace * tube) +
@@ -270,7 +271,7 @@ TEST(Cli, StudyAbsorbersCaseTunesTo47HzAndPrintsTable4) {
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   const auto& d = j["design"];
   EXPECT_EQ(d["type"], "optimise");
-  const double k_exact = 0.65 * std::pow(2 * M_PI * 47.0, 2);
+  const double k_exact = 0.65 * std::pow(2 * std::numbers::pi * 47.0, 2);
   for (const auto& m : d["methods"]) {
     EXPECT_EQ(m["status"], "solved");
     EXPECT_NEAR(m["design"]["tmd.k_y"].get<double>() / k_exact - 1, 0.0, 1e-6);

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "cli_helpers.h"
-#include "study/case.h"
+#include "study/case/case.h"
 
 namespace {
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace tmdfe::mesh {
 namespace {
@@ -91,7 +92,7 @@ TEST(RectangularPlate, DistortionIsSeededInteriorOnlyAndAreaPreserving) {
 
 TEST(CylindricalPanel, NodesOnRadiusNormalOutwardAreaExactInTheLimit) {
   Mesh m;
-  const double R = 25, L = 50, phi = 40 * M_PI / 180;
+  const double R = 25, L = 50, phi = 40 * std::numbers::pi / 180;
   const auto g = cylindrical_panel(m, R, -25, L, -phi, phi, 8, 16);
   EXPECT_EQ(g.nodes.size(), 9u * 17u);
   for (Index k : g.nodes) EXPECT_NEAR(std::hypot(m.x(k).y(), m.x(k).z()), R, 1e-12);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <numbers>
 
 #include "fem/section.h"
 #include "model_fixtures.h"
@@ -64,8 +65,8 @@ TEST(HarmonicModel, ModalWithAllModesEqualsDirect) {
   solver::ModalHarmonicSolver modal(s.sys, es.eigenvectors(), es.eigenvalues());
   for (double f : {3.0, 11.0, 23.5, 47.0, 120.0, 400.0}) {
     solver::ComplexMatrix qd, qm;
-    ASSERT_EQ(direct.solve(2 * M_PI * f, 0, s.F, qd), solver::HarmonicStatus::success);
-    ASSERT_EQ(modal.solve(2 * M_PI * f, 0, s.F, qm), solver::HarmonicStatus::success);
+    ASSERT_EQ(direct.solve(2 * std::numbers::pi * f, 0, s.F, qd), solver::HarmonicStatus::success);
+    ASSERT_EQ(modal.solve(2 * std::numbers::pi * f, 0, s.F, qm), solver::HarmonicStatus::success);
     EXPECT_LT(rel_error(qm, qd), 1e-6) << f << " Hz";
   }
 }
@@ -77,8 +78,8 @@ double worst_error(const solver::DynamicSystem& sys, const solver::ComplexMatrix
   double worst = 0;
   for (double f = 2.0; f <= 200.0; f += 6.6) {
     solver::ComplexMatrix qd, qm;
-    direct.solve(2 * M_PI * f, 0, F, qd);
-    modal.solve(2 * M_PI * f, 0, F, qm);
+    direct.solve(2 * std::numbers::pi * f, 0, F, qd);
+    modal.solve(2 * std::numbers::pi * f, 0, F, qm);
     worst = std::max(worst, rel_error(qm, qd));
   }
   return worst;
@@ -137,7 +138,7 @@ TEST(HarmonicModel, AugmentedModalBasisHandlesStrongDiscreteDampers) {
 TEST(HarmonicModel, SpinningRotorBodyWhirlsAtTheClosedFormFrequencies) {
   // Body (transverse inertia Jt about x and y, rotor polar Jp about z) on four vertical
   // mounts at (±a, 0, 0), (0, ±a, 0) in its CG plane: tilt stiffness kθ = 2 k a².
-  const double Jt = 0.8, Jp = 0.5, k = 2e5, a = 0.2, spin = 2 * M_PI * 50;
+  const double Jt = 0.8, Jp = 0.5, k = 2e5, a = 0.2, spin = 2 * std::numbers::pi * 50;
   fem::Model m;
   const Index body = m.mesh.add_node(Vec3::Zero(), "rotor");
   m.masses.push_back({body, 20.0, Vec3(Jt, Jt, 0.6).asDiagonal(), Vec3::Zero()});
@@ -161,8 +162,8 @@ TEST(HarmonicModel, SpinningRotorBodyWhirlsAtTheClosedFormFrequencies) {
   w.dof_b = 4;  // ry
   const auto cm = solver::complex_modes(sys, es.eigenvectors(), es.eigenvalues(), spin, &w);
   const double kt = 2 * k * a * a, h = Jp * spin;
-  const double forward = (h + std::sqrt(h * h + 4 * Jt * kt)) / (2 * Jt) / (2 * M_PI);
-  const double backward = (-h + std::sqrt(h * h + 4 * Jt * kt)) / (2 * Jt) / (2 * M_PI);
+  const double forward = (h + std::sqrt(h * h + 4 * Jt * kt)) / (2 * Jt) / (2 * std::numbers::pi);
+  const double backward = (-h + std::sqrt(h * h + 4 * Jt * kt)) / (2 * Jt) / (2 * std::numbers::pi);
   bool found_f = false, found_b = false;
   for (const auto& mode : cm) {
     if (std::abs(mode.frequency_hz / forward - 1) < 1e-9) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <numbers>
 
 #include "fem/mass_element.h"
 #include "fem/section.h"
@@ -57,11 +58,11 @@ TEST(CantileverBeam, FirstFourBendingFrequenciesMatchEulerBernoulliAt20Elements)
   ASSERT_GE(strong.size(), 2u);
   const double rhoA = kSteel.rho * s.A;
   for (int i = 0; i < 4; ++i) {
-    const double f = beta[i] * beta[i] / (2 * M_PI * L * L) * std::sqrt(kSteel.E * s.Iz / rhoA);
+    const double f = beta[i] * beta[i] / (2 * std::numbers::pi * L * L) * std::sqrt(kSteel.E * s.Iz / rhoA);
     EXPECT_NEAR(weak[i] / f, 1.0, 1e-3) << "weak-plane mode " << i + 1;
   }
   for (int i = 0; i < 2; ++i) {
-    const double f = beta[i] * beta[i] / (2 * M_PI * L * L) * std::sqrt(kSteel.E * s.Iy / rhoA);
+    const double f = beta[i] * beta[i] / (2 * std::numbers::pi * L * L) * std::sqrt(kSteel.E * s.Iy / rhoA);
     EXPECT_NEAR(strong[i] / f, 1.0, 1e-3) << "strong-plane mode " << i + 1;
   }
 }
@@ -91,7 +92,7 @@ TEST(FreeFreeBeam, SixZeroModesThenElasticOnes) {
   Reduced r(m);
   auto res = modes(r, 8);
   ASSERT_EQ(res.eigenvalues.size(), 8);
-  const double f1 = 4.730041 * 4.730041 / (2 * M_PI * L * L) *
+  const double f1 = 4.730041 * 4.730041 / (2 * std::numbers::pi * L * L) *
                     std::sqrt(kSteel.E * s.Iz / (kSteel.rho * s.A));
   for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(res.frequencies_hz(i)), 1e-3 * f1) << i;
   // first elastic mode: free-free bending in the weak (x-y) plane
@@ -105,7 +106,7 @@ TEST(NafemsFV2, PinEndedDoubleCrossFrequencies) {
   fem::Model m;
   const Index centre = m.mesh.add_node(Vec3::Zero(), "C");
   for (int arm = 0; arm < 8; ++arm) {
-    const double a = arm * M_PI / 4;
+    const double a = arm * std::numbers::pi / 4;
     const Vec3 dir(std::cos(a), std::sin(a), 0);
     Index prev = centre;
     for (int k = 1; k <= 4; ++k) {
@@ -208,7 +209,7 @@ TEST(TipMassCantilever, FirstRootMatchesExactFrequencyEquation) {
   Reduced r(m);
   auto res = modes(r, 1);
   const double lam = 1.24792;
-  const double f = lam * lam / (2 * M_PI * L * L) * std::sqrt(kSteel.E * s.Iy / (kSteel.rho * s.A));
+  const double f = lam * lam / (2 * std::numbers::pi * L * L) * std::sqrt(kSteel.E * s.Iy / (kSteel.rho * s.A));
   EXPECT_NEAR(res.frequencies_hz(0) / f, 1.0, 2e-4);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Small models built in code for the assembly + constraints + modal solver tests.
 #include <cmath>
+#include <numbers>
 
 #include "fem/assembly.h"
 #include "fem/constraints.h"
@@ -32,6 +33,6 @@ inline void fix_all(fem::Model& m, Index node) {
   for (int c = 0; c < 6; ++c) m.fixed.push_back({node, c});
 }
 
-inline double hz(double lambda) { return std::sqrt(lambda) / (2 * M_PI); }
+inline double hz(double lambda) { return std::sqrt(lambda) / (2 * std::numbers::pi); }
 
 }  // namespace tmdfe::testing

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 
 #include "fem/section.h"
 #include "model_fixtures.h"
@@ -238,11 +239,11 @@ TEST(EigenSensitivity, RigidBodyOnSpringsMatchesClosedForms) {
   // The vertical mode: f = √(4 k_z / m)/2π; ∂f/∂k_z = f/(2 k_z) for k_z of all four mounts,
   // ∂f/∂m = −f/(2m); the yaw mode f = √(4(k_x b² + k_y a²)/I_zz)/2π: ∂f/∂I_zz = −f/(2 I_zz).
   const double kz = 2.4e5, mass = 40.0, Izz = 2.9;
-  const double fz = std::sqrt(4 * kz / mass) / (2 * M_PI);
-  const double fyaw = std::sqrt(4 * (1.0e5 * 0.04 + 1.7e5 * 0.09) / Izz) / (2 * M_PI);
+  const double fz = std::sqrt(4 * kz / mass) / (2 * std::numbers::pi);
+  const double fyaw = std::sqrt(4 * (1.0e5 * 0.04 + 1.7e5 * 0.09) / Izz) / (2 * std::numbers::pi);
   auto mode_near = [&](double f) {
     Index best = 0;
-    (md.lambda.array().sqrt() / (2 * M_PI) - f).abs().minCoeff(&best);
+    (md.lambda.array().sqrt() / (2 * std::numbers::pi) - f).abs().minCoeff(&best);
     return best;
   };
   const Index iz = mode_near(fz), iyaw = mode_near(fyaw);
@@ -250,7 +251,7 @@ TEST(EigenSensitivity, RigidBodyOnSpringsMatchesClosedForms) {
   EXPECT_NEAR(hz(md.lambda(iyaw)), fyaw, 1e-9 * fyaw);
   auto df = [&](const fem::ModelParameter& p, Index i) {
     const solver::EigenSensitivity s = sensitivity(m, p, r, md);
-    return s.dlambda(i) / (8 * M_PI * M_PI * hz(md.lambda(i)));
+    return s.dlambda(i) / (8 * std::numbers::pi * std::numbers::pi * hz(md.lambda(i)));
   };
   const double dk = df(fem::spring_parameter(m, {0, 1, 2, 3}, 2, "k_z"), iz);
   const double dm = df(fem::mass_parameter(m, {0}, "mass"), iz);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "plate_fixtures.h"
 
@@ -31,7 +32,7 @@ Vector lowest_hz(const fem::Model& m, int n) {
 /// λ = ω a² √(ρt/D).
 double lambda_factor(double a, double t, const fem::Material& mat) {
   const double D = mat.E * t * t * t / (12 * (1 - mat.nu * mat.nu));
-  return 2 * M_PI * a * a * std::sqrt(mat.rho * t / D);
+  return 2 * std::numbers::pi * a * a * std::sqrt(mat.rho * t / D);
 }
 
 /// Cantilever square plate, edge x = 0 clamped (all six DOFs).

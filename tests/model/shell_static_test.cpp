@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "fem/beam_element.h"
 #include "fem/loads.h"
@@ -36,7 +37,7 @@ Vector solve_static(const Reduced& r, const Vector& f) {
 /// (ρ t g = 90 with g = 1). Returns the vertical displacement at the free edge's midpoint.
 double scordelis_lo(int n, bool triangles) {
   fem::Model m;
-  const auto g = mesh::cylindrical_panel(m.mesh, 25.0, 0.0, 25.0, 0.0, 40.0 * M_PI / 180.0, n,
+  const auto g = mesh::cylindrical_panel(m.mesh, 25.0, 0.0, 25.0, 0.0, 40.0 * std::numbers::pi / 180.0, n,
                                          n, triangles);
   const fem::Material mat{4.32e8, 0.0, 90.0 / 0.25};
   auto add = [&](std::array<Index, 4> nodes) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <iostream>
+#include <numbers>
 
 #include "common/error.h"
 #include "solver/craig_bampton.h"
@@ -87,7 +88,7 @@ double interface_frf_error(const Problem& p, const CraigBamptonModel& cb, double
   const Index nb = cb.n_boundary();
   Vector err = Vector::Zero(nb), peak = Vector::Zero(nb);
   for (int k = 1; k <= 60; ++k) {
-    const double w = 2 * M_PI * f_max * k / 60.0;
+    const double w = 2 * std::numbers::pi * f_max * k / 60.0;
     ComplexMatrix q, qr;
     EXPECT_EQ(direct.solve(w, 0, F, q), HarmonicStatus::success);
     EXPECT_EQ(reduced.solve(w, 0, Fr, qr), HarmonicStatus::success);
@@ -102,7 +103,7 @@ double interface_frf_error(const Problem& p, const CraigBamptonModel& cb, double
 TEST(CraigBampton, FrfAtTheInterfaceConvergesWithTheCutoff) {
   const Problem p = make_problem();
   const Vector full = dense_eigenvalues(p.sys.K, p.sys.M);
-  const double f6 = std::sqrt(full(5)) / (2 * M_PI);
+  const double f6 = std::sqrt(full(5)) / (2 * std::numbers::pi);
   std::vector<double> errors;
   for (double factor : {1.5, 3.0, 6.0}) {
     CraigBamptonOptions opt;

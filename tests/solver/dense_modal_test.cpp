@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "solver/modal_solver.h"
 #include "test_matrices.h"
@@ -53,7 +54,7 @@ TEST(DenseModes, FreeChainEveryModeIncludingTheRigidOne) {
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
   ASSERT_EQ(r.eigenvalues.size(), n);
   for (Index j = 0; j < n; ++j) {
-    const double exact = 400.0 * std::pow(std::sin(j * M_PI / (2.0 * n)), 2);
+    const double exact = 400.0 * std::pow(std::sin(j * std::numbers::pi / (2.0 * n)), 2);
     EXPECT_NEAR(r.eigenvalues(j), exact, 1e-10 * 400.0) << j;
   }
 }
@@ -64,7 +65,7 @@ TEST(DenseModes, BandFromZeroKeepsTheRigidMode) {
   SparseMatrix M(n, n);
   M.setIdentity();
   ModalOptions band;
-  band.band_hz_max = std::sqrt(400.0) / (2 * M_PI);  // above every mode
+  band.band_hz_max = std::sqrt(400.0) / (2 * std::numbers::pi);  // above every mode
   const ModalResult r = solve_modes(K, M, band);
   ASSERT_EQ(r.status, ModalStatus::success) << r.message;
   EXPECT_EQ(r.eigenvalues.size(), n);
@@ -97,7 +98,7 @@ TEST(DenseModes, MasslessDofsGiveNoInfiniteModesAndBandSelects) {
   Eigen::SelfAdjointEigenSolver<Matrix> es(Kc / 2.0);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.eigenvalues(i) / es.eigenvalues()(i), 1.0, 1e-10);
   ModalOptions band;
-  const double f1 = std::sqrt(es.eigenvalues()(1)) / (2 * M_PI);
+  const double f1 = std::sqrt(es.eigenvalues()(1)) / (2 * std::numbers::pi);
   band.band_hz_min = 0.99 * f1;
   band.band_hz_max = 1.01 * f1;
   const ModalResult b = solve_modes(K, M, band);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <numbers>
 #include <random>
 
 #include "solver/modal_sensitivity.h"
@@ -56,8 +57,8 @@ TEST(ModalSensitivity, SimpleEigenvaluesMatchCentralDifferences) {
     EXPECT_NEAR(s.dlambda(i), fd, 1e-6 * std::abs(fd) + 1e-9 * lam(n - 1)) << "mode " << i;
   }
   // df/dp = dλ/dp / (8π² f)
-  const double f0 = std::sqrt(lam(0)) / (2 * M_PI);
-  EXPECT_NEAR(s.dfreq_hz(0), s.dlambda(0) / (8 * M_PI * M_PI * f0), 1e-12 * std::abs(s.dfreq_hz(0)));
+  const double f0 = std::sqrt(lam(0)) / (2 * std::numbers::pi);
+  EXPECT_NEAR(s.dfreq_hz(0), s.dlambda(0) / (8 * std::numbers::pi * std::numbers::pi * f0), 1e-12 * std::abs(s.dfreq_hz(0)));
 }
 
 TEST(ModalSensitivity, RepeatedEigenvaluesGiveTheBranchSlopes) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 
 #include "measure_fixture.h"
 
@@ -35,12 +36,12 @@ void expect_tones(const IdentifyRun& id, double tone_hz, double rel_tol, double 
     ASSERT_NE(best, nullptr) << "no tone for component " << k;
     std::printf("    component %d: %.5f N (error %+.3f %%), %.4f Hz (error %+.4f bin), %.2f deg\n",
                 k, best->amplitude, 100 * (best->amplitude / kAmplitude[k] - 1), best->frequency_hz,
-                (best->frequency_hz - tone_hz) / kBin, best->phase * 180.0 / M_PI);
+                (best->frequency_hz - tone_hz) / kBin, best->phase * 180.0 / std::numbers::pi);
     EXPECT_NEAR(best->frequency_hz, tone_hz, kBin) << "component " << k;
     EXPECT_NEAR(best->amplitude, kAmplitude[k], rel_tol * kAmplitude[k]) << "component " << k;
     // phase at the record's first sample (the simulated tones start at t = 0)
     if (phase_tol_deg >= 0) {
-      EXPECT_NEAR(best->phase * 180.0 / M_PI, kPhaseDeg[k], phase_tol_deg) << "component " << k;
+      EXPECT_NEAR(best->phase * 180.0 / std::numbers::pi, kPhaseDeg[k], phase_tol_deg) << "component " << k;
     }
   }
 }

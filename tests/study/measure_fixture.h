@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "study/build_model.h"
-#include "study/case.h"
-#include "study/run_case.h"
-#include "study/write_results.h"
+#include "study/build/build_model.h"
+#include "study/case/case.h"
+#include "study/analyses/run_case.h"
+#include "study/results/write_results.h"
 
 namespace tmdfe::study::test {
 

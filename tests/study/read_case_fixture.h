@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "study/case.h"
+#include "study/case/case.h"
 
 namespace tmdfe::study::test {
 

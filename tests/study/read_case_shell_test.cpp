@@ -7,8 +7,8 @@
 #include "fem/assembly.h"
 #include "mesh/platform.h"
 #include "read_case_fixture.h"
-#include "study/build_model.h"
-#include "study/run_harmonic.h"
+#include "study/build/build_model.h"
+#include "study/analyses/run_harmonic.h"
 
 namespace tmdfe::study::test {
 namespace {

@@ -8,10 +8,10 @@
 #include <cmath>
 
 #include "solver/modal_solver.h"
-#include "study/build_model.h"
-#include "study/optimise_placement.h"
-#include "study/optimise_reduction.h"
-#include "study/run_case.h"
+#include "study/build/build_model.h"
+#include "study/analyses/optimise/optimise_placement.h"
+#include "study/analyses/optimise/optimise_reduction.h"
+#include "study/analyses/run_case.h"
 
 namespace tmdfe::study {
 namespace {

@@ -7,9 +7,10 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <numbers>
 
-#include "study/build_model.h"
-#include "study/run_case.h"
+#include "study/build/build_model.h"
+#include "study/analyses/run_case.h"
 
 namespace tmdfe::study {
 namespace {
@@ -57,7 +58,7 @@ OptimiseRun* StudyAbsorbers::run_ = nullptr;
 TEST_F(StudyAbsorbers, SingleToneOptimumTunesEachDirectionTo47HzWithMinimumDamping) {
   // Closed form: for one tone the undamped absorber with k = m ω² cancels the motion of its
   // point; damping only spoils that, so c sits at its lower bound (0.01 N·s/m).
-  const double m = 0.65, w = 2 * M_PI * 47.0, k_exact = m * w * w;
+  const double m = 0.65, w = 2 * std::numbers::pi * 47.0, k_exact = m * w * w;
   ASSERT_EQ(run_->runs.size(), 2u);
   for (const char* d : {"x", "y", "z"}) {
     const double k = design_value(*run_, 0, std::string("tmd.k_") + d);
@@ -218,7 +219,7 @@ TEST(OptimiseSdof, PerDirectionAbsorberMassRidesAlongInTheOtherDirections) {
   const System s = build_system(c, m);
   const RunResults res = run_analyses(c, m, s, {});
   const Vector& f = res.modal[0].result.frequencies_hz;
-  const double fy = std::sqrt(2e5 / 105.0) / (2 * M_PI);
+  const double fy = std::sqrt(2e5 / 105.0) / (2 * std::numbers::pi);
   bool found = false;
   for (Index i = 0; i < f.size(); ++i) found |= std::abs(f(i) / fy - 1) < 1e-9;
   EXPECT_TRUE(found) << f.transpose();
@@ -238,7 +239,7 @@ TEST_F(StudyBars, TunedBarHasTheTargetFeFrequency) {
     ASSERT_TRUE(b.tuning.has_value());
     EXPECT_NEAR(b.fe.bending_y / 47.0 - 1.0, 0.0, 1e-9) << b.name;
     // the study's formula with the tip mass alone: l = (3EI/(M ω²))^(1/3)
-    const double I = 0.006 * std::pow(0.006, 3) / 12.0, w = 2 * M_PI * 47.0;
+    const double I = 0.006 * std::pow(0.006, 3) / 12.0, w = 2 * std::numbers::pi * 47.0;
     EXPECT_NEAR(
         b.tuning->length_formula / std::cbrt(3 * 200e9 * I / (b.estimates.tip_mass * w * w)) - 1.0,
         0.0, 1e-9);

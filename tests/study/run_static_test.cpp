@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "read_case_fixture.h"
-#include "study/run_case.h"
+#include "study/analyses/run_case.h"
 
 namespace tmdfe::study::test {
 namespace {

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "study/build_model.h"
-#include "study/run_case.h"
-#include "study/write_results.h"
+#include "study/build/build_model.h"
+#include "study/analyses/run_case.h"
+#include "study/results/write_results.h"
 
 namespace tmdfe::study {
 namespace {

@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "read_case_fixture.h"
-#include "study/build_model.h"
-#include "study/parameters.h"
-#include "study/run_case.h"
-#include "study/write_results.h"
+#include "study/build/build_model.h"
+#include "study/build/parameters.h"
+#include "study/analyses/run_case.h"
+#include "study/results/write_results.h"
 
 namespace tmdfe::study::test {
 namespace {

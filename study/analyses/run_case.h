@@ -1,0 +1,39 @@
+#pragma once
+/// \file Runs the analyses of a case on its built model. No file output here
+/// (study::write_results does that), so a failed run leaves nothing behind.
+#include <string>
+#include <vector>
+
+#include "study/analyses/run_harmonic.h"
+#include "study/analyses/run_measure.h"
+#include "study/analyses/run_modal.h"
+#include "study/analyses/optimise/run_optimise.h"
+#include "study/analyses/run_sensitivity.h"
+#include "study/analyses/run_static.h"
+#include "study/analyses/run_update.h"
+#include "study/build/system.h"
+
+namespace tmdfe::study {
+
+struct RunResults {
+  std::vector<ModalRun> modal;
+  std::vector<HarmonicRun> harmonic;
+  std::vector<StaticRun> statics;
+  std::vector<SimulateRun> simulations;
+  std::vector<IdentifyRun> identifications;
+  std::vector<EvaluateRun> evaluations;
+  std::vector<OptimiseRun> optimise;
+  std::vector<UpdateRun> updates;
+  std::vector<SensitivityRun> sensitivity;
+  std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
+};
+
+/// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or
+/// InputError (mechanism detected while solving).
+RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, const Log& log);
+
+/// Runs only the simulate analyses (`tmdfe simulate`).
+std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,
+                                         const Log& log);
+
+}  // namespace tmdfe::study

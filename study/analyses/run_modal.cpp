@@ -1,0 +1,77 @@
+#include "study/analyses/run_modal.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace tmdfe::study {
+
+ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log) {
+  // A mode below this frequency (SI: 1e-4 Hz, a period of hours) has no elastic energy to
+  // speak of: a rigid-body or mechanism mode that the LLᵀ check of K let through at rounding
+  // level. (A ratio to a diagonal-based eigenvalue scale would flag the lowest modes of
+  // finely meshed slender structures.)
+  constexpr double kZeroEnergyHz = 1e-4;
+  const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
+  const Matrix Rr = s.constraints.restrict(R);
+  const auto t0 = std::chrono::steady_clock::now();
+  solver::ModalOptions opt;
+  opt.n_modes = a.modal.modes;
+  if (a.modal.band_hz) {
+    opt.band_hz_min = (*a.modal.band_hz)[0];
+    opt.band_hz_max = (*a.modal.band_hz)[1];
+  }
+  if (a.modal.shift_hz) {
+    const double w = 2.0 * std::numbers::pi * *a.modal.shift_hz;
+    opt.shift = w * w;
+  }
+  if (log) {
+    std::ostringstream msg;
+    msg << a.name << ": " << s.K.rows() << " free DOF, ";
+    if (a.modal.band_hz) {
+      msg << "all modes in " << opt.band_hz_min << "–" << opt.band_hz_max << " Hz";
+    } else {
+      msg << "lowest " << opt.n_modes << " modes";
+    }
+    log(msg.str());
+  }
+  ModalRun run;
+  run.name = a.name;
+  run.result = solver::solve_modes(s.K, s.M, opt);
+  const solver::ModalResult& r = run.result;
+  switch (r.status) {
+    case solver::ModalStatus::success: break;
+    case solver::ModalStatus::factorization_failed:
+      if (r.failed_dof >= 0) throw_mechanism(m, s, r.failed_dof, "K − σM is singular");
+      throw NumericalError(a.name + ": " + r.message);
+    case solver::ModalStatus::not_converged:
+      throw NumericalError(a.name + ": eigensolver did not converge: " + r.message);
+    case solver::ModalStatus::missed_modes:
+      throw NumericalError(a.name + ": Sturm check failed: " + r.message);
+  }
+  if (!a.modal.allow_rigid_modes) {
+    for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+      if (std::abs(r.frequencies_hz(i)) < kZeroEnergyHz) {
+        Index dof = 0;
+        r.modes.col(i).cwiseAbs().maxCoeff(&dof);
+        throw_mechanism(m, s, dof,
+                        "mode " + std::to_string(i + 1) + " has zero energy (f ≈ " +
+                            std::to_string(r.frequencies_hz(i)) + " Hz) and moves most");
+      }
+    }
+  }
+  run.modes_full = s.constraints.expand(r.modes);
+  run.participation = solver::participation_factors(r.modes, s.M, Rr);
+  run.effective_mass = run.participation.cwiseAbs2();
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (log) {
+    std::ostringstream msg;
+    msg << a.name << ": " << r.eigenvalues.size() << " modes in " << run.seconds
+        << " s, Sturm check " << r.sturm_count << " = " << r.sturm_expected;
+    log(msg.str());
+  }
+  return run;
+}
+
+}  // namespace tmdfe::study

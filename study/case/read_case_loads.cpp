@@ -1,0 +1,111 @@
+/// \file Reader for the named load sets: force, unbalance and spectrum loads.
+#include <algorithm>
+#include <utility>
+
+#include "study/case/read_case_parts.h"
+
+namespace tmdfe::study::detail {
+
+namespace {
+
+const KeysByType& load_keys() {
+  static const KeysByType keys = {
+      {"force", {"type", "at", "force", "force_phase_deg", "moment", "moment_phase_deg"}},
+      {"unbalance", {"type", "at", "mass_eccentricity", "axis", "phase_deg"}},
+      {"spectrum", {"type", "at", "file"}},
+      {"pressure", {"type", "on", "pressure", "phase_deg"}},
+  };
+  return keys;
+}
+
+/// An amplitude vector and its optional phases (degrees); phases without amplitudes are an
+/// error.
+void read_phasor(const MapField& m, const char* key, const char* phase_key, const char* unit,
+                 Vec3& amplitude, Vec3& phase_deg) {
+  const auto af = m.find(key);
+  const auto pf = m.find(phase_key);
+  if (af) amplitude = vec3(*af, std::string("the ") + key + " [x, y, z]", unit);
+  if (pf) {
+    if (!af) {
+      pf->fail(std::string("given without ") + key + "; expected " + phase_key + " only with " +
+               key + " amplitudes");
+    }
+    phase_deg = vec3(*pf, "the phases [x, y, z]", "deg");
+  }
+}
+
+void read_force(const MapField& m, LoadDef& d) {
+  read_phasor(m, "force", "force_phase_deg", "N", d.force, d.force_phase_deg);
+  read_phasor(m, "moment", "moment_phase_deg", "N*m", d.moment, d.moment_phase_deg);
+  const auto ff = m.find("force"), mf = m.find("moment");
+  if (!ff && !mf) {
+    m.field().fail(
+        "a force load without force or moment; expected force: [Fx, Fy, Fz] (N), "
+        "moment: [Mx, My, Mz] (N*m), or both");
+  }
+  if (d.force.isZero(0) && d.moment.isZero(0)) {
+    (ff ? *ff : *mf)
+        .fail(
+            "all zero; expected at least one non-zero force or moment component (a zero "
+            "load excites nothing)");
+  }
+}
+
+LoadDef read_load(const Field& item, const CaseReader& r) {
+  const MapField m(item,
+                   "a load {type: force | unbalance | spectrum, at: POINT, ...} or "
+                   "{type: pressure, on: REGION, pressure: Pa}");
+  LoadDef d;
+  d.where = item.where();
+  const Field type = m.require("type");
+  const std::string t = text(type, "a load type");
+  const std::vector<std::string> types = {"force", "unbalance", "spectrum", "pressure"};
+  if (std::find(types.begin(), types.end(), t) == types.end()) {
+    type.fail("'" + t + "'; expected one of: force, unbalance, spectrum, pressure." +
+              did_you_mean(t, types));
+  }
+  allow_only_for_type(m, t, load_keys());
+  if (t == "pressure") {
+    d.kind = LoadDef::Kind::pressure;
+    r.names.resolve(m.require("on"), RefUse::shells, d.on);
+    const Field pf = m.require("pressure");
+    d.pressure = number(pf, "Pa");
+    if (d.pressure == 0) {
+      pf.fail("0; expected a non-zero pressure (Pa; a zero load excites nothing)");
+    }
+    if (auto ph = m.find("phase_deg")) d.phase_deg = number(*ph, "deg");
+    return d;
+  }
+  r.names.resolve(m.require("at"), RefUse::load, d.at);
+  if (t == "force") {
+    d.kind = LoadDef::Kind::force;
+    read_force(m, d);
+  } else if (t == "unbalance") {
+    d.kind = LoadDef::Kind::unbalance;
+    d.mass_eccentricity = positive(m.require("mass_eccentricity"), "m*e", "kg*m");
+    d.axis = direction(m.require("axis"), "the spin axis [x, y, z]").normalized();
+    if (auto pf = m.find("phase_deg")) d.phase_deg = number(*pf, "deg");
+  } else {
+    d.kind = LoadDef::Kind::spectrum;
+    read_spectrum(m.require("file"), d);
+  }
+  return d;
+}
+
+}  // namespace
+
+void read_loads(const Field& f, CaseReader& r) {
+  const MapField all(f, "a mapping of load set names to lists of loads", true);
+  for (const auto& e : all.entries()) {
+    check_name(all.key(e), e.key, "load set");
+    const std::vector<Field> items =
+        e.value.items("a list of loads, e.g. [{type: force, at: pump, force: [0, 0, 100]}]");
+    if (items.empty()) e.value.fail("an empty list; expected at least one load");
+    std::vector<LoadDef> loads;
+    for (const Field& item : items) loads.push_back(read_load(item, r));
+    r.c.loads.emplace(e.key, std::move(loads));
+    r.load_set_names.push_back(e.key);
+  }
+}
+
+}  // namespace tmdfe::study::detail

@@ -1,0 +1,73 @@
+#pragma once
+/// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "study/case/case.h"
+#include "study/case/read_case_names.h"
+#include "study/case/read_case_yaml.h"
+
+namespace tmdfe::study::detail {
+
+/// What the readers share: the case being filled and the names defined so far.
+struct CaseReader {
+  Case& c;
+  NameTable names;
+  std::vector<std::string> material_names, section_names, load_set_names;  ///< in file order
+};
+
+void read_materials(const Field& f, CaseReader& r);
+void read_sections(const Field& f, CaseReader& r);
+void read_shell_sections(const Field& f, CaseReader& r);
+void read_platforms(const Field& f, CaseReader& r);
+void read_meshes(const Field& f, CaseReader& r);
+void read_nodes(const Field& f, CaseReader& r);
+void read_bodies(const Field& f, CaseReader& r);
+void read_node_sets(const Field& f, CaseReader& r);
+void read_members(const Field& f, CaseReader& r);
+void read_supports(const Field& f, CaseReader& r);
+void read_point_masses(const Field& f, CaseReader& r);
+void read_mounts(const Field& f, CaseReader& r);
+void read_damping(const Field& f, CaseReader& r);
+void read_loads(const Field& f, CaseReader& r);
+void read_analyses(const Field& f, CaseReader& r);
+void read_measurements(const Field& f, CaseReader& r);
+/// Analyses on measurements (read_case_measure.cpp), called by read_analyses.
+void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& r);
+void read_evaluate(const MapField& m, EvaluateAnalysisDef& d, const CaseReader& r);
+void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& r);
+/// Reads the CSV files of the measurements that identify/evaluate analyses use (after
+/// read_analyses), and the checks that need their sample rates.
+void load_measurement_records(CaseReader& r);
+void read_absorbers(const Field& f, CaseReader& r);
+/// `type: optimise` (read_case_optimise.cpp); the output and load-set readers are shared
+/// with the harmonic analysis.
+void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
+                   const std::function<OutputDef(const Field&, double*)>& read_output,
+                   const std::function<std::vector<std::string>(const Field&)>& read_loads);
+
+/// Whether a parameter list takes `lower`/`upper` bounds.
+enum class ParameterBounds { forbidden, optional, required };
+/// A `parameters:` list (read_case_parameters.cpp): one ParameterDef per item, exactly one
+/// target key each, properties checked against the target, no duplicates.
+std::vector<ParameterDef> read_parameters(const Field& f, const CaseReader& r,
+                                          ParameterBounds bounds);
+/// `type: sensitivity` {modes, parameters, cluster_tolerance}.
+void read_sensitivity(const MapField& m, SensitivityAnalysisDef& d, const CaseReader& r);
+/// `type: update` (read_case_update.cpp) {modes, parameters (bounds required), targets,
+/// tolerance_percent, max_iterations, min_mac}.
+void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r);
+
+/// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
+RayleighDef read_rayleigh(const Field& f);
+
+/// Reads the spectrum CSV named by `f` (relative to the case file's folder) into
+/// d.file, d.table_hz and d.table_values; errors name the CSV's line and column.
+void read_spectrum(const Field& f, LoadDef& d);
+
+/// [Ixx, Iyy, Izz] or a symmetric 3×3 tensor; positive semi-definite, principal moments
+/// satisfying the triangle inequality (kg·m²).
+Mat3 read_inertia(const Field& f);
+
+}  // namespace tmdfe::study::detail

@@ -1,0 +1,502 @@
+#include "study/results/write_results.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "common/atomic_output.h"
+#include "mesh/vtu_writer.h"
+#include "study/results/write_measure.h"
+#include "study/results/write_update.h"
+#include "study/analyses/run_sensitivity.h"
+#include "study/results/write_optimise_variants.h"
+
+namespace tmdfe::study {
+
+namespace {
+
+using nlohmann::json;
+const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+json vec_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+json modal_json(const ModalRun& run, const System& s) {
+  const solver::ModalResult& r = run.result;
+  json modes = json::array();
+  for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+    json eff = json::object(), gamma = json::object(), frac = json::object();
+    for (int d = 0; d < 6; ++d) {
+      gamma[kDirections[d]] = run.participation(i, d);
+      eff[kDirections[d]] = run.effective_mass(i, d);
+      const double ref = s.mass.free_mass(d);
+      frac[kDirections[d]] = ref > 0 ? run.effective_mass(i, d) / ref : 0.0;
+    }
+    modes.push_back({{"index", i + 1},
+                     {"frequency_hz", r.frequencies_hz(i)},
+                     {"eigenvalue", r.eigenvalues(i)},
+                     {"relative_residual", r.relative_residuals(i)},
+                     {"participation_factor", gamma},
+                     {"effective_mass", eff},
+                     {"effective_mass_fraction", frac}});
+  }
+  json sums = json::object(), sum_frac = json::object();
+  for (int d = 0; d < 6; ++d) {
+    const double total = run.effective_mass.rows() ? run.effective_mass.col(d).sum() : 0.0;
+    sums[kDirections[d]] = total;
+    sum_frac[kDirections[d]] = s.mass.free_mass(d) > 0 ? total / s.mass.free_mass(d) : 0.0;
+  }
+  return {{"type", "modal"},
+          {"n_modes", r.eigenvalues.size()},
+          {"modes", modes},
+          {"effective_mass_sum", sums},
+          {"effective_mass_sum_fraction", sum_frac},
+          {"sturm_check",
+           {{"shift", r.sturm_shift},
+            {"eigenvalues_below_shift", r.sturm_count},
+            {"computed_below_shift", r.sturm_expected},
+            {"passed", r.sturm_count == r.sturm_expected}}},
+          {"solver",
+           {{"method", r.method},
+            {"shift", r.shift_used},
+            {"iterations", r.n_iterations},
+            {"factorizations", r.n_factorizations},
+            {"seconds", run.seconds}}}};
+}
+
+void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "mode,frequency_hz,eigenvalue,relative_residual";
+  for (const char* d : kDirections) out << ",effective_mass_" << d;
+  out << '\n';
+  const auto& r = run.result;
+  for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+    out << i + 1 << ',' << r.frequencies_hz(i) << ',' << r.eigenvalues(i) << ','
+        << r.relative_residuals(i);
+    for (int d = 0; d < 6; ++d) out << ',' << run.effective_mass(i, d);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+/// Geometry for ParaView: beams and rigid links as lines, springs as lines (or a vertex
+/// for springs to ground), masses as vertices. cell_data "kind": 0 beam, 1 rigid link,
+/// 2 spring, 3 mass, 4 shell.
+mesh::VtuData model_geometry(const fem::Model& model) {
+  mesh::VtuData v;
+  v.points = model.mesh.coordinates();
+  mesh::VtuArray kind{"kind", 1, {}};
+  auto add = [&](mesh::VtkCell t, std::vector<Index> nodes, double k) {
+    v.cells.push_back({t, std::move(nodes)});
+    kind.values.push_back(k);
+  };
+  for (const auto& b : model.beams) add(mesh::VtkCell::line, {b.n1, b.n2}, 0);
+  for (const auto& l : model.links) add(mesh::VtkCell::line, {l.master, l.slave}, 1);
+  for (const auto& s : model.springs) {
+    if (s.n2 >= 0) add(mesh::VtkCell::line, {s.n1, s.n2}, 2);
+    else add(mesh::VtkCell::vertex, {s.n1}, 2);
+  }
+  for (const auto& p : model.masses) add(mesh::VtkCell::vertex, {p.node}, 3);
+  for (const auto& sh : model.shells) {
+    if (sh.is_triangle()) add(mesh::VtkCell::triangle, {sh.nodes[0], sh.nodes[1], sh.nodes[2]}, 4);
+    else add(mesh::VtkCell::quad, {sh.nodes[0], sh.nodes[1], sh.nodes[2], sh.nodes[3]}, 4);
+  }
+  v.cell_data.push_back(std::move(kind));
+  return v;
+}
+
+void write_modes_vtu(const std::filesystem::path& path, const fem::Model& model,
+                     const ModalRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  const Index n = model.mesh.n_nodes();
+  for (Index i = 0; i < run.modes_full.cols(); ++i) {
+    char label[64];
+    std::snprintf(label, sizeof label, "mode %02d (%.4g Hz)", static_cast<int>(i + 1),
+                  run.result.frequencies_hz(i));
+    mesh::VtuArray u{std::string(label) + " displacement", 3, {}};
+    mesh::VtuArray th{std::string(label) + " rotation", 3, {}};
+    u.values.reserve(3 * n);
+    th.values.reserve(3 * n);
+    for (Index k = 0; k < n; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        u.values.push_back(run.modes_full(fem::dof_index(k, c), i));
+        th.values.push_back(run.modes_full(fem::dof_index(k, 3 + c), i));
+      }
+    }
+    v.point_data.push_back(std::move(u));
+    v.point_data.push_back(std::move(th));
+  }
+  mesh::write_vtu(path, v);
+}
+
+const char* quantity_name(OutputDef::Quantity q) {
+  switch (q) {
+    case OutputDef::Quantity::displacement: return "displacement";
+    case OutputDef::Quantity::velocity: return "velocity";
+    case OutputDef::Quantity::acceleration: return "acceleration";
+  }
+  return "?";
+}
+
+const char* quantity_unit(OutputDef::Quantity q, int direction) {
+  const bool rot = direction >= 3;
+  switch (q) {
+    case OutputDef::Quantity::displacement: return rot ? "rad" : "m";
+    case OutputDef::Quantity::velocity: return rot ? "rad/s" : "m/s";
+    case OutputDef::Quantity::acceleration: return rot ? "rad/s^2" : "m/s^2";
+  }
+  return "?";
+}
+
+std::string channel_label(const HarmonicChannel& ch) {
+  return ch.point + "." + direction_name(ch.direction) + "." + quantity_name(ch.quantity);
+}
+
+json harmonic_json(const HarmonicRun& run) {
+  json channels = json::array();
+  for (const HarmonicChannel& ch : run.channels) {
+    std::vector<double> re, im, mag, ph;
+    for (const Complex& v : ch.values) {
+      re.push_back(v.real());
+      im.push_back(v.imag());
+      mag.push_back(std::abs(v));
+      ph.push_back(std::arg(v) * 180.0 / std::numbers::pi);
+    }
+    json j = {{"point", ch.point},
+              {"direction", direction_name(ch.direction)},
+              {"quantity", quantity_name(ch.quantity)},
+              {"unit", quantity_unit(ch.quantity, ch.direction)},
+              {"peak", {{"frequency_hz", ch.peak_hz}, {"magnitude", ch.peak}}},
+              {"real", re},
+              {"imag", im},
+              {"magnitude", mag},
+              {"phase_deg", ph}};
+    if (ch.rms_band >= 0) j["rms_band"] = ch.rms_band;
+    channels.push_back(j);
+  }
+  json ods = json::array();
+  for (const OdsShape& o : run.ods) ods.push_back(o.frequency_hz);
+  json damped = json::array();
+  for (const DampedMode& d : run.damped_modes) {
+    damped.push_back({{"frequency_hz", d.frequency_hz},
+                      {"damping_ratio", d.damping_ratio},
+                      {"whirl", d.whirl > 0 ? "forward" : d.whirl < 0 ? "backward" : "none"}});
+  }
+  return {{"type", "harmonic"},
+          {"method", run.method},
+          {"method_reason", run.method_reason},
+          {"modes_used", run.modes_used},
+          {"static_correction", run.static_correction},
+          {"augmentation_vectors", run.augmentation_vectors},
+          {"modal_check_error", run.modal_check_error},
+          {"spin_hz", run.spin_hz},
+          {"seconds", run.seconds},
+          {"frequencies_hz", run.frequencies_hz},
+          {"outputs", channels},
+          {"ods_hz", ods},
+          {"damped_modes", damped}};
+}
+
+void write_frf_csv(const std::filesystem::path& path, const HarmonicRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "frequency_hz";
+  for (const auto& ch : run.channels) {
+    const std::string l = channel_label(ch);
+    out << ',' << l << ".magnitude," << l << ".phase_deg," << l << ".real," << l << ".imag";
+  }
+  out << '\n';
+  for (std::size_t k = 0; k < run.frequencies_hz.size(); ++k) {
+    out << run.frequencies_hz[k];
+    for (const auto& ch : run.channels) {
+      const Complex v = ch.values[k];
+      out << ',' << std::abs(v) << ',' << std::arg(v) * 180.0 / std::numbers::pi << ',' << v.real() << ','
+          << v.imag();
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+void write_ods_vtu(const std::filesystem::path& path, const fem::Model& model,
+                   const HarmonicRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  const Index n = model.mesh.n_nodes();
+  for (const OdsShape& o : run.ods) {
+    char label[64];
+    std::snprintf(label, sizeof label, "ODS %.4g Hz", o.frequency_hz);
+    for (int part = 0; part < 2; ++part) {
+      mesh::VtuArray u{std::string(label) + (part ? " imag" : " real") + " displacement", 3, {}};
+      for (Index k = 0; k < n; ++k) {
+        for (int c = 0; c < 3; ++c) {
+          const Complex z = o.u_full(fem::dof_index(k, c));
+          u.values.push_back(part ? z.imag() : z.real());
+        }
+      }
+      v.point_data.push_back(std::move(u));
+    }
+  }
+  mesh::write_vtu(path, v);
+}
+
+json static_json(const StaticRun& run) {
+  json outputs = json::array();
+  for (const StaticOutput& o : run.outputs) {
+    outputs.push_back({{"point", o.point},
+                       {"direction", direction_name(o.direction)},
+                       {"unit", o.direction < 3 ? "m" : "rad"},
+                       {"value", o.value}});
+  }
+  json reactions = json::array();
+  for (const NodeReaction& r : run.reactions) {
+    reactions.push_back({{"node", r.node}, {"kind", r.kind}, {"force", vec_json(r.value.head<3>())},
+                         {"moment", vec_json(r.value.tail<3>())}});
+  }
+  return {{"type", "static"},
+          {"max_displacement", {{"value", run.max_displacement},
+                                {"node", run.max_displacement_node}}},
+          {"outputs", outputs},
+          {"applied_resultant", {{"force", vec_json(run.applied.head<3>())},
+                                 {"moment_about_origin", vec_json(run.applied.tail<3>())}}},
+          {"reaction_resultant", {{"force", vec_json(run.reaction_total.head<3>())},
+                                  {"moment_about_origin", vec_json(run.reaction_total.tail<3>())}}},
+          {"equilibrium_error", run.equilibrium_error},
+          {"reactions", reactions},
+          {"seconds", run.seconds}};
+}
+
+void write_static_csv(const std::filesystem::path& path, const fem::Model& model,
+                      const StaticRun& run) {
+  std::ofstream out(path);
+  out.precision(10);
+  out << "node,x,y,z,ux,uy,uz,rx,ry,rz\n";
+  for (Index k = 0; k < model.mesh.n_nodes(); ++k) {
+    const Vec3& x = model.mesh.x(k);
+    out << model.mesh.node_label(k) << ',' << x(0) << ',' << x(1) << ',' << x(2);
+    for (int c = 0; c < 6; ++c) out << ',' << run.u_full(fem::dof_index(k, c));
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path.string());
+}
+
+void write_static_vtu(const std::filesystem::path& path, const fem::Model& model,
+                      const StaticRun& run) {
+  mesh::VtuData v = model_geometry(model);
+  mesh::VtuArray u{"displacement", 3, {}}, th{"rotation", 3, {}};
+  for (Index k = 0; k < model.mesh.n_nodes(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      u.values.push_back(run.u_full(fem::dof_index(k, c)));
+      th.values.push_back(run.u_full(fem::dof_index(k, 3 + c)));
+    }
+  }
+  v.point_data.push_back(std::move(u));
+  v.point_data.push_back(std::move(th));
+  mesh::write_vtu(path, v);
+}
+
+}  // namespace
+
+json design_result_json(const OptimiseMethodRun& r, const OptimiseRun& run) {
+  const absorber::DesignResult& d = r.result;
+  json history = json::array();
+  for (const auto& h : d.history) {
+    history.push_back({{"iteration", h.iteration},
+                       {"objective", h.objective},
+                       {"constraint_violation", h.constraint_violation}});
+  }
+  json design = json::object(), constraints = json::object();
+  for (std::size_t i = 0; i < run.variables.size(); ++i) {
+    design[run.variables[i]] = d.design(static_cast<Index>(i));
+  }
+  for (std::size_t i = 0; i < run.constraint_names.size() && i < std::size_t(d.constraints.size()); ++i) {
+    constraints[run.constraint_names[i]] = d.constraints(static_cast<Index>(i));
+  }
+  return {{"method", r.method},
+          {"status", absorber::to_string(d.status)},
+          {"message", d.message},
+          {"iterations", d.iterations},
+          {"objective", d.objective},
+          {"objective_evaluations", d.n_objective_evaluations},
+          {"gradient_evaluations", d.n_gradient_evaluations},
+          {"seconds", d.wall_seconds},
+          {"design", design},
+          {"constraints", constraints},
+          {"active_constraints", d.active_constraints},
+          {"active_bounds", d.active_bounds},
+          {"history", history}};
+}
+
+json optimise_json(const OptimiseRun& run) {
+  json methods = json::array();
+  for (const auto& r : run.runs) methods.push_back(design_result_json(r, run));
+  json start = json::object();
+  for (std::size_t i = 0; i < run.variables.size(); ++i) {
+    start[run.variables[i]] = run.start(static_cast<Index>(i));
+  }
+  json channels = json::array();
+  for (const auto& ch : run.channels) {
+    channels.push_back({{"point", ch.point},
+                        {"direction", kDirections[ch.direction]},
+                        {"before", ch.before},
+                        {"start", ch.start},
+                        {"after", ch.after},
+                        {"before_rms", ch.before_rms},
+                        {"after_rms", ch.after_rms},
+                        {"reduction_percent", ch.reduction_percent}});
+  }
+  json table = json::array();
+  for (const auto& t : run.table) {
+    table.push_back({{"absorber", t.absorber},
+                     {"direction", t.direction},
+                     {"mass", t.mass},
+                     {"k", t.k},
+                     {"c", t.c},
+                     {"frequency_hz", t.f_hz},
+                     {"damping_ratio", t.zeta},
+                     {"b", t.b},
+                     {"d", t.d},
+                     {"length_formula", t.length_formula},
+                     {"length_fe", t.length_fe},
+                     {"tuning_error_percent", t.tuning_error_percent},
+                     {"relative_amplitude", t.relative_amplitude},
+                     {"root_stress", t.root_stress}});
+  }
+  json out = {{"type", "optimise"},
+          {"objective", run.objective},
+          {"frequencies_hz", run.frequencies_hz},
+          {"variables", run.variables},
+          {"units", run.units},
+          {"start", start},
+          {"constraint_names", run.constraint_names},
+          {"objective_before", run.objective_before},
+          {"objective_start", run.objective_start},
+          {"objective_after", run.objective_after},
+          {"methods", methods},
+          {"outputs", channels},
+          {"design_table", table},
+          {"added_mass", run.added_mass},
+          {"seconds", run.seconds}};
+  add_optimise_variants_json(run, out);
+  return out;
+}
+
+json bars_json(const std::vector<BarReport>& bars) {
+  json out = json::object();
+  for (const BarReport& b : bars) {
+    json j = {{"length", b.spec.length},
+              {"bar_mass", b.estimates.bar_mass},
+              {"tip_mass", b.estimates.tip_mass},
+              {"k_y", b.estimates.k_y},
+              {"k_z", b.estimates.k_z},
+              {"formula_hz_y", b.estimates.formula_hz_y},
+              {"formula_hz_z", b.estimates.formula_hz_z},
+              {"rayleigh_hz_y", b.estimates.rayleigh_hz_y},
+              {"rayleigh_hz_z", b.estimates.rayleigh_hz_z},
+              {"fe_hz_y", b.fe.bending_y},
+              {"fe_hz_z", b.fe.bending_z},
+              {"fe_torsion_hz", b.fe.torsion},
+              {"fe_axial_hz", b.fe.axial}};
+    if (b.tuning) {
+      j["tuning"] = {{"target_hz", b.tuning->target_hz},
+                     {"plane", b.tuning->plane == 1 ? "y" : "z"},
+                     {"length_formula", b.tuning->length_formula},
+                     {"length_fe", b.tuning->length_fe},
+                     {"tuning_error_percent", b.tuning->tuning_error_percent},
+                     {"length_error_percent", b.tuning->length_error_percent}};
+    }
+    if (b.operating_amplitude > 0) {
+      j["operating_amplitude"] = b.operating_amplitude;
+      j["root_stress_y"] = b.root_stress_y;
+      j["root_stress_z"] = b.root_stress_z;
+    }
+    out[b.name] = j;
+  }
+  return out;
+}
+
+std::string modes_csv_name(const std::string& analysis_name) {
+  return analysis_name == "modal" ? "modes.csv" : analysis_name + "_modes.csv";
+}
+
+std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
+                                                 const System& s, const RunResults& r,
+                                                 const std::filesystem::path& dir) {
+  AtomicOutput out(dir);
+  std::vector<std::string> names;
+  json j;
+  j["tmdfe_version"] = TMDFE_VERSION;
+  j["case"] = c.file;
+  j["title"] = c.title;
+  j["units"] = "SI (m, kg, s, N, rad)";
+  j["model"] = {{"nodes", m.model.mesh.n_nodes()},
+                {"beam_elements", m.model.beams.size()},
+                {"shell_elements", m.model.shells.size()},
+                {"springs", m.model.springs.size()},
+                {"point_masses", m.model.masses.size()},
+                {"rigid_links", m.model.links.size()},
+                {"dofs", s.constraints.n_full()},
+                {"free_dofs", s.constraints.n_reduced()},
+                {"stiffness_nonzeros", s.K.nonZeros()},
+                {"total_mass", s.mass.mass},
+                {"centre_of_mass", vec_json(s.mass.centre)},
+                {"assembly_seconds", s.seconds}};
+  json list = json::array();
+  for (const ModalRun& run : r.modal) {
+    j[run.name] = modal_json(run, s);
+    const std::string csv = modes_csv_name(run.name);
+    const std::string vtu = run.name + ".vtu";
+    j[run.name]["files"] = {{"modes_csv", csv}, {"mode_shapes_vtu", vtu}};
+    list.push_back({{"name", run.name}, {"type", "modal"}});
+    write_modes_csv(out.path(csv), run);
+    write_modes_vtu(out.path(vtu), m.model, run);
+    names.push_back(csv);
+    names.push_back(vtu);
+  }
+  for (const HarmonicRun& run : r.harmonic) {
+    j[run.name] = harmonic_json(run);
+    const std::string csv = run.name + "_frf.csv";
+    write_frf_csv(out.path(csv), run);
+    names.push_back(csv);
+    j[run.name]["files"] = {{"frf_csv", csv}};
+    if (!run.ods.empty()) {
+      const std::string vtu = run.name + "_ods.vtu";
+      write_ods_vtu(out.path(vtu), m.model, run);
+      names.push_back(vtu);
+      j[run.name]["files"]["ods_vtu"] = vtu;
+    }
+    list.push_back({{"name", run.name}, {"type", "harmonic"}});
+  }
+  for (const StaticRun& run : r.statics) {
+    j[run.name] = static_json(run);
+    const std::string csv = run.name + "_displacements.csv";
+    const std::string vtu = run.name + ".vtu";
+    write_static_csv(out.path(csv), m.model, run);
+    write_static_vtu(out.path(vtu), m.model, run);
+    names.push_back(csv);
+    names.push_back(vtu);
+    j[run.name]["files"] = {{"displacements_csv", csv}, {"displacements_vtu", vtu}};
+    list.push_back({{"name", run.name}, {"type", "static"}});
+  }
+  detail::write_measure_results(r, out, j, list, names);
+  for (const OptimiseRun& run : r.optimise) {
+    j[run.name] = optimise_json(run);
+    list.push_back({{"name", run.name}, {"type", "optimise"}});
+  }
+  detail::write_update_results(r, out, j, list, names);
+  detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
+  if (!r.bars.empty()) j["bar_absorbers"] = bars_json(r.bars);
+  j["analyses"] = list;
+  {
+    std::ofstream f(out.path("results.json"));
+    f << j.dump(2) << '\n';
+    if (!f) throw std::runtime_error("error writing results.json");
+  }
+  names.push_back("results.json");
+  out.commit();
+  std::vector<std::filesystem::path> paths;
+  for (const auto& n : names) paths.push_back(dir / n);
+  return paths;
+}
+
+}  // namespace tmdfe::study

@@ -1,0 +1,27 @@
+#pragma once
+/// \file Result files: results.json (docs/results.md), <analysis>_modes.csv (modes.csv for
+/// the analysis named "modal") and <analysis>.vtu with the mode shapes for ParaView.
+/// Everything is staged and moved into the output folder only when all files are written.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "study/analyses/run_case.h"
+
+namespace tmdfe::study {
+
+/// Writes all result files into `dir`; returns the paths written.
+std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
+                                                 const System& s, const RunResults& r,
+                                                 const std::filesystem::path& dir);
+
+/// Writes each simulated record as its measurement's CSV: to the measurement's file, or with
+/// that file name into `dir` when dir is not empty. All records are written to temporary
+/// files first and renamed at the end. Returns the paths written.
+std::vector<std::filesystem::path> write_records(const std::vector<SimulateRun>& runs,
+                                                 const std::filesystem::path& dir);
+
+/// Output file stem of an analysis ("modal" → "modes.csv"; others "<name>_modes.csv").
+std::string modes_csv_name(const std::string& analysis_name);
+
+}  // namespace tmdfe::study
