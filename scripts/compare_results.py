@@ -3,16 +3,19 @@
 
   scripts/compare_results.py run BIN OUTDIR        # tmdfe run each cases/**/*.yaml -> OUTDIR/<case>/
   scripts/compare_results.py compare DIR_A DIR_B   # results.json of each case: text equal,
-                                                   # numbers within --rtol (default 1e-10)
+                                                   # numbers within --rtol (default 1e-10);
+                                                   # the printed summary (stdout) equal
 
 Used for the layout change (issue 12): a restructuring must leave every shipped case's
 results.json unchanged. Timing fields (wall-clock seconds, speed-ups) differ run to run and are
-skipped; everything else must match. Exit 0 when all match, 1 otherwise.
+skipped (in the printed summary too, with the results folder's path); everything else must
+match. Exit 0 when all match, 1 otherwise.
 """
 import argparse
 import json
 import math
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -24,6 +27,13 @@ TIMING_KEYS = {"seconds", "reduction_seconds", "full_seconds", "reduced_seconds"
 
 def is_timing(key):
     return key in TIMING_KEYS or "seconds" in key
+
+
+def normalised_stdout(path, outdir):
+    """The printed summary without what differs run to run: wall times, speed-ups, the folder."""
+    text = path.read_text().replace(str(outdir) + "/", "DIR/")
+    text = re.sub(r"\d[\d.]*(e[+-]?\d+)? s\b", "# s", text)
+    return re.sub(r"\(x[\d.]+\)", "(x#)", text).splitlines()
 
 
 def shipped_cases():
@@ -92,6 +102,14 @@ def compare(dir_a, dir_b, rtol):
         files_b = sorted(p.name for p in (dir_b / name).iterdir())
         if files_a != files_b:
             diffs.append(f"{name}: files {files_a} vs {files_b}")
+        out_a, out_b = dir_a / (name + ".stdout"), dir_b / (name + ".stdout")
+        if out_a.exists() and out_b.exists():
+            la, lb = normalised_stdout(out_a, dir_a / name), normalised_stdout(out_b, dir_b / name)
+            for i, (x, y) in enumerate(zip(la, lb)):
+                if x != y:
+                    diffs.append(f"stdout line {i + 1}: {x!r} vs {y!r}")
+            if len(la) != len(lb):
+                diffs.append(f"stdout: {len(la)} vs {len(lb)} lines")
         print(f"{name}: {'same' if not diffs else f'{len(diffs)} differences'}")
         for d in diffs[:20]:
             print("  " + d)
