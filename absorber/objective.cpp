@@ -109,16 +109,23 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
       objective_(std::move(objective)),
       constraints_(std::move(constraints)),
       algebra_(algebra) {
-  const Index np = model_.n_parameters();
-  TMDFE_ASSERT(start.size() == np);
+  TMDFE_ASSERT(start.size() == model_.n_parameters());
   if (objective_.kind != ObjectiveKind::h2) check_set(objective_.response, "objective.response");
+  set_variables(start);
+  set_constraint_layout();
+  set_typical_magnitudes();
+}
+
+/// Bounds, typical magnitudes, names and the start of p from the model's parameters (the
+/// epigraph variable's slot is filled by set_typical_magnitudes).
+void DesignProblem::set_variables(const Vector& start) {
   const auto& params = model_.parameters();
   const Index nx = n_variables();
   x_lower_.resize(nx);
   x_upper_.resize(nx);
   x_typical_.resize(nx);
   start_.resize(nx);
-  for (Index i = 0; i < np; ++i) {
+  for (Index i = 0; i < n_parameters(); ++i) {
     const ParameterInfo& pi = params[static_cast<size_t>(i)];
     x_lower_[i] = pi.lower;
     x_upper_[i] = pi.upper;
@@ -126,8 +133,10 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     x_names_.push_back(pi.name);
     start_[i] = std::clamp(start[i], pi.lower, pi.upper);
   }
+}
 
-  // Constraint layout.
+/// Constraint rows in order (epigraph, amplitude, explicit), their names and bounds.
+void DesignProblem::set_constraint_layout() {
   if (epigraph()) {
     n_epigraph_ =
         static_cast<Index>(objective_.response.points.size() * objective_.response.outputs.size());
@@ -165,8 +174,12 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     g_lower_[n_epigraph_ + n_amplitude_ + e] = ex[static_cast<size_t>(e)].lower;
     g_upper_[n_epigraph_ + n_amplitude_ + e] = ex[static_cast<size_t>(e)].upper;
   }
+}
 
-  // Typical magnitudes at the start. Epigraph t starts at the start peak (feasible).
+/// Typical magnitudes at the start (see x_typical()); the epigraph t starts at the start peak
+/// (feasible).
+void DesignProblem::set_typical_magnitudes() {
+  const Index np = n_parameters();
   if (epigraph()) {
     start_[np] = 0.0;
     evaluate(start_, false);
@@ -189,6 +202,7 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     const double slope = dj_.cwiseProduct(x_typical_.head(np)).lpNorm<Eigen::Infinity>();
     f_typical_ = slope > 1e-8 * std::abs(j_) ? slope : (j_ != 0 ? std::abs(j_) : 1.0);
   }
+  const Index m = n_constraints();
   g_typical_.resize(m);
   for (Index i = 0; i < m; ++i) {
     if (i < n_epigraph_) {
@@ -287,6 +301,13 @@ Matrix DesignProblem::jac_g(const Vector& x) {
   return dg_;
 }
 
+Vector DesignProblem::complete(const Vector& p) {
+  Vector x = Vector::Zero(n_variables());
+  x.head(n_parameters()) = p;
+  if (epigraph()) x[n_parameters()] = objective_at(p);
+  return x;
+}
+
 double DesignProblem::objective_at(const Vector& p) {
   Vector x = Vector::Zero(n_variables());
   x.head(n_parameters()) = p;
@@ -296,12 +317,8 @@ double DesignProblem::objective_at(const Vector& p) {
 
 double DesignProblem::penalised(const Vector& p, double rho) {
   const double j = objective_at(p);
-  double pen = 0;
-  for (Index i = n_epigraph_; i < n_constraints(); ++i) {
-    const double v = std::max({g_[i] - g_upper_[i], g_lower_[i] - g_[i], 0.0}) / g_typical_[i];
-    pen += v * v;
-  }
-  return j + f_typical_ * rho * pen;
+  // The epigraph rows are eliminated with t; the others are cached at p.
+  return j + f_typical_ * rho * optimise::squared_violation(*this, g_, n_epigraph_);
 }
 
 }  // namespace tmdfe::absorber

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Objectives and constraints of absorber design, and the DesignProblem that poses them
-/// as a smooth nonlinear program for Ipopt (and, by penalty, for Nelder–Mead). All response
+/// as a smooth nonlinear program (an optimise::Problem: for Ipopt and, by penalty, for
+/// Nelder–Mead). All response
 /// functionals are of the harmonic outputs y_kj = ℓ_k(p)ᵀ D(ω_j,p)⁻¹ F_j (adjoint.h) or of
 /// the white-noise mean square (h2_response.h); gradients are exact.
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "absorber/adjoint.h"
 #include "absorber/h2_response.h"
+#include "optimise/problem.h"
 
 namespace tmdfe::absorber {
 
@@ -63,8 +65,8 @@ struct AmplitudeConstraint {
 /// The nonlinear program min f(x) s.t. g_L ≤ g(x) ≤ g_U, x_L ≤ x ≤ x_U, with x = p, or
 /// x = [p, t] for the peak objective (f = t, constraints |y_kj|² − t ≤ 0). Constraints in
 /// order: epigraph (peak), amplitude constraints, the model's explicit constraints. Values
-/// and gradients are cached for the last x. No Ipopt here: ipopt_problem.h adapts it.
-class DesignProblem {
+/// and gradients are cached for the last x. No optimiser here: optimise/ adapts it.
+class DesignProblem : public optimise::Problem {
  public:
   /// start: the initial design p (e.g. Den Hartog's), inside the bounds (clipped otherwise).
   /// Throws InputError for a non-positive amplitude limit or an empty response set.
@@ -73,47 +75,52 @@ class DesignProblem {
                 LinearAlgebra algebra = LinearAlgebra::automatic);
 
   Index n_parameters() const { return model_.n_parameters(); }
-  Index n_variables() const { return n_parameters() + (epigraph() ? 1 : 0); }
-  Index n_constraints() const { return static_cast<Index>(g_names_.size()); }
+  Index n_variables() const override { return n_parameters() + (epigraph() ? 1 : 0); }
+  Index n_constraints() const override { return static_cast<Index>(g_names_.size()); }
   bool epigraph() const { return objective_.kind == ObjectiveKind::peak; }
   const DesignModel& model() const { return model_; }
 
-  const Vector& x_lower() const { return x_lower_; }
-  const Vector& x_upper() const { return x_upper_; }
-  const Vector& g_lower() const { return g_lower_; }
-  const Vector& g_upper() const { return g_upper_; }
+  const Vector& x_lower() const override { return x_lower_; }
+  const Vector& x_upper() const override { return x_upper_; }
+  const Vector& g_lower() const override { return g_lower_; }
+  const Vector& g_upper() const override { return g_upper_; }
   /// Typical magnitudes: x from the model (t: its start value); f: the start peak (epigraph)
   /// or ‖∇f(x₀) ∘ x_typ‖∞ (else |f(x₀)|); g: 1 for amplitude constraints (posed as ratios),
   /// the start peak for epigraph rows, the bound or start magnitude for explicit ones.
-  const Vector& x_typical() const { return x_typical_; }
-  double f_typical() const { return f_typical_; }
-  const Vector& g_typical() const { return g_typical_; }
-  const std::vector<std::string>& variable_names() const { return x_names_; }
-  const std::vector<std::string>& constraint_names() const { return g_names_; }
+  const Vector& x_typical() const override { return x_typical_; }
+  double f_typical() const override { return f_typical_; }
+  const Vector& g_typical() const override { return g_typical_; }
+  const std::vector<std::string>& variable_names() const override { return x_names_; }
+  const std::vector<std::string>& constraint_names() const override { return g_names_; }
   /// x at the start design (t = the start peak for the epigraph form).
-  const Vector& start() const { return start_; }
+  const Vector& start() const override { return start_; }
 
-  double f(const Vector& x);
-  Vector grad_f(const Vector& x);
-  Vector g(const Vector& x);
+  double f(const Vector& x) override;
+  Vector grad_f(const Vector& x) override;
+  Vector g(const Vector& x) override;
   /// Dense Jacobian (n_constraints × n_variables).
-  Matrix jac_g(const Vector& x);
+  Matrix jac_g(const Vector& x) override;
 
-  /// The design part p of x.
-  Vector design(const Vector& x) const { return x.head(n_parameters()); }
+  /// The solution is the design p; t (peak) is auxiliary.
+  Index n_solution_variables() const override { return n_parameters(); }
+  /// x = p, or [p, max_kj |y_kj|²] for the epigraph form.
+  Vector complete(const Vector& p) override;
   /// Penalty form for derivative-free search on p alone: the objective with t eliminated
   /// (peak: max_kj |y_kj|²) plus f_typ·ρ·Σᵢ (violationᵢ / g_typᵢ)² over the non-epigraph
   /// constraints (quadratic exterior penalty; feasible points are not penalised).
-  double penalised(const Vector& p, double rho);
+  double penalised(const Vector& p, double rho) override;
   /// The objective with t eliminated (rms: J, peak: max |y|², h2: J).
-  double objective_at(const Vector& p);
+  double objective_at(const Vector& p) override;
 
   /// Response evaluations without gradient (forward solves only) and with gradient
   /// (forward + adjoint solves, values included).
-  int n_value_evaluations() const { return n_values_; }
-  int n_gradient_evaluations() const { return n_gradients_; }
+  int n_value_evaluations() const override { return n_values_; }
+  int n_gradient_evaluations() const override { return n_gradients_; }
 
  private:
+  void set_variables(const Vector& start);
+  void set_constraint_layout();
+  void set_typical_magnitudes();
   void evaluate(const Vector& x, bool gradient);
 
   const DesignModel& model_;

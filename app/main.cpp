@@ -71,9 +71,9 @@ void print_measure(const study::RunResults& r) {
     int exact = 0, ls = 0, reg = 0;
     double cmax = 0;
     for (const auto& l : id.spectrum.lines) {
-      exact += l.solve == absorber::LineSolve::exact;
-      ls += l.solve == absorber::LineSolve::least_squares;
-      reg += l.solve == absorber::LineSolve::regularised;
+      exact += l.solve == inverse::LineSolve::exact;
+      ls += l.solve == inverse::LineSolve::least_squares;
+      reg += l.solve == inverse::LineSolve::regularised;
       cmax = std::max(cmax, l.condition);
     }
     std::printf("  %s: %d lines from %d channels, method %s (%d exact, %d least squares, %d "
@@ -164,7 +164,7 @@ void print_optimise(const study::OptimiseRun& o) {
               o.objective.c_str(), o.frequencies_hz.size());
   for (const auto& r : o.runs) {
     std::printf("    %-12s %s, %d iterations, %d evaluations, objective %.6e (%.2f s)\n",
-                r.method.c_str(), tmdfe::absorber::to_string(r.result.status),
+                r.method.c_str(), tmdfe::optimise::to_string(r.result.status),
                 r.result.iterations,
                 r.result.n_objective_evaluations + r.result.n_gradient_evaluations,
                 r.result.objective, r.result.wall_seconds);
@@ -204,7 +204,7 @@ void print_optimise(const study::OptimiseRun& o) {
 }
 
 void print_update(const study::UpdateRun& u) {
-  const absorber::UpdatingResult& r = u.result;
+  const inverse::UpdatingResult& r = u.result;
   std::printf("  %s: model updating, %s, %d iterations, %d model evaluations (%.2f s)\n",
               u.name.c_str(), r.status.c_str(), r.iterations, r.n_evaluations, u.seconds);
   std::printf("    parameter                        start       updated   change %%  unit\n");

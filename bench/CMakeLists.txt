@@ -3,7 +3,7 @@ target_link_libraries(modal_bench PRIVATE tmdfe::fem tmdfe::solver tmdfe_warning
 add_executable(harmonic_bench harmonic_bench.cpp)
 target_link_libraries(harmonic_bench PRIVATE tmdfe::fem tmdfe::solver tmdfe_warnings)
 add_executable(absorber_bench absorber_bench.cpp)
-target_link_libraries(absorber_bench PRIVATE tmdfe::absorber tmdfe_warnings)
+target_link_libraries(absorber_bench PRIVATE tmdfe::absorber tmdfe::optimise tmdfe_warnings)
 add_executable(shell_bench shell_bench.cpp)
 target_link_libraries(shell_bench PRIVATE tmdfe::fem tmdfe::meshgen tmdfe::solver tmdfe_warnings)
 add_executable(reduced_bench reduced_bench.cpp)

@@ -12,12 +12,13 @@
 #include <string>
 
 #include "absorber/classical_tuning.h"
-#include "absorber/ipopt_problem.h"
+#include "optimise/ipopt_adapter.h"
 #include "absorber/lumped_absorber.h"
-#include "absorber/nelder_mead.h"
+#include "optimise/nelder_mead.h"
 
 using namespace tmdfe;
 using namespace tmdfe::absorber;
+using namespace tmdfe::optimise;
 
 namespace {
 
@@ -109,10 +110,10 @@ int main(int argc, char** argv) {
   IpoptOptions io;
   if (std::getenv("TMDFE_IPOPT_PRINT"))
     io.print_level = std::atoi(std::getenv("TMDFE_IPOPT_PRINT"));
-  const DesignResult ip = optimise_ipopt(p_ip, io);
+  const DesignResult ip = solve_ipopt(p_ip, io);
   print("Ipopt", ip, p_ip);
   DesignProblem p_nm(design, obj, {}, design.initial_design());
-  const DesignResult nm = optimise_nelder_mead(p_nm);
+  const DesignResult nm = solve_nelder_mead(p_nm);
   print("Nelder-Mead", nm, p_nm);
   if (ip.ok() && nm.ok()) {
     std::printf("\nrelative objective difference %.2e; wall-time ratio NM/Ipopt %.1f\n",

@@ -5,5 +5,5 @@ tmdfe_library(tmdfe_study_analyses tmdfe::study_analyses study/analyses
           absorber_design.cpp
           optimise/run_optimise.cpp optimise/optimise_setup.cpp optimise/optimise_reduction.cpp
           optimise/optimise_placement.cpp
-  PUBLIC tmdfe::study_build tmdfe::solver tmdfe::signal tmdfe::absorber tmdfe::identification
-         tmdfe::model_updating)
+  PUBLIC tmdfe::study_build tmdfe::solver tmdfe::signal tmdfe::optimise tmdfe::absorber
+         tmdfe::inverse)

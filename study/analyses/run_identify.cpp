@@ -1,5 +1,5 @@
 /// \file `type: identify`: measured record → flat-top amplitude spectra → receptance of the
-/// model at the sensor rows → absorber::identify per line → dominant tones.
+/// model at the sensor rows → inverse::identify per line → dominant tones.
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -15,11 +15,11 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 using solver::ComplexMatrix;
 
-absorber::Regularisation regularisation(const std::string& method) {
-  if (method == "l_curve") return absorber::Regularisation::l_curve;
-  if (method == "none") return absorber::Regularisation::none;
-  if (method == "fixed") return absorber::Regularisation::fixed;
-  return absorber::Regularisation::gcv;
+inverse::Regularisation regularisation(const std::string& method) {
+  if (method == "l_curve") return inverse::Regularisation::l_curve;
+  if (method == "none") return inverse::Regularisation::none;
+  if (method == "fixed") return inverse::Regularisation::fixed;
+  return inverse::Regularisation::gcv;
 }
 
 /// (iω)^k for a channel quantity (k = 0 displacement, 1 velocity, 2 acceleration).
@@ -69,7 +69,7 @@ IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& 
   const Matrix S = sensor_rows(meas.channels, m, s);
   const Matrix B = unit_load_shapes(resolve_node(m, d.at), d.directions, m, s);
   solver::DynamicSystem sys{s.K, s.M, s.C, s.Kh, SparseMatrix()};
-  std::vector<ComplexMatrix> H = absorber::receptance(sys, S, B, freqs);
+  std::vector<ComplexMatrix> H = inverse::receptance(sys, S, B, freqs);
   ComplexMatrix Y(run.n_channels, static_cast<Index>(lines.size()));
   for (std::size_t j = 0; j < lines.size(); ++j) {
     const double omega = kTwoPi * freqs[j];
@@ -80,7 +80,7 @@ IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& 
     Y.col(static_cast<Index>(j)) = spec.values.row(lines[j]).transpose();
   }
 
-  absorber::IdentificationOptions opt;
+  inverse::IdentificationOptions opt;
   opt.method = regularisation(d.method);
   opt.lambda = d.lambda;
   if (!d.noise.empty()) {
@@ -90,18 +90,18 @@ IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& 
       opt.channel_weights(i) = sigma > 0 ? 1.0 / sigma : 1.0;
     }
   }
-  run.spectrum = absorber::identify(freqs, H, Y, opt);
+  run.spectrum = inverse::identify(freqs, H, Y, opt);
 
   // Tones: peak lines of |f|, refined between lines. The identified forces cannot be refined
   // on their own: dividing by H(f) line by line bends the window's shape across its main
   // lobe (a biased offset, ~0.5° of phase here). The responses do have the exact flat-top
   // shape, so the channel that sees the tone most is refined (signal::refine_peak) and its
   // correction factor Â(f_tone)/Â_k applied to the force on the peak line k.
-  absorber::ToneOptions topt;
+  inverse::ToneOptions topt;
   topt.threshold = d.tone_threshold;
   topt.relative_threshold = d.tone_relative_threshold;
-  run.tones = absorber::dominant_tones(run.spectrum, topt);
-  for (absorber::Tone& t : run.tones) {
+  run.tones = inverse::dominant_tones(run.spectrum, topt);
+  for (inverse::Tone& t : run.tones) {
     const Index k = lines[static_cast<std::size_t>(t.line)];
     if (k <= 1 || k + 1 >= spec.n_lines() - 1) continue;  // refine_peak needs both neighbours
     Index ch = 0;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "absorber/identification.h"
+#include "inverse/identification.h"
 #include "signal/spectrum.h"
 #include "signal/time_history.h"
 #include "study/build/system.h"
@@ -30,11 +30,11 @@ struct IdentifyRun {
   std::string method;           ///< gcv | l_curve | none | fixed
   Index n_channels = 0;
   double line_spacing_hz = 0;       ///< fs/N of the record
-  absorber::LoadSpectrum spectrum;  ///< inputs × lines, flat-top amplitude spectra (N, N·m)
+  inverse::LoadSpectrum spectrum;  ///< inputs × lines, flat-top amplitude spectra (N, N·m)
   /// Dominant tones per input, refined between lines with the flat-top kernel on the
   /// strongest response channel (signal::refine_peak): frequency (Hz), amplitude (N or N·m),
   /// phase (rad).
-  std::vector<absorber::Tone> tones;
+  std::vector<inverse::Tone> tones;
   double seconds = 0;
 };
 

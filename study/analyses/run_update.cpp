@@ -72,8 +72,8 @@ std::string target_label(const UpdateAnalysisDef::Target& t) {
 
 /// The pool mode that is the `order`-th (1-based) whose largest translational effective-mass
 /// fraction is along `direction`; mode_data holds those fractions (pool × 3).
-absorber::PairingRule direction_rule(int direction, int order) {
-  return [direction, order](const absorber::UpdatingModes& m) {
+inverse::PairingRule direction_rule(int direction, int order) {
+  return [direction, order](const inverse::UpdatingModes& m) {
     int seen = 0;
     for (Index i = 0; i < m.mode_data.rows(); ++i) {
       Index d = 0;
@@ -120,7 +120,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
     }
   }
   const Vector start = parameter_values(params);
-  std::vector<absorber::UpdatingParameter> fit_params;
+  std::vector<inverse::UpdatingParameter> fit_params;
   const Index np = static_cast<Index>(params.size());
   run.lower.resize(np);
   run.upper.resize(np);
@@ -146,13 +146,13 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   // Measured points: one row per distinct (node, direction) over all shapes.
   std::vector<Index> sensor_dofs;
   std::map<Index, Index> row_of;
-  std::vector<absorber::UpdatingTarget> targets;
+  std::vector<inverse::UpdatingTarget> targets;
   const Index nt = static_cast<Index>(def.targets.size());
   run.measured_hz.resize(nt);
   run.weights.resize(nt);
   for (Index j = 0; j < nt; ++j) {
     const UpdateAnalysisDef::Target& t = def.targets[j];
-    absorber::UpdatingTarget u;
+    inverse::UpdatingTarget u;
     u.name = a.name + ".targets[" + std::to_string(j) + "] (" + num(t.frequency_hz, "%.6g") +
              " Hz, " + target_label(t) + ")";
     u.frequency_hz = t.frequency_hz;
@@ -177,10 +177,10 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   }
 
   int calls = 0;
-  const absorber::UpdatingModel model = [&](const Vector& p) {
+  const inverse::UpdatingModel model = [&](const Vector& p) {
     const ParameterSystem ps = system_at(c, m.model, s, params, p);
     const ParameterModes pm = modes_and_sensitivities(ps.model, ps.system, params, p, def.modes);
-    absorber::UpdatingModes u;
+    inverse::UpdatingModes u;
     u.frequencies_hz = pm.freq_hz;
     u.dfreq_hz = pm.dfreq_hz;
     u.tracking = pm.modes;
@@ -201,7 +201,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
     return u;
   };
 
-  absorber::UpdatingOptions opt;
+  inverse::UpdatingOptions opt;
   opt.max_iterations = def.max_iterations;
   opt.min_mac = def.min_mac;
   if (log) {
@@ -209,7 +209,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
         " frequencies (" + std::to_string(def.modes) + " modes per evaluation)");
   }
   try {
-    run.result = absorber::update_parameters(model, fit_params, targets, opt);
+    run.result = inverse::update_parameters(model, fit_params, targets, opt);
   } catch (const NumericalError& e) {
     throw NumericalError(a.name + ": " + e.what());
   }
@@ -230,7 +230,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
 }
 
 std::string update_snippet(const UpdateRun& run, const std::string& case_file) {
-  const absorber::UpdatingResult& r = run.result;
+  const inverse::UpdatingResult& r = run.result;
   std::ostringstream o;
   o << "# Updated parameters from analysis '" << run.name << "' of " << case_file << "\n";
   o << "# " << r.status << " after " << r.iterations << " iterations; ";

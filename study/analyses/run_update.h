@@ -1,6 +1,6 @@
 #pragma once
 /// \file `type: update` analyses: model parameters fitted by Ipopt least squares
-/// (absorber/model_updating.h) so that the case's modes match measured frequencies. Each
+/// (inverse/model_updating.h) so that the case's modes match measured frequencies. Each
 /// evaluation rebuilds the system at p (study/parameters.h: the case's model with the
 /// parameters set, assembled, reduced with the case's constraints), solves the lowest `modes`
 /// modes and their sensitivities. Targets pair by dominant direction and order, or by MAC with
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "absorber/model_updating.h"
+#include "inverse/model_updating.h"
 #include "study/build/system.h"
 
 namespace tmdfe::study {
@@ -23,7 +23,7 @@ struct UpdateRun {
   Vector lower, upper;
   std::vector<std::string> targets;  ///< "z #1", "x #2", "shape (4 values)"
   Vector measured_hz, weights;
-  absorber::UpdatingResult result;
+  inverse::UpdatingResult result;
   double tolerance_percent = 1;
   bool matched = false;          ///< every |error| < tolerance_percent
   std::vector<Index> unmatched;  ///< targets at or above the tolerance
@@ -33,7 +33,7 @@ struct UpdateRun {
 
 /// Runs one update analysis. Throws InputError at a parameter whose value in the case lies
 /// outside its bounds (before any solve), NumericalError (prefixed with the analysis name)
-/// when the fit fails (absorber::update_parameters). Not matching within the tolerance is a
+/// when the fit fails (inverse::update_parameters). Not matching within the tolerance is a
 /// result (matched = false, unmatched listed), not an error.
 UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                      const Log& log);

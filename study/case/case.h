@@ -267,7 +267,7 @@ struct MeasurementDef {
   std::optional<Record> record;
 };
 
-/// `type: identify`: forces at a point recovered from a measurement (absorber/identification.h).
+/// `type: identify`: forces at a point recovered from a measurement (inverse/identification.h).
 struct IdentifyAnalysisDef {
   std::string measurement;
   PointRef at;                  ///< the point the identified loads act on

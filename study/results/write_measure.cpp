@@ -18,13 +18,13 @@ namespace {
 
 using nlohmann::json;
 
-const char* solve_name(absorber::LineSolve s) {
+const char* solve_name(inverse::LineSolve s) {
   switch (s) {
-    case absorber::LineSolve::exact:
+    case inverse::LineSolve::exact:
       return "exact";
-    case absorber::LineSolve::least_squares:
+    case inverse::LineSolve::least_squares:
       return "least_squares";
-    case absorber::LineSolve::regularised:
+    case inverse::LineSolve::regularised:
       return "regularised";
   }
   return "?";
@@ -68,7 +68,7 @@ json simulate_json(const SimulateRun& run) {
 
 json identify_json(const IdentifyRun& run) {
   json tones = json::array();
-  for (const absorber::Tone& t : run.tones) {
+  for (const inverse::Tone& t : run.tones) {
     tones.push_back(
         {{"component", direction_name(run.directions[static_cast<std::size_t>(t.input)])},
          {"frequency_hz", t.frequency_hz},
@@ -77,7 +77,7 @@ json identify_json(const IdentifyRun& run) {
   }
   std::vector<double> cond, lambda;
   std::map<std::string, int> counts;
-  for (const absorber::LineReport& l : run.spectrum.lines) {
+  for (const inverse::LineReport& l : run.spectrum.lines) {
     cond.push_back(l.condition);
     lambda.push_back(l.lambda);
     ++counts[solve_name(l.solve)];
@@ -129,7 +129,7 @@ void write_lines_csv(const std::filesystem::path& p, const IdentifyRun& run) {
   std::ofstream out(p);
   out.precision(10);
   out << "f_hz,solve,rank,condition,lambda,residual_norm,response_norm\n";
-  for (const absorber::LineReport& l : run.spectrum.lines) {
+  for (const inverse::LineReport& l : run.spectrum.lines) {
     out << l.frequency_hz << ',' << solve_name(l.solve) << ',' << l.rank << ',' << l.condition
         << ',' << l.lambda << ',' << l.residual_norm << ',' << l.response_norm << '\n';
   }

@@ -298,7 +298,7 @@ void write_static_vtu(const std::filesystem::path& path, const fem::Model& model
 }  // namespace
 
 json design_result_json(const OptimiseMethodRun& r, const OptimiseRun& run) {
-  const absorber::DesignResult& d = r.result;
+  const optimise::DesignResult& d = r.result;
   json history = json::array();
   for (const auto& h : d.history) {
     history.push_back({{"iteration", h.iteration},
@@ -313,7 +313,7 @@ json design_result_json(const OptimiseMethodRun& r, const OptimiseRun& run) {
     constraints[run.constraint_names[i]] = d.constraints(static_cast<Index>(i));
   }
   return {{"method", r.method},
-          {"status", absorber::to_string(d.status)},
+          {"status", optimise::to_string(d.status)},
           {"message", d.message},
           {"iterations", d.iterations},
           {"objective", d.objective},

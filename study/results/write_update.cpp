@@ -16,7 +16,7 @@ using nlohmann::json;
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json update_json(const UpdateRun& run) {
-  const absorber::UpdatingResult& r = run.result;
+  const inverse::UpdatingResult& r = run.result;
   json params = json::array();
   for (std::size_t k = 0; k < run.parameters.size(); ++k) {
     const Index i = static_cast<Index>(k);

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <random>
 
-#include "absorber/ipopt_problem.h"
+#include "optimise/ipopt_adapter.h"
 #include "absorber/objective.h"
 #include "design_fixtures.h"
 
@@ -374,11 +374,11 @@ TEST(DesignGradient, IpoptDerivativeCheckerReportsNoErrors) {
   peak.response = {band_points(grid(40, 55, 8), pump_force(n)), {pump_outputs(m)[0]}};
   for (const Objective& obj : {rms, peak}) {
     DesignProblem prob(m, obj, {limit}, random_design(m, m.lumped().initial_design(), 12));
-    IpoptOptions o;
-    o.derivative_test = true;
+    optimise::IpoptOptions o;
+    o.derivative_test = optimise::IpoptDerivativeTest::first_order;
     o.capture_output = true;
     o.max_iter = 0;
-    const DesignResult r = optimise_ipopt(prob, o);
+    const optimise::DesignResult r = optimise::solve_ipopt(prob, o);
     EXPECT_NE(r.log.find("Starting derivative checker"), std::string::npos) << r.log;
     EXPECT_NE(r.log.find("No errors detected by derivative checker."), std::string::npos) << r.log;
   }

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "absorber/classical_tuning.h"
-#include "absorber/ipopt_problem.h"
-#include "absorber/nelder_mead.h"
+#include "optimise/ipopt_adapter.h"
+#include "optimise/nelder_mead.h"
 #include "design_fixtures.h"
 
 namespace tmdfe::absorber {
@@ -44,7 +44,7 @@ TEST(DesignOptimum, PeakOfUndampedPrimaryGivesDenHartogWithinOnePercent) {
                                        ComplexVector::Unit(2, 0))),
                   {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(d, obj, {}, d.initial_design());
-  const DesignResult r = optimise_ipopt(prob);
+  const optimise::DesignResult r = optimise::solve_ipopt(prob);
   ASSERT_TRUE(r.ok()) << r.message;
   const Tuning t = tuning_of(r.design, m);
   const double f_dh = 1 / (1 + mu), z_dh = std::sqrt(3 * mu / (8 * (1 + mu)));
@@ -72,7 +72,7 @@ TEST(DesignOptimum, WhiteNoiseH2GivesWarburtonWithinOnePercent) {
   obj.noise.forces = test::unit(2, 0);
   obj.h2_outputs = {{"x1", test::unit(2, 0)}};
   DesignProblem prob(d, obj, {}, d.initial_design());
-  const DesignResult r = optimise_ipopt(prob);
+  const optimise::DesignResult r = optimise::solve_ipopt(prob);
   ASSERT_TRUE(r.ok()) << r.message;
   const Tuning t = tuning_of(r.design, m);
   const AbsorberTuning w = warburton(m, mu, 1.0);
@@ -101,7 +101,7 @@ TEST(DesignOptimum, SingleToneTunesToTheToneWithDampingAtLowerBound) {
   obj.response = {band_points({w0 / two_pi()}, test::unit(2, 0).cast<Complex>()),
                   {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(d, obj, {}, d.initial_design());
-  const DesignResult r = optimise_ipopt(prob);
+  const optimise::DesignResult r = optimise::solve_ipopt(prob);
   ASSERT_TRUE(r.ok()) << r.message;
   const double k_tone = m * w0 * w0;
   std::printf("[ measured ] tone: k/(m w0^2) - 1 = %.2e, c = %.3e (lower bound %.1e)\n",
@@ -129,15 +129,15 @@ TEST(DesignOptimum, ContradictoryLimitIsReportedInfeasibleWithConstraintNamed) {
   // Within the bounds |x₁(ω₀)| ≥ ~0.1; the limit asks for 1e-3.
   AmplitudeConstraint clearance{"clearance", {tone, {{"x1", test::unit(2, 0)}}}, 1e-3};
   DesignProblem prob(d, obj, {clearance}, d.initial_design());
-  const DesignResult r = optimise_ipopt(prob);
+  const optimise::DesignResult r = optimise::solve_ipopt(prob);
   std::printf("[ measured ] Ipopt: %s\n", r.message.c_str());
-  EXPECT_EQ(r.status, DesignStatus::infeasible);
+  EXPECT_EQ(r.status, optimise::DesignStatus::infeasible);
   EXPECT_EQ(r.design.size(), 0);
   EXPECT_NE(r.message.find("clearance[x1@"), std::string::npos) << r.message;
   EXPECT_THROW(r.require_design(), NumericalError);
-  const DesignResult nm = optimise_nelder_mead(prob);
+  const optimise::DesignResult nm = optimise::solve_nelder_mead(prob);
   std::printf("[ measured ] Nelder-Mead: %s\n", nm.message.c_str());
-  EXPECT_EQ(nm.status, DesignStatus::infeasible);
+  EXPECT_EQ(nm.status, optimise::DesignStatus::infeasible);
   EXPECT_NE(nm.message.find("clearance[x1@"), std::string::npos) << nm.message;
   EXPECT_THROW(nm.require_design(), NumericalError);
 }
@@ -171,9 +171,9 @@ TEST(DesignOptimum, StudyRigIpoptAndNelderMeadReachTheSameOptimum) {
                    {"y", d.base_output(test::unit(6, 1))},
                    {"z", d.base_output(test::unit(6, 2))}}};
   DesignProblem prob(d, obj, {}, d.initial_design());
-  const DesignResult ip = optimise_ipopt(prob);
+  const optimise::DesignResult ip = optimise::solve_ipopt(prob);
   ASSERT_TRUE(ip.ok()) << ip.message;
-  const DesignResult nm = optimise_nelder_mead(prob);
+  const optimise::DesignResult nm = optimise::solve_nelder_mead(prob);
   ASSERT_TRUE(nm.ok()) << nm.message;
   std::printf(
       "[ measured ] study rig: Ipopt %.9e m (%d it, %d f, %d grad), NM %.9e m (%d "
@@ -222,8 +222,8 @@ TEST(DesignOptimum, CallbackExceptionIsRethrownAfterTheSolve) {
       band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20), test::unit(2, 0).cast<Complex>()),
       {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(t, obj, {}, d.initial_design());
-  EXPECT_THROW(optimise_ipopt(prob), InputError);
-  EXPECT_THROW(optimise_nelder_mead(prob), InputError);
+  EXPECT_THROW(optimise::solve_ipopt(prob), InputError);
+  EXPECT_THROW(optimise::solve_nelder_mead(prob), InputError);
 }
 
 /// An iteration limit is a failure with Ipopt's reason, not a design; the history has one
@@ -237,18 +237,18 @@ TEST(DesignOptimum, IterationLimitIsAFailureNotADesign) {
       band_points(grid(0.8 / two_pi(), 1.2 / two_pi(), 20), test::unit(2, 0).cast<Complex>()),
       {{"x1", test::unit(2, 0)}}};
   DesignProblem prob(d, obj, {}, d.initial_design());
-  IpoptOptions o;
+  optimise::IpoptOptions o;
   o.max_iter = 2;
-  const DesignResult r = optimise_ipopt(prob, o);
-  EXPECT_EQ(r.status, DesignStatus::failed);
+  const optimise::DesignResult r = optimise::solve_ipopt(prob, o);
+  EXPECT_EQ(r.status, optimise::DesignStatus::failed);
   EXPECT_NE(r.message.find("maximum number of iterations"), std::string::npos) << r.message;
   EXPECT_EQ(r.design.size(), 0);
   ASSERT_EQ(r.history.size(), 3u);
   EXPECT_NEAR(r.history[0].objective, prob.objective_at(d.initial_design()),
               1e-12 * r.history[0].objective);
-  NelderMeadOptions no;
+  optimise::NelderMeadOptions no;
   no.max_evaluations = 5;
-  EXPECT_EQ(optimise_nelder_mead(prob, no).status, DesignStatus::failed);
+  EXPECT_EQ(optimise::solve_nelder_mead(prob, no).status, optimise::DesignStatus::failed);
 }
 
 }  // namespace

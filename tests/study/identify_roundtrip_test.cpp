@@ -29,7 +29,7 @@ std::string identify_yaml(const std::string& method, const std::string& extra = 
 /// rel_tol, frequency within one bin, phase within phase_tol_deg (negative: not checked).
 void expect_tones(const IdentifyRun& id, double tone_hz, double rel_tol, double phase_tol_deg) {
   for (int k = 0; k < 3; ++k) {
-    const absorber::Tone* best = nullptr;
+    const inverse::Tone* best = nullptr;
     for (const auto& t : id.tones) {
       if (t.input == k && (!best || t.amplitude > best->amplitude)) best = &t;
     }
@@ -46,7 +46,7 @@ void expect_tones(const IdentifyRun& id, double tone_hz, double rel_tol, double 
   }
 }
 
-int count(const IdentifyRun& id, absorber::LineSolve s) {
+int count(const IdentifyRun& id, inverse::LineSolve s) {
   int n = 0;
   for (const auto& l : id.spectrum.lines) n += l.solve == s;
   return n;
@@ -73,7 +73,7 @@ TEST_F(MeasureCase, SquareSensorSetRecoversTheStudyTonesWithin2Percent) {
   const IdentifyRun& id = r.identifications[0];
   EXPECT_EQ(id.spectrum.n_lines(), 1101);  // 5–60 Hz at 0.05 Hz
   // 3 channels, 3 unknowns, well conditioned: every line solved exactly
-  EXPECT_EQ(count(id, absorber::LineSolve::exact), id.spectrum.n_lines());
+  EXPECT_EQ(count(id, inverse::LineSolve::exact), id.spectrum.n_lines());
   expect_tones(id, 47.0, 0.02, 0.5);
 }
 
@@ -100,7 +100,7 @@ TEST_F(MeasureCase, RedundantSensorIsUsedByLeastSquares) {
       run(measurement_yaml(sensors, "time_column: time_s") + identify_yaml("none"));
   const IdentifyRun& id = r.identifications[0];
   EXPECT_EQ(id.n_channels, 4);
-  EXPECT_EQ(count(id, absorber::LineSolve::least_squares), id.spectrum.n_lines());
+  EXPECT_EQ(count(id, inverse::LineSolve::least_squares), id.spectrum.n_lines());
   for (const auto& l : id.spectrum.lines) EXPECT_EQ(l.rank, 3);
   expect_tones(id, 47.0, 0.02, 0.5);
 }
@@ -118,8 +118,8 @@ TEST_F(MeasureCase, LargeNoiseIsRegularisedAndTheTonesStayWithin2Percent) {
   const IdentifyRun& n = none.identifications[0];
   // GCV regularises most lines, and on the lines where no force acts (25–45 Hz, 49–60 Hz)
   // the identified force noise is clearly smaller than the plain least-squares one.
-  EXPECT_GT(count(g, absorber::LineSolve::regularised), g.spectrum.n_lines() / 2);
-  EXPECT_EQ(count(n, absorber::LineSolve::regularised), 0);
+  EXPECT_GT(count(g, inverse::LineSolve::regularised), g.spectrum.n_lines() / 2);
+  EXPECT_EQ(count(n, inverse::LineSolve::regularised), 0);
   const double q_gcv = quiet_rms(g, 25, 45) + quiet_rms(g, 49, 60);
   const double q_none = quiet_rms(n, 25, 45) + quiet_rms(n, 49, 60);
   std::printf("    quiet-line force RMS: gcv %.4g N, none %.4g N\n", q_gcv, q_none);

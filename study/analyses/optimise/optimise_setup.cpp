@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "absorber/ipopt_problem.h"
-#include "absorber/nelder_mead.h"
+#include "optimise/ipopt_adapter.h"
+#include "optimise/nelder_mead.h"
 #include "study/analyses/absorber_design.h"
 #include "study/analyses/run_harmonic.h"
 
@@ -271,15 +271,15 @@ std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
   const std::string n = std::to_string(problem.n_parameters());
   if (d.method != Method::nelder_mead) {
     if (log) log(name + ": Ipopt on " + n + " variables");
-    absorber::IpoptOptions opt;
+    optimise::IpoptOptions opt;
     opt.max_iter = d.max_iterations;
     opt.warm_start = warm_start;
-    runs.push_back({"ipopt", absorber::optimise_ipopt(problem, opt)});
+    runs.push_back({"ipopt", optimise::solve_ipopt(problem, opt)});
   }
   if (d.method != Method::ipopt) {
     if (log) log(name + ": Nelder-Mead on " + n + " variables");
-    absorber::NelderMeadOptions opt;
-    runs.push_back({"nelder_mead", absorber::optimise_nelder_mead(problem, opt)});
+    optimise::NelderMeadOptions opt;
+    runs.push_back({"nelder_mead", optimise::solve_nelder_mead(problem, opt)});
   }
   for (const OptimiseMethodRun& r : runs) {
     if (r.result.ok()) continue;
@@ -288,7 +288,7 @@ std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
       binding += (binding.empty() ? "" : ", ") + b;
     for (const std::string& b : r.result.active_bounds)
       binding += (binding.empty() ? "" : ", ") + b;
-    throw NumericalError(name + ": " + r.method + " " + absorber::to_string(r.result.status) +
+    throw NumericalError(name + ": " + r.method + " " + optimise::to_string(r.result.status) +
                          ": " + r.result.message +
                          (binding.empty() || r.result.message.find("binding") != std::string::npos
                               ? ""

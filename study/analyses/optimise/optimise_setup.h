@@ -77,7 +77,7 @@ double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
 
 /// Runs the analysis' method(s) on the problem. Throws NumericalError naming the method and
 /// the binding constraints when one does not succeed. warm_start: the problem's start is a
-/// design found elsewhere (absorber::IpoptOptions::warm_start).
+/// design found elsewhere (optimise::IpoptOptions::warm_start).
 std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
                                            const OptimiseAnalysisDef& d,
                                            const std::string& name, const Log& log,

@@ -266,8 +266,8 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
       Vector x(problem.n_variables());
       x.head(pr.size()) = pr;
       if (problem.epigraph()) x(pr.size()) = problem.objective_at(pr);
-      absorber::DesignResult check;
-      cmp.rigid_on_flexible_violation = absorber::describe_constraints(problem, x, 1e-6, check);
+      optimise::DesignResult check;
+      cmp.rigid_on_flexible_violation = optimise::describe_constraints(problem, x, 1e-6, check);
       if (cmp.rigid_on_flexible_violation > 1e-6) {  // rounding-level excess is not a violation
         cmp.rigid_on_flexible_violated = check.active_constraints;
       }

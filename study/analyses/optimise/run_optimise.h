@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "absorber/bar_absorber.h"
-#include "absorber/design_result.h"
+#include "optimise/design_result.h"
 #include "study/build/system.h"
 
 namespace tmdfe::study {
@@ -19,7 +19,7 @@ namespace tmdfe::study {
 /// One optimiser's outcome.
 struct OptimiseMethodRun {
   std::string method;  ///< "ipopt" or "nelder_mead"
-  absorber::DesignResult result;
+  optimise::DesignResult result;
 };
 
 /// A row of the design table: one absorber direction (lumped) or one bar.

@@ -1,7 +1,7 @@
-// Model updating (absorber/model_updating.h) on spring–mass chains whose modes come from a
+// Model updating (inverse/model_updating.h) on spring–mass chains whose modes come from a
 // dense generalised eigen solve and whose derivatives are Fox–Kapoor's dλ/dk = φᵀ(∂K/∂k)φ
 // (checked against the 2-DOF closed form and against central differences below).
-#include "absorber/model_updating.h"
+#include "inverse/model_updating.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include "common/error.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 namespace {
 
 /// A chain of masses on springs. spring i joins node a_i to node b_i (b_i = -1: ground);
@@ -391,4 +391,4 @@ TEST(ModelUpdating, NumericalFailuresAreErrors) {
 }
 
 }  // namespace
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

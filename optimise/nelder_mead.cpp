@@ -1,4 +1,4 @@
-#include "absorber/nelder_mead.h"
+#include "optimise/nelder_mead.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,12 +6,12 @@
 #include <exception>
 #include <nlopt.hpp>
 
-namespace tmdfe::absorber {
+namespace tmdfe::optimise {
 
 namespace {
 
 struct Context {
-  DesignProblem* problem;
+  Problem* problem;
   const NelderMeadOptions* options;
   Vector typical;
   std::exception_ptr error;
@@ -59,10 +59,10 @@ const char* nlopt_text(nlopt::result r) {
 
 }  // namespace
 
-DesignResult optimise_nelder_mead(DesignProblem& problem, const NelderMeadOptions& options) {
+DesignResult solve_nelder_mead(Problem& problem, const NelderMeadOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignResult result;
-  const Index np = problem.n_parameters();
+  const Index np = problem.n_solution_variables();
   const unsigned n = static_cast<unsigned>(np);
   Context ctx{&problem, &options, problem.x_typical().head(np), nullptr, 0, &result};
 
@@ -98,32 +98,23 @@ DesignResult optimise_nelder_mead(DesignProblem& problem, const NelderMeadOption
   if (ctx.error) std::rethrow_exception(ctx.error);
 
   const Vector p = Eigen::Map<const Vector>(z.data(), np).cwiseProduct(ctx.typical);
-  Vector x = Vector::Zero(problem.n_variables());
-  x.head(np) = p;
   result.objective = problem.objective_at(p);
-  if (problem.epigraph()) x[np] = result.objective;
-  result.last_iterate = x;
+  result.last_iterate = problem.complete(p);
   result.iterations = ctx.evaluations;
   result.n_objective_evaluations = ctx.evaluations;
   result.n_gradient_evaluations = 0;
-  result.message = nlopt_text(r);
-  const double violation = describe_constraints(problem, x, options.feasibility_tol, result);
+  result.optimiser_message = nlopt_text(r);
+  const double violation =
+      describe_constraints(problem, result.last_iterate, options.feasibility_tol, result);
   const bool converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED ||
                          r == nlopt::XTOL_REACHED || r == nlopt::ROUNDOFF_LIMITED;
-  if (converged && violation <= options.feasibility_tol) {
-    result.status = DesignStatus::solved;
-    result.design = p;
-  } else {
-    result.status = converged ? DesignStatus::infeasible : DesignStatus::failed;
-    std::string names;
-    for (const std::string& s : result.active_constraints) names += (names.empty() ? "" : ", ") + s;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "; max scaled violation %.3g", violation);
-    result.message += std::string(buf) + "; binding: " + (names.empty() ? "none" : names);
-  }
+  const DesignStatus verdict = !converged ? DesignStatus::failed
+                               : violation <= options.feasibility_tol ? DesignStatus::solved
+                                                                      : DesignStatus::infeasible;
+  conclude(result, verdict, p, violation);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::optimise

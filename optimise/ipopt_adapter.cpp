@@ -1,4 +1,4 @@
-#include "absorber/ipopt_problem.h"
+#include "optimise/ipopt_adapter.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <exception>
 
-namespace tmdfe::absorber {
+#include "common/error.h"
+
+namespace tmdfe::optimise {
 
 namespace {
 
@@ -44,8 +46,9 @@ class StringJournal : public Ipopt::Journal {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(DesignProblem& problem, const IpoptOptions& options, DesignResult& result)
-      : problem_(problem), options_(options), result_(result) {
+  Adapter(Problem& problem, const IpoptOptions& options, DesignResult& result)
+      : problem_(problem), result_(result), exact_hessian_(options.hessian == IpoptHessian::exact) {
+    TMDFE_ASSERT(!exact_hessian_ || problem.has_hessian());
     const bool scale = options.scaling != IpoptScaling::none;
     sx_ = scale ? problem.x_typical() : Vector(Vector::Ones(problem.n_variables()));
     sg_ = scale ? problem.g_typical() : Vector(Vector::Ones(problem.n_constraints()));
@@ -60,8 +63,8 @@ class Adapter : public Ipopt::TNLP {
                     IndexStyleEnum& style) override {
     n = problem_.n_variables();
     m = problem_.n_constraints();
-    nnz_jac = n * m;  // dense Jacobian: few variables
-    nnz_h = 0;
+    nnz_jac = n * m;                             // dense Jacobian: few variables
+    nnz_h = exact_hessian_ ? n * (n + 1) / 2 : 0;  // dense lower triangle
     style = C_STYLE;
     return true;
   }
@@ -119,11 +122,32 @@ class Adapter : public Ipopt::TNLP {
       }
     });
   }
+  // ∇²_x̂ L̂ = diag(x_typ) (σ/f_typ ∇²f + Σᵢ λᵢ/g_typ,ᵢ ∇²gᵢ) diag(x_typ), lower triangle row
+  // by row.
+  bool eval_h(IpIndex n, const Number* x, bool, Number obj_factor, IpIndex m, const Number* lambda,
+              bool, IpIndex, IpIndex* irow, IpIndex* jcol, Number* values) override {
+    if (values == nullptr) {
+      for (IpIndex r = 0, k = 0; r < n; ++r) {
+        for (IpIndex c = 0; c <= r; ++c, ++k) irow[k] = r, jcol[k] = c;
+      }
+      return true;
+    }
+    return guarded([&] {
+      const Vector l = m > 0 ? Vector(Eigen::Map<const Vector>(lambda, m).cwiseQuotient(sg_))
+                             : Vector();
+      const Matrix h = problem_.hessian(unscale(x, n), obj_factor / sf_, l);
+      for (IpIndex r = 0, k = 0; r < n; ++r) {
+        for (IpIndex c = 0; c <= r; ++c, ++k) values[k] = h(r, c) * sx_[r] * sx_[c];
+      }
+    });
+  }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value, Number inf_pr,
                              Number, Number, Number, Number, Number, Number, IpIndex,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.history.push_back({iter, obj_value * sf_, inf_pr});
+    // Never a request to stop: an error stored here fails the next evaluation instead.
+    guarded([&] { problem_.iterate_accepted(); });
     return true;
   }
 
@@ -148,15 +172,19 @@ class Adapter : public Ipopt::TNLP {
     try {
       body();
       return true;
+    } catch (const RejectedPoint& e) {
+      ++result_.n_rejected_points;
+      result_.last_rejection = e.what();
+      return false;
     } catch (...) {
       error = std::current_exception();
       return false;
     }
   }
 
-  DesignProblem& problem_;
-  const IpoptOptions& options_;
+  Problem& problem_;
   DesignResult& result_;
+  bool exact_hessian_;
   Vector sx_, sg_;
   double sf_ = 1;
 };
@@ -198,25 +226,15 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-}  // namespace
-
-DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  DesignResult result;
-  const int values0 = problem.n_value_evaluations();
-  const int grads0 = problem.n_gradient_evaluations();
-  Ipopt::SmartPtr<Adapter> nlp = new Adapter(problem, options, result);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  if (options.capture_output) {
-    Ipopt::SmartPtr<Ipopt::Journal> j =
-        new StringJournal(static_cast<Ipopt::EJournalLevel>(options.capture_level), result.log);
-    app->Jnlst()->AddJournal(j);
-  }
-  Ipopt::OptionsList& o = *app->Options();
+void set_options(Ipopt::OptionsList& o, const IpoptOptions& options) {
   o.SetIntegerValue("print_level", options.print_level);
   o.SetStringValue("sb", "yes");
-  o.SetStringValue("hessian_approximation", "limited-memory");
-  o.SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
+  if (options.hessian == IpoptHessian::exact) {
+    o.SetStringValue("hessian_approximation", "exact");
+  } else {
+    o.SetStringValue("hessian_approximation", "limited-memory");
+    o.SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
+  }
   o.SetNumericValue("tol", options.tol);
   o.SetIntegerValue("max_iter", options.max_iter);
   o.SetStringValue("nlp_scaling_method", options.scaling == IpoptScaling::typical_and_gradient
@@ -230,11 +248,35 @@ DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options)
   } else {
     o.SetStringValue("mu_strategy", "adaptive");
   }
-  if (options.derivative_test) {
-    o.SetStringValue("derivative_test", "first-order");
+  if (options.acceptable) {
+    o.SetNumericValue("acceptable_tol", options.acceptable->tol);
+    o.SetIntegerValue("acceptable_iter", options.acceptable->iterations);
+    o.SetNumericValue("acceptable_obj_change_tol", options.acceptable->objective_change_tol);
+  }
+  if (options.derivative_test != IpoptDerivativeTest::none) {
+    o.SetStringValue("derivative_test", options.derivative_test == IpoptDerivativeTest::first_order
+                                            ? "first-order"
+                                            : "second-order");
     o.SetNumericValue("derivative_test_tol", options.derivative_test_tol);
     o.SetNumericValue("derivative_test_perturbation", 1e-7);
   }
+}
+
+}  // namespace
+
+DesignResult solve_ipopt(Problem& problem, const IpoptOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DesignResult result;
+  const int values0 = problem.n_value_evaluations();
+  const int grads0 = problem.n_gradient_evaluations();
+  Ipopt::SmartPtr<Adapter> nlp = new Adapter(problem, options, result);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  if (options.capture_output) {
+    Ipopt::SmartPtr<Ipopt::Journal> j =
+        new StringJournal(static_cast<Ipopt::EJournalLevel>(options.capture_level), result.log);
+    app->Jnlst()->AddJournal(j);
+  }
+  set_options(*app->Options(), options);
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
   if (nlp->error) std::rethrow_exception(nlp->error);
@@ -242,29 +284,20 @@ DesignResult optimise_ipopt(DesignProblem& problem, const IpoptOptions& options)
   result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
   result.n_objective_evaluations = problem.n_value_evaluations() - values0;
   result.n_gradient_evaluations = problem.n_gradient_evaluations() - grads0;
-  result.message = status_text(status);
+  result.optimiser_message = status_text(status);
   result.last_iterate = nlp->final_x.size() ? nlp->final_x : problem.start();
   const Vector& x = result.last_iterate;
   const double violation = describe_constraints(problem, x, options.active_tol, result);
-
-  if (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) {
-    result.status = DesignStatus::solved;
-    result.design = problem.design(x);
-    result.objective = problem.objective_at(result.design);
-  } else {
-    result.status = status == Ipopt::Infeasible_Problem_Detected ? DesignStatus::infeasible
-                                                                 : DesignStatus::failed;
-    result.objective = problem.objective_at(problem.design(x));
-    std::string names;
-    for (const std::string& n : result.active_constraints) names += (names.empty() ? "" : ", ") + n;
-    for (const std::string& n : result.active_bounds) names += (names.empty() ? "" : ", ") + n;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "; max scaled violation %.3g", violation);
-    result.message += std::string(buf) + "; binding: " + (names.empty() ? "none" : names);
-  }
+  result.objective = problem.objective_at(problem.solution(x));
+  const DesignStatus verdict =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level
+          ? DesignStatus::solved
+          : (status == Ipopt::Infeasible_Problem_Detected ? DesignStatus::infeasible
+                                                          : DesignStatus::failed);
+  conclude(result, verdict, problem.solution(x), violation);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::optimise

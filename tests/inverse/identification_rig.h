@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "absorber/identification.h"
+#include "inverse/identification.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/model.h"
 
-namespace tmdfe::absorber::test {
+namespace tmdfe::inverse::test {
 
 inline constexpr double kMass = 65.0;
 inline constexpr double kKx = 4e5, kCx = 356.0;  // totals of the four mounts along x
@@ -93,7 +93,7 @@ inline Rig make_rig(const std::vector<Vec3>& sensor_points) {
 }
 
 /// Response spectra Y = S D(ω)⁻¹ (B F) by one direct solve per line with the combined load
-/// (a route independent of absorber::receptance). F is 6 × n_lines.
+/// (a route independent of inverse::receptance). F is 6 × n_lines.
 inline ComplexMatrix synthesise(const Rig& rig, const Matrix& sensors,
                                 const std::vector<double>& frequency_hz,
                                 const ComplexMatrix& forces) {
@@ -131,4 +131,4 @@ inline double rel_err(const ComplexMatrix& a, const ComplexMatrix& ref) {
   return (a - ref).norm() / ref.norm();
 }
 
-}  // namespace tmdfe::absorber::test
+}  // namespace tmdfe::inverse::test

@@ -20,14 +20,15 @@
 /// not change which mode a target follows. A trial point where a tracked MAC falls below
 /// min_mac is rejected (Ipopt cuts its step back); a pairing that cannot be made at the start,
 /// an Ipopt failure, or an accepted point with a lost pairing is a NumericalError — never a
-/// silent wrong fit. Ipopt is used only here and in ipopt_problem.cpp; no physics inside.
+/// silent wrong fit. The fit is an optimise::Problem solved by optimise::solve_ipopt; no
+/// physics inside.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "common/types.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 
 /// The model's modes at one parameter vector p.
 struct UpdatingModes {
@@ -82,7 +83,8 @@ struct UpdatingOptions {
   /// √w_j ∂r_j/∂x_k is below this: some parameter combination does not move the targets
   /// (e.g. E and ρ of one region, or a parameter no target mode depends on).
   double identifiability_tol = 1e-7;
-  bool derivative_test = false;  ///< Ipopt's first-order derivative checker at the start
+  /// Ipopt's second-order derivative checker (gradient and Hessian) at the start.
+  bool derivative_test = false;
 };
 
 struct UpdatingResult {
@@ -113,4 +115,4 @@ UpdatingResult update_parameters(const UpdatingModel& model,
                                  const std::vector<UpdatingTarget>& targets,
                                  const UpdatingOptions& options = {});
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

@@ -1,12 +1,12 @@
-#include "absorber/design_result.h"
+#include "optimise/design_result.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "absorber/objective.h"
+#include "optimise/problem.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::optimise {
 
 const char* to_string(DesignStatus status) {
   switch (status) {
@@ -20,8 +20,7 @@ const char* to_string(DesignStatus status) {
   return "?";
 }
 
-double describe_constraints(DesignProblem& problem, const Vector& x, double tol,
-                            DesignResult& result) {
+double describe_constraints(Problem& problem, const Vector& x, double tol, DesignResult& result) {
   result.active_constraints.clear();
   result.active_bounds.clear();
   const Vector g = problem.g(x);
@@ -43,7 +42,7 @@ double describe_constraints(DesignProblem& problem, const Vector& x, double tol,
     }
   }
   const auto& xn = problem.variable_names();
-  for (Index i = 0; i < problem.n_parameters(); ++i) {
+  for (Index i = 0; i < problem.n_solution_variables(); ++i) {
     const double s = problem.x_typical()[i];
     if (std::abs(x[i] - problem.x_lower()[i]) <= tol * s) {
       result.active_bounds.push_back(xn[static_cast<size_t>(i)] + "=lower");
@@ -54,4 +53,19 @@ double describe_constraints(DesignProblem& problem, const Vector& x, double tol,
   return worst;
 }
 
-}  // namespace tmdfe::absorber
+void conclude(DesignResult& result, DesignStatus status, const Vector& design, double violation) {
+  result.status = status;
+  result.message = result.optimiser_message;
+  if (status == DesignStatus::solved) {
+    result.design = design;
+    return;
+  }
+  std::string names;
+  for (const std::string& n : result.active_constraints) names += (names.empty() ? "" : ", ") + n;
+  for (const std::string& n : result.active_bounds) names += (names.empty() ? "" : ", ") + n;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "; max scaled violation %.3g", violation);
+  result.message += std::string(buf) + "; binding: " + (names.empty() ? "none" : names);
+}
+
+}  // namespace tmdfe::optimise

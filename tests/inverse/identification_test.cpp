@@ -8,7 +8,7 @@
 #include "common/error.h"
 #include "identification_rig.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 namespace {
 
 using test::make_rig;
@@ -231,4 +231,4 @@ TEST(Identification, InconsistentSizesAreInputErrors) {
 }
 
 }  // namespace
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

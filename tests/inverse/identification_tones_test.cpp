@@ -7,7 +7,7 @@
 
 #include "identification_rig.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 namespace {
 
 TEST(IdentificationTones, UnbalanceTonesStandOutOfBroadbandFlowForces) {
@@ -98,4 +98,4 @@ TEST(IdentificationTones, ThresholdsAndOrdering) {
 }
 
 }  // namespace
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

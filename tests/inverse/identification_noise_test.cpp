@@ -5,7 +5,7 @@
 
 #include "identification_rig.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 namespace {
 
 using test::rel_err;
@@ -112,4 +112,4 @@ TEST(IdentificationNoise, LCurveRemovesSpuriousMomentTones) {
 }
 
 }  // namespace
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

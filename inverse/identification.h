@@ -16,7 +16,7 @@
 #include "common/types.h"
 #include "solver/harmonic_solver.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 
 using solver::ComplexMatrix;
 using solver::ComplexVector;
@@ -139,4 +139,4 @@ struct ToneOptions {
 /// interpolated).
 std::vector<Tone> dominant_tones(const LoadSpectrum& spectrum, const ToneOptions& options = {});
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

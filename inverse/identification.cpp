@@ -1,4 +1,4 @@
-#include "absorber/identification.h"
+#include "inverse/identification.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -11,7 +11,7 @@
 
 #include "common/error.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 
 namespace {
 
@@ -361,4 +361,4 @@ std::vector<Tone> dominant_tones(const LoadSpectrum& spectrum, const ToneOptions
   return tones;
 }
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse

@@ -1,25 +1,19 @@
-#include "absorber/model_updating.h"
+#include "inverse/model_updating.h"
 
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 
 #include "common/error.h"
+#include "optimise/ipopt_adapter.h"
 #include "solver/modal_sensitivity.h"
 
-namespace tmdfe::absorber {
+namespace tmdfe::inverse {
 
 namespace {
-
-using Ipopt::Number;
-using IpIndex = Ipopt::Index;
 
 std::string num(double v, const char* format = "%.6g") {
   char buf[64];
@@ -27,11 +21,11 @@ std::string num(double v, const char* format = "%.6g") {
   return buf;
 }
 
-/// A trial point whose modes cannot be tracked: Ipopt is told the evaluation failed and cuts
-/// its step back.
-class LostPairing : public std::runtime_error {
+/// A trial point whose modes cannot be tracked: the optimiser is told the evaluation failed
+/// and cuts its step back.
+class LostPairing : public optimise::RejectedPoint {
  public:
-  using std::runtime_error::runtime_error;
+  using optimise::RejectedPoint::RejectedPoint;
 };
 
 /// The model and everything computed from it at one (scaled) point x.
@@ -231,151 +225,104 @@ class Fit {
   int n_evaluations_ = 0;
 };
 
-/// Ipopt's view of the fit: scaled variables, J, ∇J, the Gauss–Newton Hessian; the reference
-/// for tracking moves to each accepted iterate. No exception crosses it.
-class UpdatingNlp : public Ipopt::TNLP {
+/// The fit as the optimisers see it: J, ∇J and the Gauss–Newton Hessian on x = p/s, bounds
+/// only; the reference for tracking moves to each accepted iterate. x, J and ∇J are O(1) by
+/// construction, so it is posed with unit typical magnitudes and solved unscaled.
+class FitProblem : public optimise::Problem {
  public:
-  UpdatingNlp(Fit& fit, const std::vector<UpdatingParameter>& params, State start)
-      : fit_(fit), params_(params), reference_(std::move(start)) {
-    tracking_mac = Vector::Ones(fit.n_t());
-  }
-
-  std::exception_ptr error;
-  std::string last_rejection;
-  int rejected = 0;
-  int iterations = 0;
-  Vector tracking_mac;
-  Vector final_x;
-  const State& reference() const { return reference_; }
-
-  bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
-                    IndexStyleEnum& style) override {
-    n = static_cast<IpIndex>(fit_.n_x());
-    m = 0;
-    nnz_jac = 0;
-    nnz_h = n * (n + 1) / 2;  // dense lower triangle
-    style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex, Number*, Number*) override {
-    for (IpIndex k = 0; k < n; ++k) {
-      xl[k] = params_[k].lower / fit_.scale()[k];
-      xu[k] = params_[k].upper / fit_.scale()[k];
+  FitProblem(Fit& fit, const std::vector<UpdatingParameter>& params, State start)
+      : fit_(fit), reference_(std::move(start)) {
+    const Index n = fit.n_x();
+    x_lower_.resize(n);
+    x_upper_.resize(n);
+    for (Index k = 0; k < n; ++k) {
+      x_lower_[k] = params[k].lower / fit.scale()[k];
+      x_upper_[k] = params[k].upper / fit.scale()[k];
+      names_.push_back(params[k].name);
     }
-    return true;
+    start_ = reference_.x;
+    ones_ = Vector::Ones(n);
+    tracking_mac_ = Vector::Ones(fit.n_t());
   }
 
-  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*, IpIndex,
-                          bool init_lambda, Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
-    for (IpIndex k = 0; k < n; ++k) x[k] = reference_.x[k];
-    return true;
-  }
+  Index n_variables() const override { return fit_.n_x(); }
+  Index n_constraints() const override { return 0; }
+  const Vector& x_lower() const override { return x_lower_; }
+  const Vector& x_upper() const override { return x_upper_; }
+  const Vector& g_lower() const override { return none_; }
+  const Vector& g_upper() const override { return none_; }
+  const Vector& start() const override { return start_; }
+  const Vector& x_typical() const override { return ones_; }
+  double f_typical() const override { return 1.0; }
+  const Vector& g_typical() const override { return none_; }
+  const std::vector<std::string>& variable_names() const override { return names_; }
+  const std::vector<std::string>& constraint_names() const override { return no_names_; }
 
-  bool eval_f(IpIndex n, const Number* x, bool, Number& f) override {
-    return guarded(n, x, [&](const State& s) { f = s.J; });
+  double f(const Vector& x) override { return at(x).J; }
+  Vector grad_f(const Vector& x) override {
+    const State& s = at(x);
+    Vector g = Vector::Zero(x.size());
+    for (Index j = 0; j < fit_.n_t(); ++j) g += fit_.weight(j) * s.r[j] * s.dr.row(j).transpose();
+    // Gradients are evaluated at accepted iterates only: the next reference candidate.
+    accepted_ = s;
+    return g;
   }
-  bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override {
-    return guarded(n, x, [&](const State& s) {
-      Vector g = Vector::Zero(n);
-      for (Index j = 0; j < fit_.n_t(); ++j) g += weight(j) * s.r[j] * s.dr.row(j).transpose();
-      Eigen::Map<Vector>(grad, n) = g;
-      // Gradients are evaluated at accepted iterates only: the next reference candidate.
-      accepted_ = s;
-    });
-  }
-  bool eval_g(IpIndex, const Number*, bool, IpIndex, Number*) override { return true; }
-  bool eval_jac_g(IpIndex, const Number*, bool, IpIndex, IpIndex, IpIndex*, IpIndex*,
-                  Number*) override {
-    return true;
-  }
-  /// obj_factor · Σ_j w_j (∂r_j/∂x)(∂r_j/∂x)ᵀ, lower triangle row by row.
-  bool eval_h(IpIndex n, const Number* x, bool, Number obj_factor, IpIndex, const Number*, bool,
-              IpIndex, IpIndex* irow, IpIndex* jcol, Number* values) override {
-    if (values == nullptr) {
-      for (IpIndex r = 0, k = 0; r < n; ++r) {
-        for (IpIndex c = 0; c <= r; ++c, ++k) irow[k] = r, jcol[k] = c;
-      }
-      return true;
+  Vector g(const Vector&) override { return Vector(); }
+  Matrix jac_g(const Vector& x) override { return Matrix(0, x.size()); }
+  bool has_hessian() const override { return true; }
+  /// σ Σ_j w_j (∂r_j/∂x)(∂r_j/∂x)ᵀ.
+  Matrix hessian(const Vector& x, double sigma, const Vector&) override {
+    const State& s = at(x);
+    Matrix h = Matrix::Zero(x.size(), x.size());
+    for (Index j = 0; j < fit_.n_t(); ++j) {
+      h += fit_.weight(j) * s.dr.row(j).transpose() * s.dr.row(j);
     }
-    return guarded(n, x, [&](const State& s) {
-      Matrix h = Matrix::Zero(n, n);
-      for (Index j = 0; j < fit_.n_t(); ++j) {
-        h += weight(j) * s.dr.row(j).transpose() * s.dr.row(j);
-      }
-      for (IpIndex r = 0, k = 0; r < n; ++r) {
-        for (IpIndex c = 0; c <= r; ++c, ++k) values[k] = obj_factor * h(r, c);
-      }
-    });
+    return sigma * h;
   }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number, Number, Number, Number,
-                             Number, Number, Number, Number, IpIndex, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
-    iterations = iter;
-    if (accepted_) {
-      tracking_mac = tracking_mac.cwiseMin(accepted_->track_mac);
-      reference_ = std::move(*accepted_);
-      accepted_.reset();
-      // A cached state elsewhere was paired against the old reference.
-      if (cache_ && cache_->x != reference_.x) cache_.reset();
+  void iterate_accepted() override {
+    if (!accepted_) return;
+    tracking_mac_ = tracking_mac_.cwiseMin(accepted_->track_mac);
+    reference_ = std::move(*accepted_);
+    accepted_.reset();
+    // A cached state elsewhere was paired against the old reference.
+    if (cache_ && cache_->x != reference_.x) cache_.reset();
+  }
+  /// J at the solution: the model evaluated afresh at x with its modes tracked from the last
+  /// accepted iterate (which x normally is), kept as final_state(). A pairing lost there
+  /// leaves final_state() empty, the reason in final_loss(), and J NaN.
+  double objective_at(const Vector& x) override {
+    final_.reset();
+    try {
+      final_ = fit_.evaluate(x, &reference_);
+    } catch (const LostPairing& e) {
+      final_loss_ = e.what();
+      return std::numeric_limits<double>::quiet_NaN();
     }
-    return true;
+    return final_->J;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, IpIndex n, const Number* x, const Number*,
-                         const Number*, IpIndex, const Number*, const Number*, Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    final_x = Eigen::Map<const Vector>(x, n);
-  }
+  const std::optional<State>& final_state() const { return final_; }
+  const std::string& final_loss() const { return final_loss_; }
+  /// Smallest tracking MAC per target over the accepted iterates.
+  const Vector& tracking_mac() const { return tracking_mac_; }
 
  private:
-  double weight(Index j) const { return fit_.weight(j); }
-
-  template <class F>
-  bool guarded(IpIndex n, const Number* x, F&& body) {
-    if (error) return false;
-    try {
-      const Vector xv = Eigen::Map<const Vector>(x, n);
-      if (!cache_ || cache_->x != xv) {
-        cache_.reset();
-        cache_ = fit_.evaluate(xv, &reference_);
-      }
-      body(*cache_);
-      return true;
-    } catch (const LostPairing& e) {
-      ++rejected;
-      last_rejection = e.what();
-      return false;
-    } catch (...) {
-      error = std::current_exception();
-      return false;
+  /// The state at x, tracked against the reference; cached for the calls at one point.
+  const State& at(const Vector& x) {
+    if (!cache_ || cache_->x != x) {
+      cache_.reset();
+      cache_ = fit_.evaluate(x, &reference_);
     }
+    return *cache_;
   }
 
   Fit& fit_;
-  const std::vector<UpdatingParameter>& params_;
   State reference_;
-  std::optional<State> accepted_, cache_;
+  std::optional<State> accepted_, cache_, final_;
+  std::string final_loss_;
+  Vector x_lower_, x_upper_, start_, ones_, none_, tracking_mac_;
+  std::vector<std::string> names_, no_names_;
 };
-
-const char* status_text(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
-    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction too small";
-    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverging";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
-    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
-    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
-    case Ipopt::Invalid_Number_Detected: return "Ipopt: invalid number (NaN/Inf) in a callback";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
-    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
-    default: return "Ipopt: failed";
-  }
-}
 
 void check_arguments(const std::vector<UpdatingParameter>& params,
                      const std::vector<UpdatingTarget>& targets) {
@@ -433,6 +380,23 @@ void fill_state(const Fit& fit, const State& s, const std::vector<UpdatingTarget
   }
 }
 
+/// Exact (Gauss–Newton) Hessian, no scaling (x and J are already O(1)).
+optimise::IpoptOptions ipopt_options(const UpdatingOptions& options) {
+  optimise::IpoptOptions o;
+  o.print_level = options.print_level;
+  o.tol = options.tol;
+  o.max_iter = options.max_iterations;
+  o.scaling = optimise::IpoptScaling::none;
+  o.hessian = optimise::IpoptHessian::exact;
+  // A fit that cannot match (non-zero residual at the optimum) converges only linearly
+  // under Gauss–Newton; stop it once the scaled gradient is below acceptable_tol and J has
+  // stopped changing (relative 1e-10) for three iterations.
+  o.acceptable = optimise::IpoptAcceptableStop{std::max(options.tol, options.acceptable_tol), 3,
+                                               1e-10};
+  if (options.derivative_test) o.derivative_test = optimise::IpoptDerivativeTest::second_order;
+  return o;
+}
+
 }  // namespace
 
 UpdatingResult update_parameters(const UpdatingModel& model,
@@ -455,53 +419,27 @@ UpdatingResult update_parameters(const UpdatingModel& model,
              out.mode_start, out.shape_mac_start);
   out.objective_start = start.J;
 
-  Ipopt::SmartPtr<UpdatingNlp> nlp = new UpdatingNlp(fit, parameters, std::move(start));
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::OptionsList& o = *app->Options();
-  o.SetIntegerValue("print_level", options.print_level);
-  o.SetStringValue("sb", "yes");
-  o.SetStringValue("hessian_approximation", "exact");
-  o.SetNumericValue("tol", options.tol);
-  o.SetIntegerValue("max_iter", options.max_iterations);
-  o.SetStringValue("nlp_scaling_method", "none");  // x and J are already O(1)
-  o.SetStringValue("mu_strategy", "adaptive");
-  // A fit that cannot match (non-zero residual at the optimum) converges only linearly
-  // under Gauss–Newton; stop it once the scaled gradient is below acceptable_tol and J has
-  // stopped changing (relative 1e-10) for three iterations.
-  o.SetNumericValue("acceptable_tol", std::max(options.tol, options.acceptable_tol));
-  o.SetIntegerValue("acceptable_iter", 3);
-  o.SetNumericValue("acceptable_obj_change_tol", 1e-10);
-  if (options.derivative_test) {
-    o.SetStringValue("derivative_test", "second-order");
-    o.SetNumericValue("derivative_test_perturbation", 1e-7);
-  }
-  Ipopt::ApplicationReturnStatus status = app->Initialize();
-  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(nlp);
-  if (nlp->error) std::rethrow_exception(nlp->error);
-  out.status = status_text(status);
-  out.iterations = nlp->iterations;
-  out.n_rejected_trials = nlp->rejected;
-  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
+  FitProblem problem(fit, parameters, std::move(start));
+  const optimise::DesignResult r = optimise::solve_ipopt(problem, ipopt_options(options));
+  out.status = r.optimiser_message;
+  out.iterations = r.iterations;
+  out.n_rejected_trials = r.n_rejected_points;
+  if (!r.ok()) {
     std::string msg = "model updating failed: " + out.status + " after " +
                       std::to_string(out.iterations) + " iterations";
-    if (!nlp->last_rejection.empty()) {
-      msg += "; " + std::to_string(nlp->rejected) +
-             " trial points were rejected for a lost mode pairing, the last: " +
-             nlp->last_rejection;
+    if (!r.last_rejection.empty()) {
+      msg += "; " + std::to_string(r.n_rejected_points) +
+             " trial points were rejected for a lost mode pairing, the last: " + r.last_rejection;
     }
     throw NumericalError(msg);
   }
-
-  // The solution, tracked from the last accepted iterate (which it normally is).
-  State final_state;
-  try {
-    final_state = fit.evaluate(nlp->final_x, &nlp->reference());
-  } catch (const LostPairing& e) {
+  if (!problem.final_state()) {
     throw NumericalError("model updating: the mode pairing is lost at the solution: " +
-                         std::string(e.what()));
+                         problem.final_loss());
   }
-  out.tracking_mac = nlp->tracking_mac.cwiseMin(final_state.track_mac);
-  out.solution = nlp->final_x.cwiseProduct(fit.scale());
+  const State& final_state = *problem.final_state();
+  out.tracking_mac = problem.tracking_mac().cwiseMin(final_state.track_mac);
+  out.solution = r.design.cwiseProduct(fit.scale());
   fill_state(fit, final_state, targets, out.frequency_hz, out.error_percent, out.mode,
              out.shape_mac);
   out.objective = final_state.J;
@@ -514,4 +452,4 @@ UpdatingResult update_parameters(const UpdatingModel& model,
   return out;
 }
 
-}  // namespace tmdfe::absorber
+}  // namespace tmdfe::inverse
