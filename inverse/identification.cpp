@@ -125,6 +125,120 @@ void check_finite(const ComplexMatrix& a, const std::string& what) {
   if (!a.allFinite()) throw InputError("force identification: " + what + " has non-finite entries");
 }
 
+const std::string kNeedChannels =
+    "identification needs at least as many independent channels as unknown inputs (forces "
+    "and moments on a rigid body: ≥ 6, e.g. three triaxial sensors not on one line)";
+
+/// Refuses spectra whose line counts or matrix sizes disagree, or that are not finite.
+void check_spectra(const std::vector<double>& frequency_hz,
+                   const std::vector<ComplexMatrix>& receptances, const ComplexMatrix& responses) {
+  const Index n_lines = static_cast<Index>(frequency_hz.size());
+  if (static_cast<Index>(receptances.size()) != n_lines || responses.cols() != n_lines ||
+      n_lines == 0) {
+    throw InputError("force identification: " + std::to_string(frequency_hz.size()) +
+                     " frequencies, " + std::to_string(receptances.size()) +
+                     " receptance matrices and " + std::to_string(responses.cols()) +
+                     " response columns; expected the same number of lines (≥ 1) for each");
+  }
+  const Index m = static_cast<Index>(receptances[0].rows());
+  const Index n = static_cast<Index>(receptances[0].cols());
+  if (responses.rows() != m || n == 0) {
+    throw InputError("force identification: the responses have " +
+                     std::to_string(responses.rows()) + " channels, the receptance " +
+                     std::to_string(m) + " rows and " + std::to_string(n) +
+                     " inputs; expected equal channel counts and at least one input");
+  }
+  for (Index j = 0; j < n_lines; ++j) {
+    if (receptances[j].rows() != m || receptances[j].cols() != n) {
+      throw InputError("force identification: the receptance at " + line_name(frequency_hz, j) +
+                       " is " + std::to_string(receptances[j].rows()) + " × " +
+                       std::to_string(receptances[j].cols()) + "; expected " + std::to_string(m) +
+                       " × " + std::to_string(n) + " as on line 0");
+    }
+    check_finite(receptances[j], "the receptance at " + line_name(frequency_hz, j));
+  }
+  check_finite(responses, "the responses");
+}
+
+/// `given` (or all 1 when empty) after checking it has one finite entry > 0 per `per`.
+Vector positive_entries(const Vector& given, Index size, const std::string& name,
+                        const std::string& noun, const std::string& per) {
+  if (given.size() == 0) return Vector::Ones(size);
+  if (given.size() != size || !(given.array() > 0).all() || !given.allFinite()) {
+    throw InputError("force identification: " + name + " has " + std::to_string(given.size()) +
+                     " entries; expected one finite " + noun + " > 0 per " + per + " (" +
+                     std::to_string(size) + ")");
+  }
+  return given;
+}
+
+/// The Tikhonov λ of one line (n inputs) by the options' method, and how the line is solved.
+double line_lambda(const LineSvd& s, Index n, const IdentificationOptions& options,
+                   LineReport& rep) {
+  if (s.m == n && rep.condition < options.square_condition_limit) {
+    rep.solve = LineSolve::exact;
+    return 0;
+  }
+  double lambda = 0;
+  switch (options.method) {
+    case Regularisation::none:
+      break;
+    case Regularisation::fixed:
+      lambda = options.lambda;
+      break;
+    case Regularisation::gcv:
+      // GCV needs redundant channels: for m = n both ρ and (m − Σ fᵢ)² vanish like λ⁴ as
+      // λ → 0 and GCV tends to a constant, so it cannot tell noise from signal. A
+      // square line takes the L-curve corner instead.
+      if (s.m > n) {
+        lambda = choose_lambda(s, [&s](double l) { return s.gcv(l); });
+        break;
+      }
+      [[fallthrough]];
+    case Regularisation::l_curve:
+      lambda = choose_lambda(s, [&s](double l) { return -s.l_curvature(l); });
+      break;
+  }
+  rep.solve = lambda > 0 ? LineSolve::regularised : LineSolve::least_squares;
+  return lambda;
+}
+
+/// x of one weighted, scaled line A x = b (n inputs), filling rep. Throws InputError when
+/// the line has fewer independent channels than inputs.
+ComplexVector solve_line(const ComplexMatrix& a, const ComplexVector& b, Index n,
+                         const IdentificationOptions& options, const std::string& where,
+                         LineReport& rep) {
+  const Index m = a.rows();
+  const Eigen::JacobiSVD<ComplexMatrix> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  LineSvd s;
+  s.sigma = svd.singularValues();
+  s.m = m;
+  s.beta = svd.matrixU().adjoint() * b;
+  s.outside = (b - svd.matrixU() * s.beta).squaredNorm();
+
+  rep.response_norm = b.norm();
+  const double smax = s.sigma(0);
+  rep.rank = static_cast<Index>((s.sigma.array() > options.rank_tolerance * smax).count());
+  if (smax == 0.0 || rep.rank < n) {
+    throw InputError("force identification at " + where + ": " + std::to_string(m) +
+                     " channels give only " + std::to_string(rep.rank) +
+                     " independent responses for " + std::to_string(n) +
+                     " unknown inputs (singular values below " + num(options.rank_tolerance) +
+                     "·σ_max count as dependent); " + kNeedChannels);
+  }
+  rep.condition = smax / s.sigma(n - 1);
+  const double lambda = line_lambda(s, n, options, rep);
+  rep.lambda = lambda;
+
+  ComplexVector x = ComplexVector::Zero(n);
+  for (Index i = 0; i < n; ++i) {
+    const double s2 = s.sigma(i) * s.sigma(i);
+    x += (s.sigma(i) / (s2 + lambda * lambda) * s.beta(i)) * svd.matrixV().col(i);
+  }
+  rep.residual_norm = (a * x - b).norm();
+  return x;
+}
+
 }  // namespace
 
 const char* to_string(Regularisation method) {
@@ -190,63 +304,21 @@ ComplexMatrix loads_from_motion(const solver::DynamicSystem& sys,
 LoadSpectrum identify(const std::vector<double>& frequency_hz,
                       const std::vector<ComplexMatrix>& receptances, const ComplexMatrix& responses,
                       const IdentificationOptions& options) {
+  check_spectra(frequency_hz, receptances, responses);
   const Index n_lines = static_cast<Index>(frequency_hz.size());
-  if (static_cast<Index>(receptances.size()) != n_lines || responses.cols() != n_lines ||
-      n_lines == 0) {
-    throw InputError("force identification: " + std::to_string(frequency_hz.size()) +
-                     " frequencies, " + std::to_string(receptances.size()) +
-                     " receptance matrices and " + std::to_string(responses.cols()) +
-                     " response columns; expected the same number of lines (≥ 1) for each");
-  }
   const Index m = static_cast<Index>(receptances[0].rows());
   const Index n = static_cast<Index>(receptances[0].cols());
-  if (responses.rows() != m || n == 0) {
-    throw InputError("force identification: the responses have " +
-                     std::to_string(responses.rows()) + " channels, the receptance " +
-                     std::to_string(m) + " rows and " + std::to_string(n) +
-                     " inputs; expected equal channel counts and at least one input");
-  }
-  for (Index j = 0; j < n_lines; ++j) {
-    if (receptances[j].rows() != m || receptances[j].cols() != n) {
-      throw InputError("force identification: the receptance at " + line_name(frequency_hz, j) +
-                       " is " + std::to_string(receptances[j].rows()) + " × " +
-                       std::to_string(receptances[j].cols()) + "; expected " + std::to_string(m) +
-                       " × " + std::to_string(n) + " as on line 0");
-    }
-    check_finite(receptances[j], "the receptance at " + line_name(frequency_hz, j));
-  }
-  check_finite(responses, "the responses");
-  Vector w = Vector::Ones(m), scale = Vector::Ones(n);
-  if (options.channel_weights.size() > 0) {
-    if (options.channel_weights.size() != m || !(options.channel_weights.array() > 0).all() ||
-        !options.channel_weights.allFinite()) {
-      throw InputError("force identification: channel_weights has " +
-                       std::to_string(options.channel_weights.size()) +
-                       " entries; expected one finite weight > 0 per channel (" +
-                       std::to_string(m) + ")");
-    }
-    w = options.channel_weights;
-  }
-  if (options.input_scales.size() > 0) {
-    if (options.input_scales.size() != n || !(options.input_scales.array() > 0).all() ||
-        !options.input_scales.allFinite()) {
-      throw InputError(
-          "force identification: input_scales has " + std::to_string(options.input_scales.size()) +
-          " entries; expected one finite scale > 0 per input (" + std::to_string(n) + ")");
-    }
-    scale = options.input_scales;
-  }
+  const Vector w = positive_entries(options.channel_weights, m, "channel_weights", "weight",
+                                    "channel");
+  const Vector scale = positive_entries(options.input_scales, n, "input_scales", "scale", "input");
   if (options.method == Regularisation::fixed && !(options.lambda >= 0)) {
     throw InputError("force identification: lambda = " + num(options.lambda) +
                      "; expected ≥ 0 for fixed regularisation");
   }
-  const std::string need =
-      "identification needs at least as many independent channels as unknown inputs (forces "
-      "and moments on a rigid body: ≥ 6, e.g. three triaxial sensors not on one line)";
   if (m < n) {
     throw InputError("force identification: " + std::to_string(m) + " channels for " +
                      std::to_string(n) + " unknown inputs: the problem is under-determined; " +
-                     need);
+                     kNeedChannels);
   }
 
   LoadSpectrum out;
@@ -257,60 +329,9 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
     // A = W H S, b = W y; f = S x
     const ComplexMatrix a = w.asDiagonal() * receptances[j] * scale.asDiagonal();
     const ComplexVector b = w.asDiagonal() * responses.col(j);
-    const Eigen::JacobiSVD<ComplexMatrix> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    LineSvd s;
-    s.sigma = svd.singularValues();
-    s.m = m;
-    s.beta = svd.matrixU().adjoint() * b;
-    s.outside = (b - svd.matrixU() * s.beta).squaredNorm();
-
     LineReport& rep = out.lines[static_cast<std::size_t>(j)];
     rep.frequency_hz = frequency_hz[static_cast<std::size_t>(j)];
-    rep.response_norm = b.norm();
-    const double smax = s.sigma(0);
-    rep.rank = static_cast<Index>((s.sigma.array() > options.rank_tolerance * smax).count());
-    if (smax == 0.0 || rep.rank < n) {
-      throw InputError("force identification at " + line_name(frequency_hz, j) + ": " +
-                       std::to_string(m) + " channels give only " + std::to_string(rep.rank) +
-                       " independent responses for " + std::to_string(n) +
-                       " unknown inputs (singular values below " + num(options.rank_tolerance) +
-                       "·σ_max count as dependent); " + need);
-    }
-    rep.condition = smax / s.sigma(n - 1);
-
-    double lambda = 0;
-    if (m == n && rep.condition < options.square_condition_limit) {
-      rep.solve = LineSolve::exact;
-    } else {
-      switch (options.method) {
-        case Regularisation::none:
-          break;
-        case Regularisation::fixed:
-          lambda = options.lambda;
-          break;
-        case Regularisation::gcv:
-          // GCV needs redundant channels: for m = n both ρ and (m − Σ fᵢ)² vanish like λ⁴ as
-          // λ → 0 and GCV tends to a constant, so it cannot tell noise from signal. A
-          // square line takes the L-curve corner instead.
-          if (m > n) {
-            lambda = choose_lambda(s, [&s](double l) { return s.gcv(l); });
-            break;
-          }
-          [[fallthrough]];
-        case Regularisation::l_curve:
-          lambda = choose_lambda(s, [&s](double l) { return -s.l_curvature(l); });
-          break;
-      }
-      rep.solve = lambda > 0 ? LineSolve::regularised : LineSolve::least_squares;
-    }
-    rep.lambda = lambda;
-
-    ComplexVector x = ComplexVector::Zero(n);
-    for (Index i = 0; i < n; ++i) {
-      const double s2 = s.sigma(i) * s.sigma(i);
-      x += (s.sigma(i) / (s2 + lambda * lambda) * s.beta(i)) * svd.matrixV().col(i);
-    }
-    rep.residual_norm = (a * x - b).norm();
+    const ComplexVector x = solve_line(a, b, n, options, line_name(frequency_hz, j), rep);
     out.inputs.col(j) = scale.asDiagonal() * x;
   }
   return out;

@@ -56,7 +56,6 @@ class Adapter : public Ipopt::TNLP {
   }
 
   std::exception_ptr error;
-  Ipopt::SolverReturn solver_status = Ipopt::INTERNAL_ERROR;
   Vector final_x;
 
   bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
@@ -151,10 +150,9 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, IpIndex n, const Number* x, const Number*,
+  void finalize_solution(Ipopt::SolverReturn, IpIndex n, const Number* x, const Number*,
                          const Number*, IpIndex, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    solver_status = status;
     final_x = unscale(x, n);
   }
 

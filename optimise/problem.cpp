@@ -7,8 +7,7 @@
 namespace tmdfe::optimise {
 
 Matrix Problem::hessian(const Vector&, double, const Vector&) {
-  TMDFE_ASSERT(has_hessian());
-  return Matrix();
+  throw InternalError("optimise::Problem::hessian called on a problem without one");
 }
 
 double Problem::penalised(const Vector& solution, double rho) {

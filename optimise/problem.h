@@ -50,7 +50,8 @@ class Problem {
   /// Whether hessian() is implemented (IpoptHessian::exact needs it).
   virtual bool has_hessian() const { return false; }
   /// The Hessian of the Lagrangian \f$ \sigma \nabla^2 f + \sum_i \lambda_i \nabla^2 g_i \f$
-  /// (dense, n_variables²; its lower triangle is read). The default has none (asserts).
+  /// (dense, n_variables²; its lower triangle is read). The default has none (throws
+  /// InternalError).
   virtual Matrix hessian(const Vector& x, double sigma, const Vector& lambda);
   /// Called once per accepted iterate, after the optimiser has evaluated the gradient there
   /// (e.g. to move a reference that trial points are compared with).
@@ -62,8 +63,8 @@ class Problem {
   Vector solution(const Vector& x) const { return x.head(n_solution_variables()); }
   /// x for a solution: the auxiliary variables at their optimal value for it.
   virtual Vector complete(const Vector& solution) { return solution; }
-  /// The objective reported for a solution (auxiliaries eliminated); the optimisers call it
-  /// once after the solve, at the last iterate.
+  /// The objective reported for a solution (auxiliaries eliminated), called after the solve
+  /// at the last iterate (by the Ipopt adapter exactly once).
   virtual double objective_at(const Vector& solution) { return f(complete(solution)); }
   /// Penalty form for derivative-free search on the solution alone: objective_at plus
   /// \f$ f_{typ}\,\rho \sum_i (v_i / g_{typ,i})^2 \f$ over the constraint violations v_i

@@ -84,19 +84,9 @@ inverse::PairingRule direction_rule(int direction, int order) {
   };
 }
 
-}  // namespace
-
-UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
-                     const Log& log) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const UpdateAnalysisDef& def = a.update;
-  UpdateRun run;
-  run.name = a.name;
-  run.tolerance_percent = def.tolerance_percent;
-
-  const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, def.parameters);
-  // Two parameters writing the same property of the same elements (E of "platform" and of
-  // "platform.cross_tip") cannot be fitted together: the later setter would win.
+/// Refuses two parameters writing the same property of the same elements (E of "platform"
+/// and of "platform.cross_tip"): they cannot be fitted together, the later setter would win.
+void check_disjoint(const UpdateAnalysisDef& def, const std::vector<fem::ModelParameter>& params) {
   const auto overlap = [](const std::vector<Index>& x, const std::vector<Index>& y) {
     for (Index i : x) {
       if (std::find(y.begin(), y.end(), i) != y.end()) return true;
@@ -119,6 +109,13 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
       }
     }
   }
+}
+
+/// The fitted parameters, starting at the model's values (which must lie in their bounds),
+/// with the run's record of names, units, definitions, case keys and bounds.
+std::vector<inverse::UpdatingParameter> fit_parameters(
+    const Case& c, const UpdateAnalysisDef& def, const std::vector<fem::ModelParameter>& params,
+    UpdateRun& run) {
   const Vector start = parameter_values(params);
   std::vector<inverse::UpdatingParameter> fit_params;
   const Index np = static_cast<Index>(params.size());
@@ -142,9 +139,16 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
     run.lower[k] = lo;
     run.upper[k] = hi;
   }
+  return fit_params;
+}
 
-  // Measured points: one row per distinct (node, direction) over all shapes.
-  std::vector<Index> sensor_dofs;
+/// The targets, with the run's record of labels, frequencies and weights. Measured points:
+/// one row of UpdatingModes::shapes per distinct (node, direction) over all shapes, at the
+/// DOFs appended to sensor_dofs.
+std::vector<inverse::UpdatingTarget> fit_targets(const AnalysisDef& a, const BuiltModel& m,
+                                                 std::vector<Index>& sensor_dofs,
+                                                 UpdateRun& run) {
+  const UpdateAnalysisDef& def = a.update;
   std::map<Index, Index> row_of;
   std::vector<inverse::UpdatingTarget> targets;
   const Index nt = static_cast<Index>(def.targets.size());
@@ -175,11 +179,18 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
     run.measured_hz[j] = t.frequency_hz;
     run.weights[j] = t.weight;
   }
+  return targets;
+}
 
-  int calls = 0;
-  const inverse::UpdatingModel model = [&](const Vector& p) {
+/// The model at p: the system rebuilt with the parameters set, its lowest `modes` modes and
+/// their sensitivities, effective-mass fractions for the direction rules, and the mode shapes
+/// at the sensor DOFs. Counts its calls in `calls`.
+inverse::UpdatingModel updating_model(const Case& c, const BuiltModel& m, const System& s,
+                                      const std::vector<fem::ModelParameter>& params, int modes,
+                                      const std::vector<Index>& sensor_dofs, int& calls) {
+  return [&c, &m, &s, &params, modes, &sensor_dofs, &calls](const Vector& p) {
     const ParameterSystem ps = system_at(c, m.model, s, params, p);
-    const ParameterModes pm = modes_and_sensitivities(ps.model, ps.system, params, p, def.modes);
+    const ParameterModes pm = modes_and_sensitivities(ps.model, ps.system, params, p, modes);
     inverse::UpdatingModes u;
     u.frequencies_hz = pm.freq_hz;
     u.dfreq_hz = pm.dfreq_hz;
@@ -200,20 +211,41 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
     ++calls;
     return u;
   };
+}
+
+}  // namespace
+
+UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                     const Log& log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const UpdateAnalysisDef& def = a.update;
+  UpdateRun run;
+  run.name = a.name;
+  run.tolerance_percent = def.tolerance_percent;
+
+  const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, def.parameters);
+  check_disjoint(def, params);
+  const std::vector<inverse::UpdatingParameter> fit_params = fit_parameters(c, def, params, run);
+  std::vector<Index> sensor_dofs;
+  const std::vector<inverse::UpdatingTarget> targets = fit_targets(a, m, sensor_dofs, run);
+  int calls = 0;
+  const inverse::UpdatingModel model =
+      updating_model(c, m, s, params, def.modes, sensor_dofs, calls);
 
   inverse::UpdatingOptions opt;
   opt.max_iterations = def.max_iterations;
   opt.min_mac = def.min_mac;
   if (log) {
-    log(a.name + ": fitting " + std::to_string(np) + " parameters to " + std::to_string(nt) +
-        " frequencies (" + std::to_string(def.modes) + " modes per evaluation)");
+    log(a.name + ": fitting " + std::to_string(fit_params.size()) + " parameters to " +
+        std::to_string(targets.size()) + " frequencies (" + std::to_string(def.modes) +
+        " modes per evaluation)");
   }
   try {
     run.result = inverse::update_parameters(model, fit_params, targets, opt);
   } catch (const NumericalError& e) {
     throw NumericalError(a.name + ": " + e.what());
   }
-  for (Index j = 0; j < nt; ++j) {
+  for (Index j = 0; j < static_cast<Index>(targets.size()); ++j) {
     if (!(std::abs(run.result.error_percent[j]) < def.tolerance_percent)) run.unmatched.push_back(j);
   }
   run.matched = run.unmatched.empty();

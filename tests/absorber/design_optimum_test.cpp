@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "absorber/classical_tuning.h"
+#include "absorber/objective.h"
 #include "optimise/ipopt_adapter.h"
 #include "optimise/nelder_mead.h"
 #include "design_fixtures.h"

@@ -78,6 +78,18 @@ PairingRule nth_mode(Index n) {
   return [n](const UpdatingModes& m) { return n < m.frequencies_hz.size() ? n : Index(-1); };
 }
 
+/// Targets "mode 1" … "mode n" at the first n of frequencies_hz, paired by order, with
+/// weights 1 + step·j.
+std::vector<UpdatingTarget> ordered_targets(const Vector& frequencies_hz, Index n,
+                                            double step = 0) {
+  std::vector<UpdatingTarget> targets;
+  for (Index j = 0; j < n; ++j) {
+    targets.push_back({"mode " + std::to_string(j + 1), frequencies_hz[j], 1.0 + step * j, {}, {},
+                       nth_mode(j)});
+  }
+  return targets;
+}
+
 /// The lowest mode whose largest |φ| is at `dof`, the `order`-th such (1-based).
 PairingRule dominant_at(Index dof, int order) {
   return [dof, order](const UpdatingModes& m) {
@@ -136,11 +148,7 @@ TEST(ModelUpdating, RecoversStiffnessesFromTheirOwnFrequencies) {
   const Chain c = three_chain();
   const Vector truth{{2.0e4, 1.5e4, 1.0e4}};
   const UpdatingModes measured = c.modes(truth);
-  std::vector<UpdatingTarget> targets;
-  for (Index j = 0; j < 3; ++j) {
-    targets.push_back({"mode " + std::to_string(j + 1), measured.frequencies_hz[j], 1.0, {}, {},
-                       nth_mode(j)});
-  }
+  const std::vector<UpdatingTarget> targets = ordered_targets(measured.frequencies_hz, 3);
   const Vector start{{1.3e4, 2.1e4, 0.8e4}};
   const UpdatingResult r = update_parameters([&](const Vector& p) { return c.modes(p); },
                                              params_around(start, 0.2, 5.0), targets);
@@ -163,11 +171,7 @@ TEST(ModelUpdating, BoundsHoldAndTheBoundedFitAgreesWithTheReducedFit) {
   const Chain c = three_chain();
   const Vector truth{{2.0e4, 1.5e4, 1.0e4}};
   const UpdatingModes measured = c.modes(truth);
-  std::vector<UpdatingTarget> targets;
-  for (Index j = 0; j < 3; ++j) {
-    targets.push_back({"mode " + std::to_string(j + 1), measured.frequencies_hz[j], 1.0 + j, {},
-                       {}, nth_mode(j)});
-  }
+  const std::vector<UpdatingTarget> targets = ordered_targets(measured.frequencies_hz, 3, 1.0);
   std::vector<UpdatingParameter> params = params_around(Vector{{1.5e4, 1.2e4, 1.2e4}}, 0.2, 5.0);
   params[0].upper = 1.6e4;
   // The residual is not zero here: converge past the default acceptable stop (1e-6) so the
@@ -333,11 +337,7 @@ TEST(ModelUpdating, NumericalFailuresAreErrors) {
   const Chain c = three_chain();
   const Vector truth{{2.0e4, 1.5e4, 1.0e4}};
   const UpdatingModes measured = c.modes(truth);
-  std::vector<UpdatingTarget> targets;
-  for (Index j = 0; j < 3; ++j) {
-    targets.push_back({"mode " + std::to_string(j + 1), measured.frequencies_hz[j], 1.0, {}, {},
-                       nth_mode(j)});
-  }
+  const std::vector<UpdatingTarget> targets = ordered_targets(measured.frequencies_hz, 3);
   const auto params = params_around(Vector{{1.3e4, 2.1e4, 0.8e4}}, 0.2, 5.0);
   const auto model = [&](const Vector& p) { return c.modes(p); };
   auto expect_numerical = [&](const UpdatingModel& mdl, const std::vector<UpdatingTarget>& ts,
