@@ -164,8 +164,7 @@ void print_optimise(const study::OptimiseRun& o) {
               o.objective.c_str(), o.frequencies_hz.size());
   for (const auto& r : o.runs) {
     std::printf("    %-12s %s, %d iterations, %d evaluations, objective %.6e (%.2f s)\n",
-                r.method.c_str(), tmdfe::optimise::to_string(r.result.status),
-                r.result.iterations,
+                r.method.c_str(), tmdfe::optimise::to_string(r.result.status), r.result.iterations,
                 r.result.n_objective_evaluations + r.result.n_gradient_evaluations,
                 r.result.objective, r.result.wall_seconds);
     std::string binding;

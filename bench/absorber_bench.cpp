@@ -12,8 +12,8 @@
 #include <string>
 
 #include "absorber/classical_tuning.h"
-#include "optimise/ipopt_adapter.h"
 #include "absorber/lumped_absorber.h"
+#include "optimise/ipopt_adapter.h"
 #include "optimise/nelder_mead.h"
 
 using namespace tmdfe;

@@ -308,8 +308,8 @@ LoadSpectrum identify(const std::vector<double>& frequency_hz,
   const Index n_lines = static_cast<Index>(frequency_hz.size());
   const Index m = static_cast<Index>(receptances[0].rows());
   const Index n = static_cast<Index>(receptances[0].cols());
-  const Vector w = positive_entries(options.channel_weights, m, "channel_weights", "weight",
-                                    "channel");
+  const Vector w =
+      positive_entries(options.channel_weights, m, "channel_weights", "weight", "channel");
   const Vector scale = positive_entries(options.input_scales, n, "input_scales", "scale", "input");
   if (options.method == Regularisation::fixed && !(options.lambda >= 0)) {
     throw InputError("force identification: lambda = " + num(options.lambda) +

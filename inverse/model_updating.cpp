@@ -161,9 +161,9 @@ class Fit {
       if (t.shape.size() > 0) continue;
       const Index m = t.rule(s.modes);
       if (m < 0 || m >= n_pool) {
-        throw NumericalError("model updating: " + targets_[j].name +
-                             ": no mode of the pool of " + std::to_string(n_pool) +
-                             " (up to " + num(s.modes.frequencies_hz[n_pool - 1]) +
+        throw NumericalError("model updating: " + targets_[j].name + ": no mode of the pool of " +
+                             std::to_string(n_pool) + " (up to " +
+                             num(s.modes.frequencies_hz[n_pool - 1]) +
                              " Hz) fits its pairing rule at the start; compute more modes");
       }
       take(j, m);
@@ -391,8 +391,8 @@ optimise::IpoptOptions ipopt_options(const UpdatingOptions& options) {
   // A fit that cannot match (non-zero residual at the optimum) converges only linearly
   // under Gauss–Newton; stop it once the scaled gradient is below acceptable_tol and J has
   // stopped changing (relative 1e-10) for three iterations.
-  o.acceptable = optimise::IpoptAcceptableStop{std::max(options.tol, options.acceptable_tol), 3,
-                                               1e-10};
+  o.acceptable =
+      optimise::IpoptAcceptableStop{std::max(options.tol, options.acceptable_tol), 3, 1e-10};
   if (options.derivative_test) o.derivative_test = optimise::IpoptDerivativeTest::second_order;
   return o;
 }
@@ -415,8 +415,8 @@ UpdatingResult update_parameters(const UpdatingModel& model,
 
   State start = fit.evaluate(out.start.cwiseQuotient(fit.scale()), nullptr);
   fit.check_identifiable(start);
-  fill_state(fit, start, targets, out.frequency_start_hz, out.error_start_percent,
-             out.mode_start, out.shape_mac_start);
+  fill_state(fit, start, targets, out.frequency_start_hz, out.error_start_percent, out.mode_start,
+             out.shape_mac_start);
   out.objective_start = start.J;
 
   FitProblem problem(fit, parameters, std::move(start));
@@ -445,8 +445,10 @@ UpdatingResult update_parameters(const UpdatingModel& model,
   out.objective = final_state.J;
   for (Index k = 0; k < nx; ++k) {
     const double tol = 1e-6 * fit.scale()[k];
-    if (out.solution[k] - parameters[k].lower <= tol) out.at_bounds.push_back(out.names[k] + "=lower");
-    if (parameters[k].upper - out.solution[k] <= tol) out.at_bounds.push_back(out.names[k] + "=upper");
+    if (out.solution[k] - parameters[k].lower <= tol)
+      out.at_bounds.push_back(out.names[k] + "=lower");
+    if (parameters[k].upper - out.solution[k] <= tol)
+      out.at_bounds.push_back(out.names[k] + "=upper");
   }
   out.n_evaluations = fit.n_evaluations();
   return out;

@@ -62,7 +62,7 @@ class Adapter : public Ipopt::TNLP {
                     IndexStyleEnum& style) override {
     n = problem_.n_variables();
     m = problem_.n_constraints();
-    nnz_jac = n * m;                             // dense Jacobian: few variables
+    nnz_jac = n * m;                               // dense Jacobian: few variables
     nnz_h = exact_hessian_ ? n * (n + 1) / 2 : 0;  // dense lower triangle
     style = C_STYLE;
     return true;
@@ -132,8 +132,8 @@ class Adapter : public Ipopt::TNLP {
       return true;
     }
     return guarded([&] {
-      const Vector l = m > 0 ? Vector(Eigen::Map<const Vector>(lambda, m).cwiseQuotient(sg_))
-                             : Vector();
+      const Vector l =
+          m > 0 ? Vector(Eigen::Map<const Vector>(lambda, m).cwiseQuotient(sg_)) : Vector();
       const Matrix h = problem_.hessian(unscale(x, n), obj_factor / sf_, l);
       for (IpIndex r = 0, k = 0; r < n; ++r) {
         for (IpIndex c = 0; c <= r; ++c, ++k) values[k] = h(r, c) * sx_[r] * sx_[c];

@@ -108,9 +108,11 @@ DesignResult solve_nelder_mead(Problem& problem, const NelderMeadOptions& option
       describe_constraints(problem, result.last_iterate, options.feasibility_tol, result);
   const bool converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED ||
                          r == nlopt::XTOL_REACHED || r == nlopt::ROUNDOFF_LIMITED;
-  const DesignStatus verdict = !converged ? DesignStatus::failed
-                               : violation <= options.feasibility_tol ? DesignStatus::solved
-                                                                      : DesignStatus::infeasible;
+  DesignStatus verdict = DesignStatus::failed;
+  if (converged) {
+    verdict =
+        violation <= options.feasibility_tol ? DesignStatus::solved : DesignStatus::infeasible;
+  }
   conclude(result, verdict, p, violation);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -30,7 +30,7 @@ struct IdentifyRun {
   std::string method;           ///< gcv | l_curve | none | fixed
   Index n_channels = 0;
   double line_spacing_hz = 0;       ///< fs/N of the record
-  inverse::LoadSpectrum spectrum;  ///< inputs × lines, flat-top amplitude spectra (N, N·m)
+  inverse::LoadSpectrum spectrum;   ///< inputs × lines, flat-top amplitude spectra (N, N·m)
   /// Dominant tones per input, refined between lines with the flat-top kernel on the
   /// strongest response channel (signal::refine_peak): frequency (Hz), amplitude (N or N·m),
   /// phase (rad).

@@ -146,8 +146,7 @@ std::vector<inverse::UpdatingParameter> fit_parameters(
 /// one row of UpdatingModes::shapes per distinct (node, direction) over all shapes, at the
 /// DOFs appended to sensor_dofs.
 std::vector<inverse::UpdatingTarget> fit_targets(const AnalysisDef& a, const BuiltModel& m,
-                                                 std::vector<Index>& sensor_dofs,
-                                                 UpdateRun& run) {
+                                                 std::vector<Index>& sensor_dofs, UpdateRun& run) {
   const UpdateAnalysisDef& def = a.update;
   std::map<Index, Index> row_of;
   std::vector<inverse::UpdatingTarget> targets;

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <random>
 
-#include "optimise/ipopt_adapter.h"
 #include "absorber/objective.h"
 #include "design_fixtures.h"
+#include "optimise/ipopt_adapter.h"
 
 namespace tmdfe::absorber {
 namespace {

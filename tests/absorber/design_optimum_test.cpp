@@ -8,9 +8,9 @@
 
 #include "absorber/classical_tuning.h"
 #include "absorber/objective.h"
+#include "design_fixtures.h"
 #include "optimise/ipopt_adapter.h"
 #include "optimise/nelder_mead.h"
-#include "design_fixtures.h"
 
 namespace tmdfe::absorber {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "inverse/identification.h"
 #include "fem/assembly.h"
 #include "fem/constraints.h"
 #include "fem/model.h"
+#include "inverse/identification.h"
 
 namespace tmdfe::inverse::test {
 

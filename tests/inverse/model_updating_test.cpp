@@ -84,8 +84,8 @@ std::vector<UpdatingTarget> ordered_targets(const Vector& frequencies_hz, Index 
                                             double step = 0) {
   std::vector<UpdatingTarget> targets;
   for (Index j = 0; j < n; ++j) {
-    targets.push_back({"mode " + std::to_string(j + 1), frequencies_hz[j], 1.0 + step * j, {}, {},
-                       nth_mode(j)});
+    targets.push_back(
+        {"mode " + std::to_string(j + 1), frequencies_hz[j], 1.0 + step * j, {}, {}, nth_mode(j)});
   }
   return targets;
 }
