@@ -85,6 +85,68 @@ double plane_inertia(const fem::SectionProperties& s, int plane) {
 
 }  // namespace
 
+const char* parameter_name(BarParameter k) {
+  switch (k) {
+    case BarParameter::width: return "b";
+    case BarParameter::depth: return "d";
+    case BarParameter::diameter: return "diameter";
+    case BarParameter::length: return "length";
+    case BarParameter::tip_mass: return "tip_mass";
+    case BarParameter::tip_length: return "tip_length";
+    case BarParameter::loss_factor: return "loss_factor";
+    case BarParameter::damper: return "damper";
+  }
+  return "?";
+}
+
+const char* parameter_unit(BarParameter k) {
+  switch (k) {
+    case BarParameter::tip_mass: return "kg";
+    case BarParameter::loss_factor: return "1";
+    case BarParameter::damper: return "N*s/m";
+    default: return "m";
+  }
+}
+
+bool applies(const BarAbsorberSpec& s, BarParameter k) {
+  const bool rect = s.section == BarSectionShape::rectangle;
+  switch (k) {
+    case BarParameter::width:
+    case BarParameter::depth: return rect;
+    case BarParameter::diameter: return !rect;
+    case BarParameter::tip_mass: return s.tip.shape == TipShape::lumped;
+    case BarParameter::tip_length: return s.tip.shape == TipShape::cylinder;
+    default: return true;
+  }
+}
+
+double parameter_value(const BarAbsorberSpec& s, BarParameter k) {
+  switch (k) {
+    case BarParameter::width: return s.b;
+    case BarParameter::depth: return s.d;
+    case BarParameter::diameter: return s.diameter;
+    case BarParameter::length: return s.length;
+    case BarParameter::tip_mass: return s.tip.mass;
+    case BarParameter::tip_length: return s.tip.length;
+    case BarParameter::loss_factor: return s.loss_factor;
+    case BarParameter::damper: return s.damper;
+  }
+  return 0.0;
+}
+
+void set_parameter(BarAbsorberSpec& s, BarParameter k, double v) {
+  switch (k) {
+    case BarParameter::width: s.b = v; break;
+    case BarParameter::depth: s.d = v; break;
+    case BarParameter::diameter: s.diameter = v; break;
+    case BarParameter::length: s.length = v; break;
+    case BarParameter::tip_mass: s.tip.mass = v; break;
+    case BarParameter::tip_length: s.tip.length = v; break;
+    case BarParameter::loss_factor: s.loss_factor = v; break;
+    case BarParameter::damper: s.damper = v; break;
+  }
+}
+
 void validate(const BarAbsorberSpec& s, const fem::Model& model) {
   if (s.mount_node < -1 || s.mount_node >= model.mesh.n_nodes()) {
     bad(s, "mount_node", std::to_string(s.mount_node),
@@ -161,27 +223,34 @@ TipProperties tip_properties(const BarAbsorberSpec& s) {
   return {m, R.transpose() * J * R, cg * R.row(0).transpose()};
 }
 
+Vec3 bar_node_position(const BarAbsorberSpec& s, int i) {
+  return s.root + (s.length * i / s.n_elements) * bar_frame(s).row(0).transpose();
+}
+
+fem::Beam bar_beam(const BarAbsorberSpec& s) {
+  fem::Beam e;
+  e.up = bar_frame(s).row(2).transpose();
+  e.section = bar_section(s);
+  e.material = s.material;
+  e.loss_factor = s.loss_factor;
+  return e;
+}
+
 BarAbsorberNodes add_bar_absorber(fem::Model& model, const BarAbsorberSpec& s) {
   validate(s, model);
-  const Mat3 R = bar_frame(s);
-  const Vec3 x = R.row(0).transpose();
-  const Vec3 up = R.row(2).transpose();
-  const fem::SectionProperties sec = bar_section(s);
-
   BarAbsorberNodes out;
-  out.master = resolve_master(model, s.mount_node);
   const int n = s.n_elements;
   for (int i = 0; i <= n; ++i) {
     std::string label = s.name;
     label += '.';
     label += i == 0 ? std::string("root") : i == n ? std::string("tip") : std::to_string(i);
-    out.nodes.push_back(model.mesh.add_node(s.root + (s.length * i / n) * x, label));
+    out.nodes.push_back(model.mesh.add_node(Vec3::Zero(), label));
   }
   out.root = out.nodes.front();
   out.tip = out.nodes.back();
-  if (out.master >= 0) {
+  if (s.mount_node >= 0) {
     out.link = static_cast<Index>(model.links.size());
-    model.links.push_back({out.master, out.root});
+    model.links.push_back({-1, out.root});
   } else {
     for (int c = 0; c < fem::kDofsPerNode; ++c) model.fixed.push_back({out.root, c});
   }
@@ -190,26 +259,45 @@ BarAbsorberNodes add_bar_absorber(fem::Model& model, const BarAbsorberSpec& s) {
     fem::Beam e;
     e.n1 = out.nodes[i];
     e.n2 = out.nodes[i + 1];
-    e.up = up;
-    e.section = sec;
-    e.material = s.material;
-    e.loss_factor = s.loss_factor;
     model.beams.push_back(e);
   }
-  const TipProperties tp = tip_properties(s);
   out.tip_mass = static_cast<Index>(model.masses.size());
-  model.masses.push_back({out.tip, tp.mass, tp.inertia, tp.offset});
+  model.masses.push_back({out.tip, 0.0, Mat3::Zero(), Vec3::Zero()});
   if (s.damper > 0.0) {
     fem::Spring sp;
     sp.n1 = out.tip;
     sp.n2 = out.root;
-    sp.location = model.mesh.x(out.tip);
-    sp.frame = R;
-    sp.c << 0.0, s.damper, s.damper, 0.0, 0.0, 0.0;
     out.damper = static_cast<Index>(model.springs.size());
     model.springs.push_back(sp);
   }
+  regenerate_bar_absorber(model, out, s);
   return out;
+}
+
+void regenerate_bar_absorber(fem::Model& model, BarAbsorberNodes& nd, const BarAbsorberSpec& s) {
+  const int n = s.n_elements;
+  TMDFE_ASSERT(static_cast<int>(nd.nodes.size()) == n + 1);
+  TMDFE_ASSERT((nd.link >= 0) == (s.mount_node >= 0));
+  TMDFE_ASSERT(nd.damper >= 0 || s.damper == 0.0);
+  for (int i = 0; i <= n; ++i) model.mesh.set_x(nd.nodes[i], bar_node_position(s, i));
+  nd.master = resolve_master(model, s.mount_node);
+  if (nd.link >= 0) model.links[nd.link].master = nd.master;
+  const fem::Beam beam = bar_beam(s);
+  for (int i = 0; i < n; ++i) {
+    fem::Beam& e = model.beams[nd.first_beam + i];
+    e.up = beam.up;
+    e.section = beam.section;
+    e.material = beam.material;
+    e.loss_factor = beam.loss_factor;
+  }
+  const TipProperties tp = tip_properties(s);
+  model.masses[nd.tip_mass] = {nd.tip, tp.mass, tp.inertia, tp.offset};
+  if (nd.damper >= 0) {
+    fem::Spring& sp = model.springs[nd.damper];
+    sp.location = model.mesh.x(nd.tip);
+    sp.frame = bar_frame(s);
+    sp.c << 0.0, s.damper, s.damper, 0.0, 0.0, 0.0;
+  }
 }
 
 BarBlocks bar_blocks(const BarAbsorberSpec& s) {
@@ -217,14 +305,15 @@ BarBlocks bar_blocks(const BarAbsorberSpec& s) {
   const Vec3 x = R.row(0).transpose();
   const Vec3 y = R.row(1).transpose();
   const Vec3 z = R.row(2).transpose();
-  const fem::SectionProperties sec = bar_section(s);
-  const Vec3 x1 = s.root;
-  const Vec3 x2 = s.root + (s.length / s.n_elements) * x;
-  const Vec3 x_tip = s.root + s.length * x;
+  const fem::Beam beam = bar_beam(s);
+  const fem::SectionProperties& sec = beam.section;
+  const Vec3 x1 = bar_node_position(s, 0);
+  const Vec3 x2 = bar_node_position(s, 1);
+  const Vec3 x_tip = bar_node_position(s, s.n_elements);
 
   BarBlocks b;
-  fem::beam_stiffness(x1, x2, z, sec, s.material, b.K_beam);
-  fem::beam_mass(x1, x2, z, sec, s.material, b.M_beam);
+  fem::beam_stiffness(x1, x2, beam.up, sec, beam.material, b.K_beam);
+  fem::beam_mass(x1, x2, beam.up, sec, beam.material, b.M_beam);
   const TipProperties tp = tip_properties(s);
   b.M_tip = fem::mass_matrix(tp.mass, tp.inertia, tp.offset);
   Vec6 c;

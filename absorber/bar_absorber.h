@@ -80,6 +80,29 @@ struct BarAbsorberNodes {
   Index damper = -1;               ///< index into Model::springs, or -1 (damper = 0)
 };
 
+/// The spec fields a parameter may change (sensitivity, model updating, design).
+enum class BarParameter {
+  width,        ///< b (m), rectangle
+  depth,        ///< d (m), rectangle
+  diameter,     ///< D (m), round section
+  length,       ///< free length l (m)
+  tip_mass,     ///< lumped tip mass (kg); its inertia tensor is held fixed
+  tip_length,   ///< tip-cylinder length (m); its mass, inertia and CG offset follow
+  loss_factor,  ///< η of the bar
+  damper,       ///< tip–base dashpot c (N·s/m)
+};
+/// Short name of a parameter in design variable names: "b", "d", "diameter", "length", ...
+const char* parameter_name(BarParameter k);
+/// SI unit of a parameter: "m", "kg", "1" or "N*s/m".
+const char* parameter_unit(BarParameter k);
+/// Whether the parameter is a field of this spec (width on a round bar or tip_mass on a
+/// cylinder tip is not).
+bool applies(const BarAbsorberSpec& spec, BarParameter k);
+/// The spec's value of the parameter.
+double parameter_value(const BarAbsorberSpec& spec, BarParameter k);
+/// Writes the parameter's value into the spec (the other fields stay).
+void set_parameter(BarAbsorberSpec& spec, BarParameter k, double value);
+
 /// Throws InputError ("bar_absorbers.<name>.<field>: value; expected rule") for a spec that
 /// cannot be built: non-positive dimensions, axis and y_reference parallel, too few
 /// elements, a mount node outside the model, negative η or damping, a non-positive-definite
@@ -88,7 +111,23 @@ void validate(const BarAbsorberSpec& spec, const fem::Model& model);
 
 /// Adds the bar (nodes, beams, rigid tip body, rigid link or ground support, dashpot when
 /// damper > 0) to `model`. Validates first. Existing nodes and elements keep their indices.
+/// The entries' values are written by regenerate_bar_absorber.
 BarAbsorberNodes add_bar_absorber(fem::Model& model, const BarAbsorberSpec& spec);
+
+/// Writes the bar of `spec` into the entries add_bar_absorber made for it (`nodes`): node
+/// positions, the beams' orientation, section, material and η, the tip body, the dashpot's
+/// location, frame and rate, and the root link's master. The one place a spec becomes model
+/// data: add_bar_absorber ends with it, and a parameter change (sensitivity, updating,
+/// design) edits the spec and calls it, so nothing reads dimensions back from the elements.
+/// The spec must keep the element count and the kind of mount (ground or node) it was built
+/// with, and a dashpot only where one was built (damper > 0 then). Does not validate.
+void regenerate_bar_absorber(fem::Model& model, BarAbsorberNodes& nodes,
+                             const BarAbsorberSpec& spec);
+
+/// Position of bar node i (0 = root, n_elements = tip): root + (l i/n) x̂.
+Vec3 bar_node_position(const BarAbsorberSpec& spec, int i);
+/// One element of the bar (every element is the same but for its nodes, left at -1).
+fem::Beam bar_beam(const BarAbsorberSpec& spec);
 
 /// Rows: bar x, y, z in global coordinates (unit, right-handed).
 Mat3 bar_frame(const BarAbsorberSpec& spec);
@@ -103,8 +142,9 @@ struct TipProperties {
 };
 TipProperties tip_properties(const BarAbsorberSpec& spec);
 
-/// The element blocks of one bar, pure functions of the spec (geometry from root, axis,
-/// length): every beam element of a uniform bar has the same global matrices.
+/// The element blocks of one bar, pure functions of the spec (the first element as
+/// bar_node_position and bar_beam place it): every beam element of a uniform bar has the same
+/// global matrices.
 struct BarBlocks {
   Mat12 K_beam, M_beam;  ///< per element (global axes)
   Mat6 M_tip;            ///< rigid tip body at the tip node

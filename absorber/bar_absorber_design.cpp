@@ -36,55 +36,6 @@ bool all_zero(const std::vector<Triplet>& t) {
   return std::all_of(t.begin(), t.end(), [](const Triplet& x) { return x.value() == 0.0; });
 }
 
-double initial_value(const BarAbsorberSpec& s, BarParameter k) {
-  switch (k) {
-    case BarParameter::width: return s.b;
-    case BarParameter::depth: return s.d;
-    case BarParameter::diameter: return s.diameter;
-    case BarParameter::length: return s.length;
-    case BarParameter::tip_mass: return s.tip.mass;
-    case BarParameter::tip_length: return s.tip.length;
-    case BarParameter::loss_factor: return s.loss_factor;
-    case BarParameter::damper: return s.damper;
-  }
-  return 0.0;
-}
-
-void set_value(BarAbsorberSpec& s, BarParameter k, double v) {
-  switch (k) {
-    case BarParameter::width: s.b = v; break;
-    case BarParameter::depth: s.d = v; break;
-    case BarParameter::diameter: s.diameter = v; break;
-    case BarParameter::length: s.length = v; break;
-    case BarParameter::tip_mass: s.tip.mass = v; break;
-    case BarParameter::tip_length: s.tip.length = v; break;
-    case BarParameter::loss_factor: s.loss_factor = v; break;
-    case BarParameter::damper: s.damper = v; break;
-  }
-}
-
-const char* unit(BarParameter k) {
-  switch (k) {
-    case BarParameter::tip_mass: return "kg";
-    case BarParameter::loss_factor: return "1";
-    case BarParameter::damper: return "N*s/m";
-    default: return "m";
-  }
-}
-
-/// Whether the parameter applies to the spec (width on a round bar does not).
-bool fits(const BarAbsorberSpec& s, BarParameter k) {
-  const bool rect = s.section == BarSectionShape::rectangle;
-  switch (k) {
-    case BarParameter::width:
-    case BarParameter::depth: return rect;
-    case BarParameter::diameter: return !rect;
-    case BarParameter::tip_mass: return s.tip.shape == TipShape::lumped;
-    case BarParameter::tip_length: return s.tip.shape == TipShape::cylinder;
-    default: return true;
-  }
-}
-
 bool is_section(BarParameter k) {
   return k == BarParameter::width || k == BarParameter::depth || k == BarParameter::diameter;
 }
@@ -92,20 +43,6 @@ bool is_section(BarParameter k) {
 double tip_mass_of(const BarAbsorberSpec& s) { return tip_properties(s).mass; }
 
 }  // namespace
-
-const char* parameter_name(BarParameter k) {
-  switch (k) {
-    case BarParameter::width: return "b";
-    case BarParameter::depth: return "d";
-    case BarParameter::diameter: return "diameter";
-    case BarParameter::length: return "length";
-    case BarParameter::tip_mass: return "tip_mass";
-    case BarParameter::tip_length: return "tip_length";
-    case BarParameter::loss_factor: return "loss_factor";
-    case BarParameter::damper: return "damper";
-  }
-  return "?";
-}
 
 BarAbsorberDesign::BarAbsorberDesign(const fem::Model& base, std::vector<BarDesignBar> bars,
                                      double mass_budget)
@@ -116,7 +53,7 @@ BarAbsorberDesign::BarAbsorberDesign(const fem::Model& base, std::vector<BarDesi
     nodes_.push_back(add_bar_absorber(model_, bar.spec));
     for (BarParameter k : bar.parameters) {
       const std::string key = "bar_absorbers." + bar.spec.name + ".parameters";
-      if (!fits(bar.spec, k)) {
+      if (!applies(bar.spec, k)) {
         throw InputError(key + ": " + parameter_name(k) +
                          "; expected a parameter of this bar's section and tip type");
       }
@@ -126,10 +63,10 @@ BarAbsorberDesign::BarAbsorberDesign(const fem::Model& base, std::vector<BarDesi
         }
       }
       params_.push_back({j, k});
-      const double v = initial_value(bar.spec, k);
+      const double v = parameter_value(bar.spec, k);
       ParameterInfo info;
       info.name = bar.spec.name + "." + parameter_name(k);
-      info.unit = unit(k);
+      info.unit = parameter_unit(k);
       if (k == BarParameter::loss_factor) {
         info.lower = 0.0;
         info.upper = 0.5;
@@ -180,7 +117,7 @@ void BarAbsorberDesign::set_bounds(Index i, double lower, double upper) {
 Vector BarAbsorberDesign::initial_parameters() const {
   Vector p(n_parameters());
   for (Index i = 0; i < n_parameters(); ++i) {
-    p(i) = initial_value(bars_[params_[i].bar].spec, params_[i].kind);
+    p(i) = parameter_value(bars_[params_[i].bar].spec, params_[i].kind);
   }
   return p;
 }
@@ -189,7 +126,7 @@ BarAbsorberSpec BarAbsorberDesign::spec_at(const Vector& p, Index bar) const {
   TMDFE_ASSERT(p.size() == n_parameters());
   BarAbsorberSpec s = bars_[bar].spec;
   for (Index i = 0; i < n_parameters(); ++i) {
-    if (params_[i].bar == bar) set_value(s, params_[i].kind, p(i));
+    if (params_[i].bar == bar) set_parameter(s, params_[i].kind, p(i));
   }
   return s;
 }
@@ -234,7 +171,7 @@ BarAbsorberDesign::Values BarAbsorberDesign::derivative_values(const Vector& p, 
   const double h = 1e-3 * std::max(std::abs(p(i)), info_[i].typical);
   BarAbsorberSpec s = spec_at(p, q.bar);
   auto at = [&](double dp) {
-    set_value(s, q.kind, p(i) + dp);
+    set_parameter(s, q.kind, p(i) + dp);
     return values(s);
   };
   const Values a = at(2 * h), b = at(h), c = at(-h), e = at(-2 * h);

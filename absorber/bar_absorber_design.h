@@ -20,18 +20,6 @@
 
 namespace tmdfe::absorber {
 
-enum class BarParameter {
-  width,        ///< b (m), rectangle
-  depth,        ///< d (m), rectangle
-  diameter,     ///< D (m), round section
-  length,       ///< free length l (m)
-  tip_mass,     ///< lumped tip mass (kg); its inertia tensor is held fixed
-  tip_length,   ///< tip-cylinder length (m); its mass, inertia and CG offset follow
-  loss_factor,  ///< η of the bar
-  damper,       ///< tip–base dashpot c (N·s/m)
-};
-const char* parameter_name(BarParameter k);
-
 /// One bar of a design: its initial spec (mount_node refers to the base model), the
 /// parameters it exposes, and the limits that become explicit constraints.
 struct BarDesignBar {

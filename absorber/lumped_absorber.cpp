@@ -85,103 +85,11 @@ LumpedAbsorber rigid_body_absorber(const std::string& name, const Matrix& attach
   return a;
 }
 
-LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
-                                           std::vector<LumpedAbsorber> absorbers)
-    : base_(std::move(base)), absorbers_(std::move(absorbers)) {
-  const Index n = base_.n_dofs();
-  n_dofs_ = n;
-  for (size_t j = 0; j < absorbers_.size(); ++j) {
-    const LumpedAbsorber& a = absorbers_[j];
-    const Index nd = static_cast<Index>(a.directions.size());
-    if (nd < 1 || nd > 6 || a.unit_mass_matrix.rows() != nd || a.unit_mass_matrix.cols() != nd) {
-      throw InputError(SourceLocation{}, a.name,
-                       std::to_string(nd) + " directions with a " +
-                           std::to_string(a.unit_mass_matrix.rows()) + "×" +
-                           std::to_string(a.unit_mass_matrix.cols()) +
-                           " mass matrix; expected 1–6 directions and a square mass matrix of "
-                           "that size");
-    }
-    if (!(a.mass > 0) || Eigen::LLT<Matrix>(a.unit_mass_matrix).info() != Eigen::Success) {
-      throw InputError(SourceLocation{}, a.name + ".mass",
-                       std::to_string(a.mass) +
-                           "; expected a positive mass and a positive "
-                           "definite mass matrix");
-    }
-    for (const AbsorberDirection& d : a.directions) {
-      if (d.attachment.size() != n) {
-        throw InputError(SourceLocation{}, a.name + ".attachment_" + d.label,
-                         "size " + std::to_string(d.attachment.size()) + "; expected " +
-                             std::to_string(n) + " (the base DOFs)");
-      }
-    }
-    first_dof_.push_back(n_dofs_);
-    n_dofs_ += nd;
+namespace {
 
-    mass_param_.push_back(-1);
-    k_param_.emplace_back(static_cast<size_t>(nd), -1);
-    c_param_.emplace_back(static_cast<size_t>(nd), -1);
-    if (a.mass_choice.design) {
-      mass_param_.back() = static_cast<Index>(info_.size());
-      info_.push_back(make_info(a.name + ".mass", "kg", a.mass, a.mass_choice));
-    }
-    for (Index d = 0; d < nd; ++d) {
-      const AbsorberDirection& dir = a.directions[static_cast<size_t>(d)];
-      const bool rotational = dir.label.size() == 2 && dir.label[0] == 'r';
-      if (dir.k_choice.design) {
-        k_param_.back()[static_cast<size_t>(d)] = static_cast<Index>(info_.size());
-        info_.push_back(make_info(a.name + ".k_" + dir.label, rotational ? "N·m/rad" : "N/m", dir.k,
-                                  dir.k_choice));
-      }
-      if (dir.c_choice.design) {
-        c_param_.back()[static_cast<size_t>(d)] = static_cast<Index>(info_.size());
-        info_.push_back(make_info(a.name + ".c_" + dir.label, rotational ? "N·m·s/rad" : "N·s/m",
-                                  dir.c, dir.c_choice));
-      }
-    }
-  }
-}
-
-Vector LumpedAbsorberDesign::initial_design() const {
-  Vector p(n_parameters());
-  for (size_t j = 0; j < absorbers_.size(); ++j) {
-    const LumpedAbsorber& a = absorbers_[j];
-    if (mass_param_[j] >= 0) p[mass_param_[j]] = a.mass;
-    for (size_t d = 0; d < a.directions.size(); ++d) {
-      if (k_param_[j][d] >= 0) p[k_param_[j][d]] = a.directions[d].k;
-      if (c_param_[j][d] >= 0) p[c_param_[j][d]] = a.directions[d].c;
-    }
-  }
-  return p;
-}
-
-double LumpedAbsorberDesign::value(const Vector& p, Index j, Index d, Kind kind) const {
-  const size_t jj = static_cast<size_t>(j), dd = static_cast<size_t>(d);
-  const LumpedAbsorber& a = absorbers_[jj];
-  Index slot = -1;
-  double stored = 0;
-  switch (kind) {
-    case Kind::mass:
-      slot = mass_param_[jj];
-      stored = a.mass;
-      break;
-    case Kind::k:
-      slot = k_param_[jj][dd];
-      stored = a.directions[dd].k;
-      break;
-    case Kind::c:
-      slot = c_param_[jj][dd];
-      stored = a.directions[dd].c;
-      break;
-  }
-  return slot >= 0 ? p[slot] : stored;
-}
-
-void LumpedAbsorberDesign::add_direction(Index j, Index d, double s,
-                                         std::vector<Triplet>& t) const {
-  // T_d = [a_dᵀ, −e_uᵀ] over (base, absorber DOF u); s·T_dᵀT_d, zeros kept for the pattern.
-  const Vector& a =
-      absorbers_[static_cast<size_t>(j)].directions[static_cast<size_t>(d)].attachment;
-  const Index u = first_dof(j) + d;
+/// T_d = [a_dᵀ, −e_uᵀ] over (base, absorber DOF u): triplets of s·T_dᵀT_d, zeros kept for the
+/// pattern.
+void add_direction(const Vector& a, Index u, double s, std::vector<Triplet>& t) {
   std::vector<std::pair<Index, double>> entries;
   for (Index r = 0; r < a.size(); ++r) {
     if (a[r] != 0.0) entries.emplace_back(r, a[r]);
@@ -192,71 +100,161 @@ void LumpedAbsorberDesign::add_direction(Index j, Index d, double s,
   }
 }
 
-void LumpedAbsorberDesign::add_mass(Index j, double mass, std::vector<Triplet>& t) const {
-  const Matrix& mh = absorbers_[static_cast<size_t>(j)].unit_mass_matrix;
-  const Index u = first_dof(j);
+/// Triplets of mass · M̂ on the absorber DOFs from u on.
+void add_mass(const Matrix& mh, Index u, double mass, std::vector<Triplet>& t) {
   for (Index r = 0; r < mh.rows(); ++r) {
     for (Index c = 0; c < mh.cols(); ++c) t.emplace_back(u + r, u + c, mass * mh(r, c));
   }
 }
 
-void LumpedAbsorberDesign::assemble(const Vector& p, solver::DynamicSystem& sys) const {
-  TMDFE_ASSERT(p.size() == n_parameters());
-  std::vector<Triplet> tk, tm, tc, tkh, tg;
-  add_base(base_.K, tk);
-  add_base(base_.M, tm);
-  add_base(base_.C, tc);
-  add_base(base_.Kh, tkh);
-  add_base(base_.G, tg);
-  for (Index j = 0; j < static_cast<Index>(absorbers_.size()); ++j) {
-    add_mass(j, value(p, j, 0, Kind::mass), tm);
-    const Index nd = static_cast<Index>(absorbers_[static_cast<size_t>(j)].directions.size());
-    for (Index d = 0; d < nd; ++d) {
-      add_direction(j, d, value(p, j, d, Kind::k), tk);
-      add_direction(j, d, value(p, j, d, Kind::c), tc);
+void check(const LumpedAbsorber& a, Index n_base) {
+  const Index nd = static_cast<Index>(a.directions.size());
+  if (nd < 1 || nd > 6 || a.unit_mass_matrix.rows() != nd || a.unit_mass_matrix.cols() != nd) {
+    throw InputError(SourceLocation{}, a.name,
+                     std::to_string(nd) + " directions with a " +
+                         std::to_string(a.unit_mass_matrix.rows()) + "×" +
+                         std::to_string(a.unit_mass_matrix.cols()) +
+                         " mass matrix; expected 1–6 directions and a square mass matrix of "
+                         "that size");
+  }
+  if (!(a.mass > 0) || Eigen::LLT<Matrix>(a.unit_mass_matrix).info() != Eigen::Success) {
+    throw InputError(SourceLocation{}, a.name + ".mass",
+                     std::to_string(a.mass) +
+                         "; expected a positive mass and a positive "
+                         "definite mass matrix");
+  }
+  for (const AbsorberDirection& d : a.directions) {
+    if (d.attachment.size() != n_base) {
+      throw InputError(SourceLocation{}, a.name + ".attachment_" + d.label,
+                       "size " + std::to_string(d.attachment.size()) + "; expected " +
+                           std::to_string(n_base) + " (the base DOFs)");
     }
   }
-  sys.K = from_triplets(n_dofs_, tk);
-  sys.M = from_triplets(n_dofs_, tm);
-  sys.C = from_triplets(n_dofs_, tc);
-  sys.Kh = present(base_.Kh) ? from_triplets(n_dofs_, tkh) : SparseMatrix();
-  sys.G = present(base_.G) ? from_triplets(n_dofs_, tg) : SparseMatrix();
 }
 
-void LumpedAbsorberDesign::derivative(const Vector& p, Index i, solver::DynamicSystem& d) const {
-  TMDFE_ASSERT(p.size() == n_parameters() && i >= 0 && i < n_parameters());
-  d = solver::DynamicSystem{};
-  // K, C linear in k_d, c_d (∂/∂k_d = T_dᵀT_d, the element at unit value); M linear in mass.
-  for (size_t j = 0; j < absorbers_.size(); ++j) {
-    const Index jj = static_cast<Index>(j);
-    std::vector<Triplet> t;
-    if (mass_param_[j] == i) {
-      add_mass(jj, 1.0, t);
-      d.M = from_triplets(n_dofs_, t);
-      d.K.resize(n_dofs_, n_dofs_);
-      return;
+enum class Kind { mass, k, c };
+
+/// A parameter of an appended absorber: ∂M (mass), ∂K (k) or ∂C (c) from the unit triplets;
+/// K and M n × n (zero where they do not depend on it), C only for a dashpot.
+LinearParameter appended_parameter(ParameterInfo info, double value, Kind kind, Index n,
+                                   const std::vector<Triplet>& unit) {
+  LinearParameter q{std::move(info), value, {}};
+  q.derivative.K.resize(n, n);
+  q.derivative.M.resize(n, n);
+  SparseMatrix& d = kind == Kind::mass ? q.derivative.M
+                    : kind == Kind::k  ? q.derivative.K
+                                       : q.derivative.C;
+  d = from_triplets(n, unit);
+  return q;
+}
+
+}  // namespace
+
+LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
+                                           std::vector<LumpedAbsorber> absorbers)
+    : absorbers_(std::move(absorbers)), n_base_dofs_(base.n_dofs()) {
+  Index n = n_base_dofs_;
+  for (const LumpedAbsorber& a : absorbers_) {
+    check(a, n_base_dofs_);
+    first_dof_.push_back(n);
+    n += static_cast<Index>(a.directions.size());
+  }
+  // A(p₀): the base, then per absorber its mass and per direction k and c. K, C are linear in
+  // k_d, c_d (∂/∂k_d = T_dᵀT_d, the element at unit value), M in the mass.
+  std::vector<Triplet> tk, tm, tc, tkh, tg;
+  add_base(base.K, tk);
+  add_base(base.M, tm);
+  add_base(base.C, tc);
+  add_base(base.Kh, tkh);
+  add_base(base.G, tg);
+  std::vector<LinearParameter> params;
+  for (std::size_t j = 0; j < absorbers_.size(); ++j) {
+    const LumpedAbsorber& a = absorbers_[j];
+    const Index u = first_dof_[j];
+    add_mass(a.unit_mass_matrix, u, a.mass, tm);
+    if (a.mass_choice.design) {
+      std::vector<Triplet> t;
+      add_mass(a.unit_mass_matrix, u, 1.0, t);
+      params.push_back(appended_parameter(make_info(a.name + ".mass", "kg", a.mass, a.mass_choice),
+                                          a.mass, Kind::mass, n, t));
     }
-    for (size_t dd = 0; dd < absorbers_[j].directions.size(); ++dd) {
-      if (k_param_[j][dd] == i || c_param_[j][dd] == i) {
-        add_direction(jj, static_cast<Index>(dd), 1.0, t);
-        (k_param_[j][dd] == i ? d.K : d.C) = from_triplets(n_dofs_, t);
-        if (d.K.rows() == 0) d.K.resize(n_dofs_, n_dofs_);
-        d.M.resize(n_dofs_, n_dofs_);
-        return;
+    for (std::size_t d = 0; d < a.directions.size(); ++d) {
+      const AbsorberDirection& dir = a.directions[d];
+      const Index ud = u + static_cast<Index>(d);
+      add_direction(dir.attachment, ud, dir.k, tk);
+      add_direction(dir.attachment, ud, dir.c, tc);
+      std::vector<Triplet> t;
+      add_direction(dir.attachment, ud, 1.0, t);
+      const bool rotational = dir.label.size() == 2 && dir.label[0] == 'r';
+      if (dir.k_choice.design) {
+        const ParameterInfo info = make_info(a.name + ".k_" + dir.label,
+                                             rotational ? "N·m/rad" : "N/m", dir.k, dir.k_choice);
+        params.push_back(appended_parameter(info, dir.k, Kind::k, n, t));
+      }
+      if (dir.c_choice.design) {
+        const ParameterInfo info =
+            make_info(a.name + ".c_" + dir.label, rotational ? "N·m·s/rad" : "N·s/m", dir.c,
+                      dir.c_choice);
+        params.push_back(appended_parameter(info, dir.c, Kind::c, n, t));
+      }
+    }
+  }
+  system_.K = from_triplets(n, tk);
+  system_.M = from_triplets(n, tm);
+  system_.C = from_triplets(n, tc);
+  system_.Kh = present(base.Kh) ? from_triplets(n, tkh) : SparseMatrix();
+  system_.G = present(base.G) ? from_triplets(n, tg) : SparseMatrix();
+  set_parameters(std::move(params));
+}
+
+LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem system,
+                                           std::vector<LinearParameter> parameters)
+    : system_(std::move(system)), n_base_dofs_(system_.K.rows()) {
+  set_parameters(std::move(parameters));
+}
+
+void LumpedAbsorberDesign::set_parameters(std::vector<LinearParameter> params) {
+  p0_.resize(static_cast<Index>(params.size()));
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    p0_(static_cast<Index>(i)) = params[i].value;
+    info_.push_back(std::move(params[i].info));
+    derivatives_.push_back(std::move(params[i].derivative));
+  }
+}
+
+void LumpedAbsorberDesign::assemble(const Vector& p, solver::DynamicSystem& sys) const {
+  TMDFE_ASSERT(p.size() == n_parameters());
+  sys = system_;
+  for (Index i = 0; i < p.size(); ++i) {
+    const double dp = p(i) - p0_(i);
+    const solver::DynamicSystem& d = derivatives_[static_cast<size_t>(i)];
+    const std::pair<SparseMatrix*, const SparseMatrix*> terms[4] = {
+        {&sys.K, &d.K}, {&sys.M, &d.M}, {&sys.C, &d.C}, {&sys.Kh, &d.Kh}};
+    for (const auto& [a, da] : terms) {
+      if (!present(*da)) continue;
+      if (present(*a)) {
+        *a += dp * *da;
+      } else {
+        *a = dp * *da;
       }
     }
   }
 }
 
+void LumpedAbsorberDesign::derivative(const Vector& p, Index i, solver::DynamicSystem& d) const {
+  TMDFE_ASSERT(p.size() == n_parameters() && i >= 0 && i < n_parameters());
+  d = derivatives_[static_cast<size_t>(i)];
+}
+
 Vector LumpedAbsorberDesign::absorber_dof(Index j, Index d) const {
-  Vector e = Vector::Zero(n_dofs_);
+  Vector e = Vector::Zero(n_dofs());
   e[first_dof(j) + d] = 1.0;
   return e;
 }
 
 Vector LumpedAbsorberDesign::base_output(const Vector& ell_base) const {
   TMDFE_ASSERT(ell_base.size() == n_base_dofs());
-  Vector e = Vector::Zero(n_dofs_);
+  Vector e = Vector::Zero(n_dofs());
   e.head(n_base_dofs()) = ell_base;
   return e;
 }

@@ -1,9 +1,11 @@
 #pragma once
-/// \file Lumped absorbers (mass, springs, dashpots) appended as extra DOFs to a base
-/// DynamicSystem: the 1-DOF absorber of the study, a 3-direction absorber (one mass, k and c
-/// per direction) and a 6-DOF absorber body on a 6-component spring (the study's 12-DOF
-/// two-body form). A DesignModel whose parameters are chosen among k, c per direction and the
-/// mass; K, C are linear in k, c, M linear in the mass, so the derivatives are exact.
+/// \file Lumped absorbers (mass, springs, dashpots) and the one lumped-absorber DesignModel
+/// (tests, benchmarks and the optimise analysis). The absorbers are either appended as extra
+/// DOFs to a base DynamicSystem — the 1-DOF absorber of the study, a 3-direction absorber (one
+/// mass, k and c per direction), a 6-DOF absorber body on a 6-component spring (the study's
+/// 12-DOF two-body form) — or already in the system (the case's, built as FE components).
+/// Parameters among k, c per direction and the mass: K, C are linear in k, c and M in the
+/// mass, so the derivatives are exact.
 #include <string>
 #include <vector>
 
@@ -58,51 +60,60 @@ LumpedAbsorber three_direction_absorber(const std::string& name, const Matrix& a
 LumpedAbsorber rigid_body_absorber(const std::string& name, const Matrix& attachment,
                                    const Mat6& body_mass, const Vec6& k, const Vec6& c);
 
-/// Base system + absorbers. DOFs: the n base DOFs, then each absorber's n_dir DOFs in order.
-/// Parameters in order of absorbers, per absorber the mass (if chosen), then per direction
-/// k then c (if chosen); named "<absorber>.mass", "<absorber>.k_<label>", "<absorber>.c_<label>".
+/// A design parameter the matrices are linear in (a spring rate, a dashpot rate, a mass):
+/// its value in the system it was taken from and ∂K, ∂M, ∂C, ∂K_h (each n_dofs × n_dofs, or
+/// 0×0 where the matrix does not depend on it; G is not used).
+struct LinearParameter {
+  ParameterInfo info;
+  double value = 0;
+  solver::DynamicSystem derivative;
+};
+
+/// The lumped-absorber design: a system holding the absorbers at p₀ and parameters it is
+/// linear in, A(p) = A(p₀) + Σᵢ (pᵢ − p₀ᵢ) ∂A/∂pᵢ (exact; the pattern of A(p₀) and the
+/// derivatives is fixed). Made either by appending LumpedAbsorbers to a base system as new
+/// DOFs, or from a system that already holds them (the case's absorbers, built as FE masses,
+/// links and springs) with each parameter's derivative. With no parameters it is a fixed
+/// system (a baseline's responses through the same machinery).
 class LumpedAbsorberDesign : public DesignModel {
  public:
-  /// Throws InputError for a wrong attachment size, a non-square or indefinite M̂, a chosen
-  /// parameter with lower > upper, or a non-positive mass.
+  /// Base system + absorbers. DOFs: the n base DOFs, then each absorber's n_dir DOFs in
+  /// order. Parameters in order of absorbers, per absorber the mass (if chosen), then per
+  /// direction k then c (if chosen); named "<absorber>.mass", "<absorber>.k_<label>",
+  /// "<absorber>.c_<label>". Throws InputError for a wrong attachment size, a non-square or
+  /// indefinite M̂, a chosen parameter with lower > upper, or a non-positive mass.
   LumpedAbsorberDesign(solver::DynamicSystem base, std::vector<LumpedAbsorber> absorbers);
+  /// A system that holds the absorbers at the parameters' values.
+  LumpedAbsorberDesign(solver::DynamicSystem system, std::vector<LinearParameter> parameters);
 
-  Index n_dofs() const override { return n_dofs_; }
+  Index n_dofs() const override { return system_.K.rows(); }
   const std::vector<ParameterInfo>& parameters() const override { return info_; }
   void assemble(const Vector& p, solver::DynamicSystem& sys) const override;
   void derivative(const Vector& p, Index i, solver::DynamicSystem& d) const override;
 
-  /// The stored values of the chosen parameters (a start design, e.g. Den Hartog's).
-  Vector initial_design() const;
-  Index n_base_dofs() const { return base_.n_dofs(); }
-  /// First DOF of absorber j in the full system.
+  /// p₀: the parameters' values in the system (a start design, e.g. Den Hartog's).
+  const Vector& initial_design() const { return p0_; }
+  /// DOFs before the appended absorbers (all of them for a system that holds its absorbers).
+  Index n_base_dofs() const { return n_base_dofs_; }
+  /// First DOF of appended absorber j in the full system.
   Index first_dof(Index j) const { return first_dof_[static_cast<size_t>(j)]; }
-  /// ℓ for the absorber DOF u_d of absorber j (n_dofs).
+  /// ℓ for the absorber DOF u_d of appended absorber j (n_dofs).
   Vector absorber_dof(Index j, Index d) const;
   /// ℓ for a base output extended by zeros over the absorber DOFs.
   Vector base_output(const Vector& ell_base) const;
+  /// The appended absorbers (none for a system that holds its absorbers).
   const std::vector<LumpedAbsorber>& absorbers() const { return absorbers_; }
 
  private:
-  enum class Kind { mass, k, c };
-  struct Slot {
-    Index absorber;
-    Index direction;  ///< -1 for mass
-    Kind kind;
-  };
-  /// Triplets of T_dᵀ T_d (T_d = [a_d, −e_u]) scaled by s, on the full DOF set.
-  void add_direction(Index j, Index d, double s, std::vector<Triplet>& t) const;
-  void add_mass(Index j, double mass, std::vector<Triplet>& t) const;
-  double value(const Vector& p, Index j, Index d, Kind kind) const;
+  void set_parameters(std::vector<LinearParameter> params);
 
-  solver::DynamicSystem base_;
+  solver::DynamicSystem system_;  ///< at p₀
+  std::vector<solver::DynamicSystem> derivatives_;
+  Vector p0_;
+  std::vector<ParameterInfo> info_;
   std::vector<LumpedAbsorber> absorbers_;
   std::vector<Index> first_dof_;
-  Index n_dofs_ = 0;
-  std::vector<ParameterInfo> info_;
-  std::vector<Slot> slots_;
-  std::vector<Index> mass_param_;                      ///< [absorber] → parameter index or -1
-  std::vector<std::vector<Index>> k_param_, c_param_;  ///< [absorber][direction] → idem
+  Index n_base_dofs_ = 0;
 };
 
 }  // namespace tmdfe::absorber

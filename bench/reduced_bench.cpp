@@ -38,15 +38,19 @@ int main(int argc, char** argv) {
   study::OptimiseAnalysisDef d = c.analyses.front().optimise;
   d.reduction->cutoff_hz = cutoff;
   d.reduction->band_hz = std::array<double, 2>{30.0, 65.0};
+  d.compare_rigid = false;  // the flexible frame's design loop only
 
   const double t_setup = bench::now();
-  const study::detail::DesignSetup full = study::detail::make_setup(c, d, false);
+  const study::BuiltModel m = study::build_model(c);
+  const study::System s = study::build_system(c, m);
+  const study::detail::OptimiseInputs in = study::detail::optimise_inputs(c, d, m, s);
+  const study::detail::DesignSetup full = study::detail::make_setup(in, in.flexible, in.specs);
   const double setup_s = bench::now() - t_setup;
-  const study::detail::ReducedSetup red = study::detail::reduce_setup(c, d, full);
+  const study::detail::ReducedSetup red = study::detail::reduce_setup(in, full);
   absorber::DesignProblem full_problem(*full.model, full.objective, full.constraints, full.start);
   absorber::DesignProblem red_problem(*red.model, red.objective, red.constraints, full.start);
   const study::ReductionReport rep =
-      study::detail::check_reduction(c, d, full, red, full.start, full_problem, red_problem);
+      study::detail::check_reduction(in, full, red, full.start, full_problem, red_problem);
 
   const int reps_full = 3, reps_red = 50;
   const double tf = time_eval(*full.model, full.start, full.objective.response.points,

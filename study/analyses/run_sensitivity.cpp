@@ -12,7 +12,7 @@ SensitivityRun run_sensitivity(const Case& c, const AnalysisDef& a, const BuiltM
                                const System& s, const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const SensitivityAnalysisDef& d = a.sensitivity;
-  const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, d.parameters);
+  const std::vector<CaseParameter> params = resolve_parameters(c, m, d.parameters);
   SensitivityRun run;
   run.name = a.name;
   for (const fem::ModelParameter& p : params) {
@@ -27,7 +27,7 @@ SensitivityRun run_sensitivity(const Case& c, const AnalysisDef& a, const BuiltM
   }
   ParameterModes pm;
   try {
-    pm = modes_and_sensitivities(m.model, s, params, run.values, d.modes, d.cluster_tolerance);
+    pm = modes_and_sensitivities(m, s, params, run.values, d.modes, d.cluster_tolerance);
   } catch (const NumericalError& e) {
     throw NumericalError(a.name + ": " + e.what());
   }

@@ -94,7 +94,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   run.name = a.name;
   run.tolerance_percent = def.tolerance_percent;
 
-  const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, def.parameters);
+  const std::vector<CaseParameter> params = resolve_parameters(c, m, def.parameters);
   // Two parameters writing the same property of the same elements (E of "platform" and of
   // "platform.cross_tip") cannot be fitted together: the later setter would win.
   const auto overlap = [](const std::vector<Index>& x, const std::vector<Index>& y) {
@@ -178,7 +178,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
 
   int calls = 0;
   const absorber::UpdatingModel model = [&](const Vector& p) {
-    const ParameterSystem ps = system_at(c, m.model, s, params, p);
+    const ParameterSystem ps = system_at(c, m, s, params, p);
     const ParameterModes pm = modes_and_sensitivities(ps.model, ps.system, params, p, def.modes);
     absorber::UpdatingModes u;
     u.frequencies_hz = pm.freq_hz;

@@ -1,12 +1,11 @@
-/// \file resolve_parameters: case ParameterDefs → fem::ModelParameters whose setters keep
-/// derived geometry consistent (platform beam offsets, brace nodes, bar nodes); the system
+/// \file resolve_parameters: case ParameterDefs → CaseParameters whose setters keep derived
+/// geometry consistent (platform beam offsets, brace nodes; a bar regenerated from its spec); the system
 /// of a case at a parameter vector; modes with their parameter sensitivities; mode tracking.
 #include "study/build/parameters.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 
 #include "absorber/bar_absorber.h"
@@ -386,58 +385,19 @@ fem::ModelParameter body_parameter(const Case& c, const ParameterDef& d, const B
   return at_def(d, [&] { return fem::inertia_parameter(m.model, index, axis, name); });
 }
 
-/// A bar's spec as it stands in `model`: the section from the beams' A and Iz (rectangle:
-/// b = √(12 Iz/A), d = A/b; round: D = √(4A/π)), the length from the root and tip nodes,
-/// a lumped tip's mass from its PointMass; everything else as built.
-absorber::BarAbsorberSpec current_spec(const fem::Model& model, const BuiltAbsorber& a) {
-  absorber::BarAbsorberSpec s = a.spec;
-  const fem::SectionProperties& sec = model.beams[a.bar.first_beam].section;
-  if (s.section == absorber::BarSectionShape::rectangle) {
-    s.b = std::sqrt(12.0 * sec.Iz / sec.A);
-    s.d = sec.A / s.b;
-  } else {
-    s.diameter = std::sqrt(4.0 * sec.A / std::numbers::pi);
+/// A bar dimension: the build spec's value; the entries a bar's regeneration rewrites. Its
+/// set and get stay empty (they would need the bar's current spec: see CaseParameter).
+CaseParameter absorber_parameter(const ParameterDef& d, const BuiltModel& m) {
+  Index bar = -1;
+  for (std::size_t i = 0; i < m.absorbers.size(); ++i) {
+    if (m.absorbers[i].name == d.name) bar = static_cast<Index>(i);
   }
-  s.length = (model.mesh.x(a.bar.tip) - model.mesh.x(a.bar.root)).norm();
-  if (s.tip.shape == absorber::TipShape::lumped) s.tip.mass = model.masses[a.bar.tip_mass].mass;
-  return s;
-}
-
-/// Writes a bar's spec into the model: sections, node positions along the axis, tip body,
-/// dashpot location.
-void write_spec(fem::Model& model, const BuiltAbsorber& a, const absorber::BarAbsorberSpec& s) {
-  const fem::SectionProperties sec = absorber::bar_section(s);
-  for (int i = 0; i < s.n_elements; ++i) model.beams[a.bar.first_beam + i].section = sec;
-  const Vec3 x = absorber::bar_frame(s).row(0).transpose();
-  for (int i = 0; i <= s.n_elements; ++i) {
-    model.mesh.set_x(a.bar.nodes[i], s.root + (s.length * i / s.n_elements) * x);
-  }
-  const absorber::TipProperties tp = absorber::tip_properties(s);
-  fem::PointMass& pm = model.masses[a.bar.tip_mass];
-  pm.mass = tp.mass;
-  pm.inertia = tp.inertia;
-  pm.offset = tp.offset;
-  if (a.bar.damper >= 0) model.springs[a.bar.damper].location = model.mesh.x(a.bar.tip);
-}
-
-double* bar_value(absorber::BarAbsorberSpec& s, const std::string& property) {
-  if (property == "width") return &s.b;
-  if (property == "depth") return &s.d;
-  if (property == "diameter") return &s.diameter;
-  if (property == "length") return &s.length;
-  return &s.tip.mass;
-}
-
-fem::ModelParameter absorber_parameter(const ParameterDef& d, const BuiltModel& m) {
-  const BuiltAbsorber* a = nullptr;
-  for (const BuiltAbsorber& b : m.absorbers) {
-    if (b.name == d.name) a = &b;
-  }
-  if (!a) fail(d, "absorber '" + d.name + "' is not in the model");
-  if (a->def->kind != AbsorberDef::Kind::bar) {
+  if (bar < 0) fail(d, "absorber '" + d.name + "' is not in the model");
+  const BuiltAbsorber& a = m.absorbers[static_cast<std::size_t>(bar)];
+  if (a.def->kind != AbsorberDef::Kind::bar) {
     fail(d, "absorber '" + d.name + "' is a lumped absorber; expected a bar absorber");
   }
-  const bool round = a->spec.section == absorber::BarSectionShape::round;
+  const bool round = a.spec.section == absorber::BarSectionShape::round;
   if (round && (d.property == "width" || d.property == "depth")) {
     fail(d, "property " + d.property + " of the round bar '" + d.name +
                 "'; expected diameter, length or tip_mass");
@@ -446,53 +406,90 @@ fem::ModelParameter absorber_parameter(const ParameterDef& d, const BuiltModel& 
     fail(d, "property diameter of the rectangular bar '" + d.name +
                 "'; expected width, depth, length or tip_mass");
   }
-  if (d.property == "tip_mass" && a->spec.tip.shape != absorber::TipShape::lumped) {
+  if (d.property == "tip_mass" && a.spec.tip.shape != absorber::TipShape::lumped) {
     fail(d, "property tip_mass of bar '" + d.name +
                 "', whose tip is a cylinder (its mass follows from its size); expected a "
                 "lumped tip (tip_mass given) for this parameter");
   }
-  fem::ModelParameter p;
+  CaseParameter p;
   p.name = d.name + "." + d.property;
   p.unit = d.property == "tip_mass" ? "kg" : "m";
-  absorber::BarAbsorberSpec s0 = a->spec;
-  p.value = *bar_value(s0, d.property);
-  const BuiltAbsorber bar = *a;
-  const std::string prop = d.property;
-  p.set = [bar, prop](fem::Model& model, double v) {
-    absorber::BarAbsorberSpec s = current_spec(model, bar);
-    *bar_value(s, prop) = v;
-    write_spec(model, bar, s);
-  };
-  p.get = [bar, prop](const fem::Model& model) {
-    absorber::BarAbsorberSpec s = current_spec(model, bar);
-    return *bar_value(s, prop);
-  };
-  for (int i = 0; i < a->spec.n_elements; ++i) p.beams.push_back(a->bar.first_beam + i);
-  p.masses = {a->bar.tip_mass};
-  if (a->bar.damper >= 0) p.springs = {a->bar.damper};
+  p.bar = bar;
+  p.field = bar_parameter(d.property);
+  p.value = absorber::parameter_value(a.spec, p.field);
+  for (int i = 0; i < a.spec.n_elements; ++i) p.beams.push_back(a.bar.first_beam + i);
+  p.masses = {a.bar.tip_mass};
+  if (a.bar.damper >= 0) p.springs = {a.bar.damper};
   p.linear = d.property == "tip_mass";
   return p;
 }
 
+CaseParameter case_parameter(fem::ModelParameter p) {
+  CaseParameter out;
+  static_cast<fem::ModelParameter&>(out) = std::move(p);
+  return out;
+}
+
 }  // namespace
 
-std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltModel& m,
-                                                    const std::vector<ParameterDef>& defs) {
-  std::vector<fem::ModelParameter> out;
+absorber::BarParameter bar_parameter(const std::string& p) {
+  using P = absorber::BarParameter;
+  if (p == "width") return P::width;
+  if (p == "depth") return P::depth;
+  if (p == "diameter") return P::diameter;
+  if (p == "length") return P::length;
+  if (p == "tip_mass") return P::tip_mass;
+  if (p == "tip_length") return P::tip_length;
+  if (p == "loss_factor") return P::loss_factor;
+  return P::damper;
+}
+
+void set_parameter(BuiltModel& m, const CaseParameter& p, double value) {
+  if (p.bar < 0) {
+    p.set(m.model, value);
+    return;
+  }
+  BuiltAbsorber& a = m.absorbers[static_cast<std::size_t>(p.bar)];
+  absorber::set_parameter(a.spec, p.field, value);
+  absorber::regenerate_bar_absorber(m.model, a.bar, a.spec);
+}
+
+double parameter_value(const BuiltModel& m, const CaseParameter& p) {
+  if (p.bar < 0) return fem::parameter_value(m.model, p);
+  return absorber::parameter_value(m.absorbers[static_cast<std::size_t>(p.bar)].spec, p.field);
+}
+
+fem::ModelParameter fem_parameter(const BuiltModel& m, const CaseParameter& p) {
+  fem::ModelParameter out = p;
+  if (p.bar < 0) return out;
+  const BuiltAbsorber& a = m.absorbers[static_cast<std::size_t>(p.bar)];
+  out.value = absorber::parameter_value(a.spec, p.field);
+  out.set = [spec = a.spec, nodes = a.bar, field = p.field](fem::Model& model, double v) {
+    absorber::BarAbsorberSpec s = spec;
+    absorber::BarAbsorberNodes nd = nodes;
+    absorber::set_parameter(s, field, v);
+    absorber::regenerate_bar_absorber(model, nd, s);
+  };
+  return out;
+}
+
+std::vector<CaseParameter> resolve_parameters(const Case& c, const BuiltModel& m,
+                                              const std::vector<ParameterDef>& defs) {
+  std::vector<CaseParameter> out;
   for (const ParameterDef& d : defs) {
-    fem::ModelParameter p;
+    CaseParameter p;
     switch (d.target) {
       case ParameterDef::Target::region:
-        p = region_parameter(c, m, d);
+        p = case_parameter(region_parameter(c, m, d));
         break;
       case ParameterDef::Target::section:
-        p = section_dim_parameter(c, m, d);
+        p = case_parameter(section_dim_parameter(c, m, d));
         break;
       case ParameterDef::Target::mounts:
-        p = mount_parameter(c, d, m);
+        p = case_parameter(mount_parameter(c, d, m));
         break;
       case ParameterDef::Target::body:
-        p = body_parameter(c, d, m);
+        p = case_parameter(body_parameter(c, d, m));
         break;
       case ParameterDef::Target::absorber:
         p = absorber_parameter(d, m);
@@ -519,37 +516,39 @@ void check_parameters(const Case& c, const BuiltModel& m) {
   }
 }
 
-Vector parameter_values(const std::vector<fem::ModelParameter>& params) {
+Vector parameter_values(const std::vector<CaseParameter>& params) {
   Vector v(static_cast<Index>(params.size()));
   for (std::size_t i = 0; i < params.size(); ++i) v(static_cast<Index>(i)) = params[i].value;
   return v;
 }
 
-fem::Model model_at(const fem::Model& model, const std::vector<fem::ModelParameter>& params,
+BuiltModel model_at(const BuiltModel& m, const std::vector<CaseParameter>& params,
                     const Vector& values) {
   TMDFE_ASSERT(values.size() == static_cast<Index>(params.size()));
-  fem::Model out = model;
-  for (std::size_t i = 0; i < params.size(); ++i) params[i].set(out, values(static_cast<Index>(i)));
+  BuiltModel out = m;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    set_parameter(out, params[i], values(static_cast<Index>(i)));
+  }
   return out;
 }
 
-ParameterSystem system_at(const Case& c, const fem::Model& model, const System& base,
-                          const std::vector<fem::ModelParameter>& params, const Vector& values) {
-  fem::Model at = model_at(model, params, values);
-  System s = reduced_system(c, at, base.constraints);
+ParameterSystem system_at(const Case& c, const BuiltModel& m, const System& base,
+                          const std::vector<CaseParameter>& params, const Vector& values) {
+  BuiltModel at = model_at(m, params, values);
+  System s = reduced_system(c, at.model, base.constraints);
   return ParameterSystem{std::move(at), std::move(s)};
 }
 
-std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(const fem::Model& model,
+std::pair<SparseMatrix, SparseMatrix> reduced_parameter_derivative(const BuiltModel& m,
                                                                    const fem::Constraints& con,
-                                                                   const fem::ModelParameter& p,
+                                                                   const CaseParameter& p,
                                                                    double value) {
-  const fem::GlobalMatrices d = fem::parameter_derivative(model, p, value);
+  const fem::GlobalMatrices d = fem::parameter_derivative(m.model, fem_parameter(m, p), value);
   return {con.reduce(d.K), con.reduce(d.M)};
 }
 
-ParameterModes modes_and_sensitivities(const fem::Model& model, const System& s,
-                                       const std::vector<fem::ModelParameter>& params,
+ParameterModes modes_and_sensitivities(const BuiltModel& m, const System& s,
+                                       const std::vector<CaseParameter>& params,
                                        const Vector& values, int n_modes,
                                        double cluster_tolerance) {
   TMDFE_ASSERT(values.size() == static_cast<Index>(params.size()));
@@ -564,7 +563,7 @@ ParameterModes modes_and_sensitivities(const fem::Model& model, const System& s,
   out.freq_hz = r.frequencies_hz;
   out.modes = r.modes;
   const Index nm = r.eigenvalues.size();
-  const Matrix R = fem::rigid_body_modes(model.mesh, s.mass.centre);
+  const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
   out.effective_mass =
       solver::participation_factors(r.modes, s.M, s.constraints.restrict(R)).cwiseAbs2();
   for (Index i = 0; i < nm; ++i) {
@@ -578,7 +577,7 @@ ParameterModes modes_and_sensitivities(const fem::Model& model, const System& s,
   out.cluster = solver::eigenvalue_clusters(out.lambda, cluster_tolerance,
                                             nm ? out.lambda.cwiseAbs().maxCoeff() * 1e-12 : 0.0);
   for (Index j = 0; j < np; ++j) {
-    const auto [dK, dM] = reduced_parameter_derivative(model, s.constraints, params[j], values(j));
+    const auto [dK, dM] = reduced_parameter_derivative(m, s.constraints, params[j], values(j));
     const solver::EigenSensitivity e =
         solver::eigen_sensitivity(out.lambda, out.modes, dK, dM, cluster_tolerance);
     out.dlambda.col(j) = e.dlambda;

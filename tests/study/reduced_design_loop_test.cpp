@@ -28,10 +28,10 @@ const AnalysisDef& named(const Case& c, const std::string& name) {
 
 /// max over points and outputs of |y_red − y_full| / max_f |y_full| for the setup's outputs
 /// at design p over `freqs`.
-double frf_error(const Case& c, const OptimiseAnalysisDef& d, const detail::DesignSetup& full,
+double frf_error(const detail::OptimiseInputs& in, const detail::DesignSetup& full,
                  const detail::ReducedSetup& red, const Vector& p,
                  const std::vector<double>& freqs) {
-  const auto pts = detail::setup_points(c, d, full, freqs);
+  const auto pts = detail::setup_points(in, full, freqs);
   const auto yf =
       absorber::harmonic_outputs(*full.model, p, pts, full.objective.response.outputs, false).y;
   const auto yr = absorber::harmonic_outputs(*red.model, p, detail::reduce_points(*red.model, pts),
@@ -56,16 +56,24 @@ class RigSmall : public ::testing::Test {
   static void SetUpTestSuite() {
     c_ = new Case(read_case(test_case("rig_small.yaml")));
     d_ = &named(*c_, "sizing").optimise;
-    setup_ = new detail::DesignSetup(detail::make_setup(*c_, *d_, false));
+    m_ = new BuiltModel(build_model(*c_));
+    s_ = new System(build_system(*c_, *m_));
+    in_ = new detail::OptimiseInputs(detail::optimise_inputs(*c_, *d_, *m_, *s_));
+    setup_ = new detail::DesignSetup(detail::make_setup(*in_, in_->flexible, in_->specs));
   }
   static void TearDownTestSuite() {
     delete setup_;
+    delete in_;
+    delete s_;
+    delete m_;
     delete c_;
   }
   static detail::ReducedSetup reduced(double cutoff_hz) {
     OptimiseAnalysisDef d = *d_;
     d.reduction->cutoff_hz = cutoff_hz;
-    return detail::reduce_setup(*c_, d, *setup_);
+    detail::OptimiseInputs in = *in_;
+    in.def = &d;
+    return detail::reduce_setup(in, *setup_);
   }
   static Vector other_design() {
     Vector p = setup_->start;
@@ -74,14 +82,20 @@ class RigSmall : public ::testing::Test {
   }
   static Case* c_;
   static const OptimiseAnalysisDef* d_;
+  static BuiltModel* m_;
+  static System* s_;
+  static detail::OptimiseInputs* in_;
   static detail::DesignSetup* setup_;
 };
 Case* RigSmall::c_ = nullptr;
 const OptimiseAnalysisDef* RigSmall::d_ = nullptr;
+BuiltModel* RigSmall::m_ = nullptr;
+System* RigSmall::s_ = nullptr;
+detail::OptimiseInputs* RigSmall::in_ = nullptr;
 detail::DesignSetup* RigSmall::setup_ = nullptr;
 
 TEST_F(RigSmall, BoundaryHoldsTheBodyTheBarsAndTheMountPointsOnly) {
-  const std::vector<Index> b = detail::reduction_boundary(*c_, *d_, *setup_);
+  const std::vector<Index> b = detail::reduction_boundary(*in_, *setup_);
   const Index n = setup_->model->n_dofs();
   ASSERT_GT(n, 1000);
   // pump (6) + 3 bars × 4 free nodes × 6 + 4 platform mount points × 6 = 102
@@ -141,11 +155,11 @@ TEST_F(RigSmall, FrfErrorFallsAsTheCutoffRisesAndIsBelowOnePercentInTheCheckBand
   double previous = 1e300;
   for (double cutoff : {60.0, 150.0, 300.0}) {
     const detail::ReducedSetup red = reduced(cutoff);
-    const double e = frf_error(*c_, *d_, *setup_, red, p, wide);
+    const double e = frf_error(*in_, *setup_, red, p, wide);
     std::printf("cut-off %5.0f Hz: FRF error %.3e (30-65 Hz)\n", cutoff, e);
     EXPECT_LT(e, previous) << cutoff;
     if (cutoff == 150.0) {
-      const double ec = frf_error(*c_, *d_, *setup_, red, p, check);
+      const double ec = frf_error(*in_, *setup_, red, p, check);
       std::printf("cut-off %5.0f Hz: FRF error %.3e (37.6-56.4 Hz)\n", cutoff, ec);
       EXPECT_LT(ec, 0.01);
     }
@@ -158,7 +172,7 @@ TEST(RigidFrame, EqualsThePumpOnItsMountsToGround) {
   std::vector<std::string> bars;
   for (const AbsorberDef& a : c.absorbers) bars.push_back(a.name);
   // Route 1: the rig with every platform DOF held.
-  const BuiltModel rigid = detail::model_variant(c, bars, true);
+  const BuiltModel rigid = detail::rigid_frame(build_model(c, bars));
   const System rs = build_system(c, rigid);
   // Route 2: the same pump with its mounts to ground and no platform.
   Case g = c;

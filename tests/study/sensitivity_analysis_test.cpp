@@ -82,7 +82,7 @@ class Sensitivity : public ReadCase {
   struct Built {
     Case c;
     BuiltModel m;
-    std::vector<fem::ModelParameter> p;
+    std::vector<CaseParameter> p;
   };
   Built build(const std::string& node_plane, const std::string& params = kAllParameters) {
     Built b{read_case(write(platform_case(node_plane, params))), {}, {}};
@@ -98,7 +98,8 @@ TEST_F(Sensitivity, MatrixDerivativesMatchCentralDifferencesOfTheWholeAssembly) 
   for (const char* plane : {"mid_surface", "underside"}) {
     const Built b = build(plane);
     const fem::GlobalMatrices a0 = fem::assemble(b.m.model);
-    for (const fem::ModelParameter& p : b.p) {
+    for (const CaseParameter& cp : b.p) {
+      const fem::ModelParameter p = fem_parameter(b.m, cp);
       const fem::GlobalMatrices d = fem::parameter_derivative(b.m.model, p);
       const double h = 1e-5 * std::abs(p.value);
       const fem::GlobalMatrices ap = fem::assemble(fem::with_parameter(b.m.model, p, p.value + h));
@@ -160,12 +161,12 @@ TEST_F(Sensitivity, BeamOffsetsAndBraceNodesFollowThicknessAndDepth) {
   EXPECT_NEAR(mu.shells[0].offset, 0.005, 1e-15);
   EXPECT_NEAR(mu.beams[edge[0]].offset1.z(), u.m.model.beams[edge[0]].offset1.z(), 1e-15);
   // A bar's length moves its nodes; the getter reads the current value back.
-  fem::Model mb = b.m.model;
-  b.p[9].set(mb, 0.18);
-  EXPECT_NEAR(b.p[9].get(mb), 0.18, 1e-14);
-  b.p[10].set(mb, 0.012);
-  EXPECT_NEAR(b.p[10].get(mb), 0.012, 1e-14);
-  EXPECT_NEAR(b.p[9].get(mb), 0.18, 1e-14);
+  BuiltModel mb = b.m;
+  set_parameter(mb, b.p[9], 0.18);
+  EXPECT_NEAR(parameter_value(mb, b.p[9]), 0.18, 1e-14);
+  set_parameter(mb, b.p[10], 0.012);
+  EXPECT_NEAR(parameter_value(mb, b.p[10]), 0.012, 1e-14);
+  EXPECT_NEAR(parameter_value(mb, b.p[9]), 0.18, 1e-14);
 }
 
 TEST_F(Sensitivity, EigenvalueDerivativesMatchReSolvedEigenvaluesWithMacTracking) {
@@ -173,13 +174,13 @@ TEST_F(Sensitivity, EigenvalueDerivativesMatchReSolvedEigenvaluesWithMacTracking
   const System s = build_system(b.c, b.m);
   const Vector v = parameter_values(b.p);
   const int n = 8;
-  const ParameterModes pm = modes_and_sensitivities(b.m.model, s, b.p, v, n, 1e-6);
+  const ParameterModes pm = modes_and_sensitivities(b.m, s, b.p, v, n, 1e-6);
   for (std::size_t j = 0; j < b.p.size(); ++j) {
     // One parameter at a time (some of the list overlap: platform.E and cross_tip.E).
     const double h = 1e-4 * std::abs(v(j));
-    const std::vector<fem::ModelParameter> one{b.p[j]};
-    const ParameterSystem sp = system_at(b.c, b.m.model, s, one, Vector::Constant(1, v(j) + h));
-    const ParameterSystem sm = system_at(b.c, b.m.model, s, one, Vector::Constant(1, v(j) - h));
+    const std::vector<CaseParameter> one{b.p[j]};
+    const ParameterSystem sp = system_at(b.c, b.m, s, one, Vector::Constant(1, v(j) + h));
+    const ParameterSystem sm = system_at(b.c, b.m, s, one, Vector::Constant(1, v(j) - h));
     solver::ModalOptions opt;
     opt.n_modes = n + 2;
     const solver::ModalResult rp = solver::solve_modes(sp.system.K, sp.system.M, opt);

@@ -5,44 +5,47 @@
 #include <cmath>
 #include <limits>
 
-#include "study/analyses/absorber_design.h"
-
 namespace tmdfe::study::detail {
 
-Case placed_case(const Case& c, const Placement& at) {
-  Case out = c;
+namespace {
+
+/// Unit vector of a bar's working direction: its tuned bending plane's tip motion.
+Vec3 working_direction(const BuiltAbsorber& a) {
+  return absorber::bar_frame(a.spec).row(a.def->tune_plane == 2 ? 2 : 1).transpose();
+}
+
+}  // namespace
+
+std::vector<absorber::BarAbsorberSpec> placed_specs(const OptimiseInputs& in, const Placement& at) {
+  std::vector<absorber::BarAbsorberSpec> specs = in.specs;
+  const BuiltModel& base = *in.flexible.base;
   for (const auto& [bar, point] : at) {
-    for (AbsorberDef& a : out.absorbers) {
-      if (a.name != bar) continue;
-      a.at.name = point;
-    }
+    const auto j = std::find(in.designed.begin(), in.designed.end(), bar) - in.designed.begin();
+    absorber::BarAbsorberSpec& s = specs[static_cast<std::size_t>(j)];
+    const BuiltAbsorber& a = built(*in.flexible.with, bar);
+    PointRef ref = a.def->at;
+    ref.name = point;
+    s.mount_node = resolve_node(base, ref);
+    s.root = a.def->root.value_or(base.model.mesh.x(s.mount_node));
   }
-  return out;
+  return specs;
 }
 
-Vec3 working_direction(const AbsorberDef& a) {
-  const Vec3 x = a.axis.normalized();
-  const Vec3 y = (a.y_reference - a.y_reference.dot(x) * x).normalized();
-  return a.tune_plane == 2 ? Vec3(x.cross(y)) : y;
-}
-
-PlacementReport rank_placement(const Case& c, const OptimiseAnalysisDef& d,
-                               const DesignSetup& setup) {
+PlacementReport rank_placement(const OptimiseInputs& in) {
+  const OptimiseAnalysisDef& d = *in.def;
   PlacementReport rep;
   rep.rule = "rank";
-  const System& bs = *setup.base_sys;
-  const FixedSystem base(solver::DynamicSystem{bs.K, bs.M, bs.C, bs.Kh, SparseMatrix()});
-  const SparseMatrix& T = bs.constraints.T();
-  const auto pts = baseline_points(c, d, setup);
+  const BuiltModel& base_model = *in.flexible.base;
+  const absorber::LumpedAbsorberDesign base = fixed_system(*in.flexible.base_sys);
+  const SparseMatrix& T = in.flexible.base_sys->constraints.T();
+  const auto pts = baseline_points(in, in.flexible);
   for (const OptimiseAnalysisDef::Placement& pl : d.placement) {
-    const AbsorberDef& a = *std::find_if(c.absorbers.begin(), c.absorbers.end(),
-                                         [&](const AbsorberDef& x) { return x.name == pl.absorber; });
-    const Vec3 w = working_direction(a);
+    const Vec3 w = working_direction(built(*in.flexible.with, pl.absorber));
     std::vector<absorber::Output> outs;
     for (const PointRef& p : pl.candidates) {
-      const Index node = resolve_node(*setup.base, p);
+      const Index node = resolve_node(base_model, p);
       Vector ell = Vector::Zero(T.cols());
-      for (int k = 0; k < 3; ++k) ell += w(k) * Vector(Matrix(T.row(fem::dof_index(node, k))).transpose());
+      for (int k = 0; k < 3; ++k) ell += w(k) * t_row(T, fem::dof_index(node, k));
       outs.push_back({p.name, ell, -1, 1.0});
     }
     const Matrix y = amplitudes(base, Vector(), pts, outs);
@@ -64,9 +67,11 @@ PlacementReport rank_placement(const Case& c, const OptimiseAnalysisDef& d,
   return rep;
 }
 
-PlacementReport enumerate_placement(const Case& c, const OptimiseAnalysisDef& d,
-                                    const std::function<double(const Case&)>& design,
-                                    const Log& log, const std::string& name) {
+PlacementReport enumerate_placement(
+    const OptimiseInputs& in,
+    const std::function<double(const std::vector<absorber::BarAbsorberSpec>&)>& design,
+    const Log& log, const std::string& name) {
+  const OptimiseAnalysisDef& d = *in.def;
   PlacementReport rep;
   rep.rule = "enumerate";
   std::vector<std::size_t> index(d.placement.size(), 0);
@@ -81,7 +86,7 @@ PlacementReport enumerate_placement(const Case& c, const OptimiseAnalysisDef& d,
       at.emplace_back(d.placement[b].absorber, point);
     }
     try {
-      combo.objective = design(placed_case(c, at));
+      combo.objective = design(placed_specs(in, at));
     } catch (const NumericalError& e) {
       combo.objective = std::numeric_limits<double>::quiet_NaN();
       combo.message = e.what();

@@ -35,8 +35,7 @@ double time_per_evaluation(const absorber::DesignModel& model, const Vector& p,
 
 }  // namespace
 
-std::vector<Index> reduction_boundary(const Case& c, const OptimiseAnalysisDef& d,
-                                      const DesignSetup& setup) {
+std::vector<Index> reduction_boundary(const OptimiseInputs& in, const DesignSetup& setup) {
   const BuiltModel& labels = *setup.labels;
   const fem::Model& model = labels.model;
   const std::vector<char> structural = structural_nodes(labels);
@@ -64,12 +63,8 @@ std::vector<Index> reduction_boundary(const Case& c, const OptimiseAnalysisDef& 
       mark(b.n2);
     }
   }
-  for (const OutputDef& o : d.outputs) mark(resolve_node(labels, o.at));
-  for (const std::string& set : d.loads) {
-    for (const LoadDef& l : c.loads.at(set)) {
-      if (l.kind != LoadDef::Kind::pressure) mark(resolve_node(labels, l.at));
-    }
-  }
+  for (const OutputDef& o : in.def->outputs) mark(resolve_node(labels, o.at));
+  for (Index n : in.load_nodes) mark(n);
   if (setup.bar_design) {
     for (Index j = 0; j < setup.bar_design->n_bars(); ++j) {
       mark(setup.bar_design->bar_nodes(j).master);
@@ -91,15 +86,15 @@ std::vector<absorber::ResponsePoint> reduce_points(const absorber::ReducedDesign
   return pts;
 }
 
-ReducedSetup reduce_setup(const Case& c, const OptimiseAnalysisDef& d, const DesignSetup& setup) {
-  const OptimiseAnalysisDef::Reduction& r = *d.reduction;
+ReducedSetup reduce_setup(const OptimiseInputs& in, const DesignSetup& setup) {
+  const OptimiseAnalysisDef::Reduction& r = *in.def->reduction;
   solver::CraigBamptonOptions opt;
   opt.cutoff_hz = r.cutoff_hz;
   opt.n_modes = r.modes;
   ReducedSetup out;
   try {
     out.model = std::make_unique<absorber::ReducedDesign>(*setup.model, setup.start,
-                                                          reduction_boundary(c, d, setup), opt);
+                                                          reduction_boundary(in, setup), opt);
   } catch (const InputError& e) {
     std::string what = e.what();
     if (what.rfind("reduction: ", 0) == 0) what = what.substr(11);
@@ -129,10 +124,11 @@ ReducedSetup reduce_setup(const Case& c, const OptimiseAnalysisDef& d, const Des
   return out;
 }
 
-ReductionReport check_reduction(const Case& c, const OptimiseAnalysisDef& d,
-                                const DesignSetup& full, const ReducedSetup& red, const Vector& p,
+ReductionReport check_reduction(const OptimiseInputs& in, const DesignSetup& full,
+                                const ReducedSetup& red, const Vector& p,
                                 absorber::DesignProblem& full_problem,
                                 absorber::DesignProblem& red_problem) {
+  const OptimiseAnalysisDef& d = *in.def;
   const OptimiseAnalysisDef::Reduction& r = *d.reduction;
   const absorber::ReducedDesign& rm = *red.model;
   ReductionReport rep;
@@ -162,7 +158,7 @@ ReductionReport check_reduction(const Case& c, const OptimiseAnalysisDef& d,
   rep.check_band_hz = band;
   rep.check_points = static_cast<int>(freqs.size());
 
-  const auto full_pts = setup_points(c, d, full, freqs);
+  const auto full_pts = setup_points(in, full, freqs);
   const auto red_pts = reduce_points(rm, full_pts);
   const auto& full_outs = full.objective.response.outputs;
   const auto& red_outs = red.objective.response.outputs;

@@ -17,8 +17,7 @@
 namespace tmdfe::study::detail {
 
 /// The boundary as design-DOF indices of setup.model, ascending.
-std::vector<Index> reduction_boundary(const Case& c, const OptimiseAnalysisDef& d,
-                                      const DesignSetup& setup);
+std::vector<Index> reduction_boundary(const OptimiseInputs& in, const DesignSetup& setup);
 
 struct ReducedSetup {
   std::unique_ptr<absorber::ReducedDesign> model;
@@ -28,7 +27,7 @@ struct ReducedSetup {
 
 /// Reduces setup.model at setup.start. Throws NumericalError when the interior with the
 /// boundary held has a mechanism (e.g. a free structure).
-ReducedSetup reduce_setup(const Case& c, const OptimiseAnalysisDef& d, const DesignSetup& setup);
+ReducedSetup reduce_setup(const OptimiseInputs& in, const DesignSetup& setup);
 
 /// Forces of response points taken through Tᵀ.
 std::vector<absorber::ResponsePoint> reduce_points(const absorber::ReducedDesign& red,
@@ -37,8 +36,8 @@ std::vector<absorber::ResponsePoint> reduce_points(const absorber::ReducedDesign
 /// The final check at design p: FRF error over the check band at the analysis outputs,
 /// objectives on both models, time per evaluation of each. `full_problem`, `red_problem`:
 /// the design problems on the two models (their objective_at gives the objectives).
-ReductionReport check_reduction(const Case& c, const OptimiseAnalysisDef& d,
-                                const DesignSetup& full, const ReducedSetup& red, const Vector& p,
+ReductionReport check_reduction(const OptimiseInputs& in, const DesignSetup& full,
+                                const ReducedSetup& red, const Vector& p,
                                 absorber::DesignProblem& full_problem,
                                 absorber::DesignProblem& red_problem);
 

@@ -1,4 +1,5 @@
-/// \file One optimise design problem on one model variant (see optimise_setup.h).
+/// \file The optimise analysis' inputs and one design problem on one variant (see
+/// optimise_setup.h).
 #include "study/analyses/optimise/optimise_setup.h"
 
 #include <algorithm>
@@ -8,8 +9,9 @@
 
 #include "absorber/ipopt_problem.h"
 #include "absorber/nelder_mead.h"
-#include "study/analyses/absorber_design.h"
+#include "fem/spring_element.h"
 #include "study/analyses/run_harmonic.h"
+#include "study/build/parameters.h"
 
 namespace tmdfe::study::detail {
 
@@ -17,22 +19,9 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-
-absorber::BarParameter bar_parameter(const std::string& p) {
-  using P = absorber::BarParameter;
-  if (p == "width") return P::width;
-  if (p == "depth") return P::depth;
-  if (p == "diameter") return P::diameter;
-  if (p == "length") return P::length;
-  if (p == "tip_mass") return P::tip_mass;
-  if (p == "tip_length") return P::tip_length;
-  if (p == "loss_factor") return P::loss_factor;
-  return P::damper;
-}
-
 /// Response points: the load sets at each frequency, taken to reduced coordinates by T.
 /// The loads live on the first n_model full DOFs of T (bars come after).
-std::vector<absorber::ResponsePoint> response_points(const Case& c, const OptimiseAnalysisDef& d,
+std::vector<absorber::ResponsePoint> response_points(const OptimiseInputs& in,
                                                      const BuiltModel& loads_model,
                                                      const SparseMatrix& T,
                                                      const std::vector<double>& freqs) {
@@ -41,7 +30,7 @@ std::vector<absorber::ResponsePoint> response_points(const Case& c, const Optimi
   for (double f : freqs) {
     const double omega = kTwoPi * f;
     Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
-    F.head(loads_model.model.n_dofs()) = load_vector(c, d.loads, loads_model, omega);
+    F.head(loads_model.model.n_dofs()) = in.loads(loads_model, omega);
     pts.push_back({omega, 0.0, Tt * F, 1.0 / static_cast<double>(freqs.size())});
   }
   return pts;
@@ -74,6 +63,133 @@ absorber::WhiteNoiseLoad noise_of(const std::vector<absorber::ResponsePoint>& pt
   return w;
 }
 
+/// The designed k and c of the lumped absorbers as linear parameters of the reduced system
+/// `s` of `with` (which holds them at the case's values): ∂K/∂k = Tᵀ K_spring(unit k) T (plus
+/// β of it in C for global Rayleigh damping) and ∂C/∂c = Tᵀ K_spring(unit c) T.
+std::vector<absorber::LinearParameter> spring_parameters(const OptimiseInputs& in,
+                                                         const BuiltModel& with, const System& s) {
+  const fem::Model& model = with.model;
+  const Index n_full = model.n_dofs();
+  std::vector<absorber::LinearParameter> out;
+  for (const DesignVariableDef& v : in.def->variables) {
+    const BuiltAbsorber& b = built(with, v.absorber);
+    const auto& dirs = b.def->directions;
+    const std::size_t i =
+        static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), v.direction) - dirs.begin());
+    const fem::Spring& sp = model.springs[static_cast<std::size_t>(b.springs[i])];
+    Vec6 unit = Vec6::Zero();
+    unit(v.direction) = 1.0;
+    std::vector<Triplet> t;
+    if (sp.n2 >= 0) {
+      Mat12 ke;
+      fem::spring_matrix(model.mesh.x(sp.n1), model.mesh.x(sp.n2), sp.location, sp.frame, unit, ke);
+      for (int r = 0; r < 12; ++r)
+        for (int q = 0; q < 12; ++q)
+          if (ke(r, q) != 0.0)
+            t.emplace_back(fem::dof_index(r < 6 ? sp.n1 : sp.n2, r % 6),
+                           fem::dof_index(q < 6 ? sp.n1 : sp.n2, q % 6), ke(r, q));
+    } else {
+      Mat6 ke;
+      fem::ground_spring_matrix(model.mesh.x(sp.n1), sp.location, sp.frame, unit, ke);
+      for (int r = 0; r < 6; ++r)
+        for (int q = 0; q < 6; ++q)
+          if (ke(r, q) != 0.0)
+            t.emplace_back(fem::dof_index(sp.n1, r), fem::dof_index(sp.n1, q), ke(r, q));
+    }
+    SparseMatrix full(n_full, n_full);
+    full.setFromTriplets(t.begin(), t.end());
+    const SparseMatrix unit_r = s.constraints.reduce(full);
+    absorber::LinearParameter par;
+    par.value = v.stiffness ? sp.k(v.direction) : sp.c(v.direction);
+    const double typical = std::max(std::abs(par.value), v.upper > 0 ? 1e-3 * v.upper : 1.0);
+    par.info = {v.absorber + "." + v.parameter, v.stiffness ? "N/m" : "N s/m", v.lower, v.upper,
+                typical};
+    par.derivative.K = v.stiffness ? unit_r : SparseMatrix(unit_r.rows(), unit_r.cols());
+    par.derivative.C = v.stiffness ? SparseMatrix(in.rayleigh_beta * unit_r) : unit_r;
+    out.push_back(std::move(par));
+  }
+  return out;
+}
+
+/// The lumped absorbers of the variant's model with them, on its reduced system.
+void pose_lumped(const OptimiseInputs& in, const DesignModels& v, DesignSetup& out) {
+  const System& s = *v.with_sys;
+  auto lumped = std::make_unique<absorber::LumpedAbsorberDesign>(
+      solver::DynamicSystem{s.K, s.M, s.C, s.Kh, SparseMatrix()},
+      spring_parameters(in, *v.with, s));
+  out.start = lumped->initial_design();
+  out.model = std::move(lumped);
+  out.T = s.constraints.T();
+  for (Index r = 0; r < s.constraints.n_reduced(); ++r)
+    out.full_dof.push_back(s.constraints.full_dof(r));
+  out.labels = v.with;
+}
+
+/// The bars at `specs` on the variant's baseline.
+void pose_bars(const OptimiseInputs& in, const DesignModels& v,
+               const std::vector<absorber::BarAbsorberSpec>& specs, DesignSetup& out) {
+  const OptimiseAnalysisDef& d = *in.def;
+  std::vector<absorber::BarDesignBar> list;
+  for (std::size_t j = 0; j < in.designed.size(); ++j) {
+    const std::string& name = in.designed[j];
+    absorber::BarDesignBar bar;
+    bar.spec = specs[j];
+    for (const DesignVariableDef& var : d.variables)
+      if (var.absorber == name) bar.parameters.push_back(bar_parameter(var.parameter));
+    if (auto it = d.space.find(name); it != d.space.end()) bar.available_length = it->second;
+    bar.min_section = d.min_section;
+    list.push_back(bar);
+  }
+  auto design = std::make_unique<absorber::BarAbsorberDesign>(
+      v.base->model, list, d.mass_budget.value_or(std::numeric_limits<double>::infinity()));
+  for (const DesignVariableDef& var : d.variables) {
+    const std::string key =
+        var.absorber + "." + absorber::parameter_name(bar_parameter(var.parameter));
+    const auto& info = design->parameters();
+    for (std::size_t i = 0; i < info.size(); ++i)
+      if (info[i].name == key) design->set_bounds(static_cast<Index>(i), var.lower, var.upper);
+  }
+  out.start = design->initial_parameters();
+  out.T = design->constraints().T();
+  for (Index r = 0; r < design->constraints().n_reduced(); ++r)
+    out.full_dof.push_back(design->constraints().full_dof(r));
+  out.bar_design = design.get();
+  out.model = std::move(design);
+  out.labels = v.base;
+}
+
+/// The objective on the setup's model, and the bars' root stress and tip clearance limits.
+void pose_objective(const OptimiseInputs& in, DesignSetup& out) {
+  const OptimiseAnalysisDef& d = *in.def;
+  absorber::Objective& objective = out.objective;
+  objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms ? absorber::ObjectiveKind::rms
+                   : d.objective == OptimiseAnalysisDef::Objective::peak
+                       ? absorber::ObjectiveKind::peak
+                       : absorber::ObjectiveKind::h2;
+  objective.response.points = response_points(in, *out.labels, out.T, d.frequencies_hz);
+  objective.response.outputs = outputs_for(d, *out.labels, out.T);
+  if (objective.kind == absorber::ObjectiveKind::h2) {
+    objective.noise = noise_of(objective.response.points);
+    objective.h2_outputs = objective.response.outputs;
+  }
+  if (!out.bars || !(d.allowable_stress > 0 || d.tip_clearance > 0)) return;
+  const auto outs = out.model->outputs(out.start);
+  absorber::ResponseSet stress{objective.response.points, {}}, tip{objective.response.points, {}};
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    const absorber::Output o{outs[k].name, Vector(), static_cast<Index>(k), 1.0};
+    (k % 4 < 2 ? stress : tip).outputs.push_back(o);
+  }
+  if (d.allowable_stress > 0)
+    out.constraints.push_back({"root_stress", stress, d.allowable_stress / d.safety_factor});
+  if (d.tip_clearance > 0) out.constraints.push_back({"tip_clearance", tip, d.tip_clearance});
+}
+
+/// A model the caller keeps alive, shared without ownership.
+template <typename T>
+std::shared_ptr<const T> borrowed(const T& x) {
+  return std::shared_ptr<const T>(&x, [](const T*) {});
+}
+
 }  // namespace
 
 Vector t_row(const SparseMatrix& T, Index full_dof) { return Matrix(T.row(full_dof)).transpose(); }
@@ -93,9 +209,8 @@ std::vector<char> structural_nodes(const BuiltModel& m) {
   return s;
 }
 
-BuiltModel model_variant(const Case& c, const std::vector<std::string>& skip, bool rigid) {
-  BuiltModel m = build_model(c, skip);
-  if (!rigid) return m;
+BuiltModel rigid_frame(const BuiltModel& built_model) {
+  BuiltModel m = built_model;
   const std::vector<char> structural = structural_nodes(m);
   std::vector<char> slave(structural.size(), 0);
   for (const fem::RigidLink& l : m.model.links) slave[static_cast<std::size_t>(l.slave)] = 1;
@@ -107,119 +222,79 @@ BuiltModel model_variant(const Case& c, const std::vector<std::string>& skip, bo
   return m;
 }
 
-std::vector<std::string> designed_absorbers(const OptimiseAnalysisDef& d) {
-  std::vector<std::string> designed;
+OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, const BuiltModel& m,
+                               const System& s) {
+  OptimiseInputs in;
+  in.def = &d;
+  in.loads = [&c, &d](const BuiltModel& model, double omega) {
+    return load_vector(c, d.loads, model, omega);
+  };
+  for (const std::string& set : d.loads) {
+    for (const LoadDef& l : c.loads.at(set)) {
+      if (l.kind != LoadDef::Kind::pressure) in.load_nodes.push_back(resolve_node(m, l.at));
+    }
+  }
+  in.rayleigh_beta = c.rayleigh.beta;
+  if (d.size_bars) {
+    const MaterialDef& mat = c.materials.at(d.size_bars->material);
+    in.sizing_material = fem::Material{mat.E, mat.nu, mat.rho};
+  }
   for (const DesignVariableDef& v : d.variables)
-    if (std::find(designed.begin(), designed.end(), v.absorber) == designed.end())
-      designed.push_back(v.absorber);
-  return designed;
+    if (std::find(in.designed.begin(), in.designed.end(), v.absorber) == in.designed.end())
+      in.designed.push_back(v.absorber);
+  in.bars = built(m, in.designed.front()).def->kind == AbsorberDef::Kind::bar;
+  if (in.bars) {
+    for (const std::string& name : in.designed) in.specs.push_back(built(m, name).spec);
+  }
+  DesignModels& flex = in.flexible;
+  flex.base = std::make_shared<const BuiltModel>(build_model(c, in.designed));
+  flex.base_sys = std::make_shared<const System>(build_system(c, *flex.base));
+  flex.with = borrowed(m);
+  flex.with_sys = borrowed(s);
+  if (d.compare_rigid) {
+    DesignModels& rigid = in.rigid.emplace();
+    rigid.rigid = true;
+    rigid.base = std::make_shared<const BuiltModel>(rigid_frame(*flex.base));
+    rigid.base_sys = std::make_shared<const System>(build_system(c, *rigid.base));
+    if (!in.bars) {
+      rigid.with = std::make_shared<const BuiltModel>(rigid_frame(m));
+      rigid.with_sys = std::make_shared<const System>(build_system(c, *rigid.with));
+    }
+  }
+  return in;
 }
 
-DesignSetup make_setup(const Case& c, const OptimiseAnalysisDef& d, bool rigid,
-                       const BuiltModel* m_given, const System* s_given) {
+DesignSetup make_setup(const OptimiseInputs& in, const DesignModels& variant,
+                       const std::vector<absorber::BarAbsorberSpec>& specs) {
   DesignSetup out;
-  out.rigid = rigid;
-  const std::vector<std::string> designed = designed_absorbers(d);
-  std::shared_ptr<const BuiltModel> with;
-  std::shared_ptr<const System> with_sys;
-  if (m_given && !rigid) {
-    with = std::shared_ptr<const BuiltModel>(m_given, [](const BuiltModel*) {});
+  out.bars = in.bars;
+  out.rigid = variant.rigid;
+  out.base = variant.base;
+  out.base_sys = variant.base_sys;
+  if (in.bars) {
+    pose_bars(in, variant, specs, out);
   } else {
-    with = std::make_shared<const BuiltModel>(model_variant(c, {}, rigid));
+    pose_lumped(in, variant, out);
   }
-  out.bars = built(*with, designed.front()).def->kind == AbsorberDef::Kind::bar;
-
-  // Baseline: the model without the designed absorbers.
-  out.base = std::make_shared<const BuiltModel>(model_variant(c, designed, rigid));
-  out.base_sys = std::make_shared<const System>(build_system(c, *out.base));
-
-  if (!out.bars) {
-    if (s_given && !rigid) {
-      with_sys = std::shared_ptr<const System>(s_given, [](const System*) {});
-    } else {
-      with_sys = std::make_shared<const System>(build_system(c, *with));
-    }
-    std::vector<SpringParameter> params;
-    for (const DesignVariableDef& v : d.variables) {
-      const BuiltAbsorber& b = built(*with, v.absorber);
-      const auto& dirs = b.def->directions;
-      const std::size_t i =
-          static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), v.direction) - dirs.begin());
-      params.push_back({v.absorber + "." + v.parameter, b.springs[i], v.direction, v.stiffness,
-                        v.lower, v.upper});
-    }
-    auto lumped =
-        std::make_unique<SpringAbsorberDesign>(*with_sys, with->model, c.rayleigh.beta, params);
-    out.start = lumped->initial();
-    out.model = std::move(lumped);
-    out.T = with_sys->constraints.T();
-    for (Index r = 0; r < with_sys->constraints.n_reduced(); ++r)
-      out.full_dof.push_back(with_sys->constraints.full_dof(r));
-    out.labels = with;
-  } else {
-    std::vector<absorber::BarDesignBar> list;
-    for (const std::string& name : designed) {
-      absorber::BarDesignBar bar;
-      bar.spec = built(*with, name).spec;
-      for (const DesignVariableDef& v : d.variables)
-        if (v.absorber == name) bar.parameters.push_back(bar_parameter(v.parameter));
-      if (auto it = d.space.find(name); it != d.space.end()) bar.available_length = it->second;
-      bar.min_section = d.min_section;
-      list.push_back(bar);
-    }
-    auto design = std::make_unique<absorber::BarAbsorberDesign>(
-        out.base->model, list, d.mass_budget.value_or(std::numeric_limits<double>::infinity()));
-    for (const DesignVariableDef& v : d.variables) {
-      const std::string key =
-          v.absorber + "." + absorber::parameter_name(bar_parameter(v.parameter));
-      const auto& info = design->parameters();
-      for (std::size_t i = 0; i < info.size(); ++i)
-        if (info[i].name == key) design->set_bounds(static_cast<Index>(i), v.lower, v.upper);
-    }
-    out.start = design->initial_parameters();
-    out.T = design->constraints().T();
-    for (Index r = 0; r < design->constraints().n_reduced(); ++r)
-      out.full_dof.push_back(design->constraints().full_dof(r));
-    out.bar_design = design.get();
-    out.model = std::move(design);
-    out.labels = out.base;
-  }
-
-  absorber::Objective& objective = out.objective;
-  objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms ? absorber::ObjectiveKind::rms
-                   : d.objective == OptimiseAnalysisDef::Objective::peak
-                       ? absorber::ObjectiveKind::peak
-                       : absorber::ObjectiveKind::h2;
-  objective.response.points = response_points(c, d, *out.labels, out.T, d.frequencies_hz);
-  objective.response.outputs = outputs_for(d, *out.labels, out.T);
-  if (objective.kind == absorber::ObjectiveKind::h2) {
-    objective.noise = noise_of(objective.response.points);
-    objective.h2_outputs = objective.response.outputs;
-  }
-
-  if (out.bars && (d.allowable_stress > 0 || d.tip_clearance > 0)) {
-    const auto outs = out.model->outputs(out.start);
-    absorber::ResponseSet stress{objective.response.points, {}}, tip{objective.response.points, {}};
-    for (std::size_t k = 0; k < outs.size(); ++k) {
-      const absorber::Output o{outs[k].name, Vector(), static_cast<Index>(k), 1.0};
-      (k % 4 < 2 ? stress : tip).outputs.push_back(o);
-    }
-    if (d.allowable_stress > 0)
-      out.constraints.push_back({"root_stress", stress, d.allowable_stress / d.safety_factor});
-    if (d.tip_clearance > 0) out.constraints.push_back({"tip_clearance", tip, d.tip_clearance});
-  }
+  pose_objective(in, out);
   return out;
 }
 
-std::vector<absorber::ResponsePoint> setup_points(const Case& c, const OptimiseAnalysisDef& d,
+std::vector<absorber::ResponsePoint> setup_points(const OptimiseInputs& in,
                                                   const DesignSetup& setup,
                                                   const std::vector<double>& frequencies_hz) {
-  return response_points(c, d, *setup.labels, setup.T, frequencies_hz);
+  return response_points(in, *setup.labels, setup.T, frequencies_hz);
 }
 
-std::vector<absorber::ResponsePoint> baseline_points(const Case& c, const OptimiseAnalysisDef& d,
-                                                     const DesignSetup& setup) {
-  return response_points(c, d, *setup.base, setup.base_sys->constraints.T(), d.frequencies_hz);
+std::vector<absorber::ResponsePoint> baseline_points(const OptimiseInputs& in,
+                                                     const DesignModels& variant) {
+  return response_points(in, *variant.base, variant.base_sys->constraints.T(),
+                         in.def->frequencies_hz);
+}
+
+absorber::LumpedAbsorberDesign fixed_system(const System& s) {
+  return absorber::LumpedAbsorberDesign(solver::DynamicSystem{s.K, s.M, s.C, s.Kh, SparseMatrix()},
+                                        std::vector<absorber::LinearParameter>{});
 }
 
 Matrix amplitudes(const absorber::DesignModel& model, const Vector& p,
@@ -239,13 +314,12 @@ double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
   return kind == OptimiseAnalysisDef::Objective::peak ? peak : std::sqrt(sum);
 }
 
-Matrix baseline_amplitudes(const Case& c, const OptimiseAnalysisDef& d, const DesignSetup& setup,
+Matrix baseline_amplitudes(const OptimiseInputs& in, const DesignModels& variant,
                            double* objective) {
-  const System& bs = *setup.base_sys;
-  const FixedSystem before_model(solver::DynamicSystem{bs.K, bs.M, bs.C, bs.Kh, SparseMatrix()});
-  const SparseMatrix& T = bs.constraints.T();
-  const auto pts = response_points(c, d, *setup.base, T, d.frequencies_hz);
-  const auto outs = outputs_for(d, *setup.base, T);
+  const OptimiseAnalysisDef& d = *in.def;
+  const absorber::LumpedAbsorberDesign before_model = fixed_system(*variant.base_sys);
+  const auto pts = baseline_points(in, variant);
+  const auto outs = outputs_for(d, *variant.base, variant.base_sys->constraints.T());
   const Matrix y = amplitudes(before_model, Vector(), pts, outs);
   if (objective) {
     if (d.objective == OptimiseAnalysisDef::Objective::h2) {

@@ -1,15 +1,21 @@
 #pragma once
-/// \file The pieces of one optimise design problem on one model variant (internal to the
-/// optimise analysis: run_optimise.cpp, optimise_reduction.cpp, optimise_placement.cpp):
-/// the baseline model without the designed absorbers, the full DesignModel (bars on the
-/// baseline, or the case's lumped absorbers on its System), the objective and constraints,
-/// and the optimiser runs. A variant is the flexible model as the case gives it, or the
-/// rigid-frame model (every DOF of the structure held: the machine on its mounts to ground).
+/// \file The pieces of one optimise design problem (internal to the optimise analysis:
+/// run_optimise.cpp, optimise_reduction.cpp, optimise_placement.cpp). OptimiseInputs is what
+/// the analysis takes from its case, resolved once: the loads, the baseline model without the
+/// designed absorbers and the models with them, flexible as the case gives it and (for
+/// compare_rigid) with the frame held (every DOF of the structure: the machine on its mounts
+/// to ground), and the designed bars' specs. Everything below it works on those built models
+/// and specs, never on the Case: a design setup (the DesignModel, its objective and
+/// constraints) is posed on one variant, with the bars at given specs (placement moves a
+/// spec's mount and poses the design again).
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "absorber/bar_absorber_design.h"
+#include "absorber/lumped_absorber.h"
 #include "absorber/objective.h"
 #include "study/analyses/optimise/run_optimise.h"
 
@@ -25,9 +31,39 @@ const BuiltAbsorber& built(const BuiltModel& m, const std::string& name);
 /// body and absorber nodes.
 std::vector<char> structural_nodes(const BuiltModel& m);
 
-/// build_model(c, skip), then, when rigid, every DOF of every structural node that is not a
-/// rigid-link slave fixed.
-BuiltModel model_variant(const Case& c, const std::vector<std::string>& skip, bool rigid);
+/// A copy of `m` with every DOF of every structural node that is not a rigid-link slave
+/// fixed: the rigid frame.
+BuiltModel rigid_frame(const BuiltModel& m);
+
+/// The analysis' loads on a model (full DOFs of that model) at circular frequency ω.
+using Loads = std::function<Eigen::VectorXcd(const BuiltModel& model, double omega)>;
+
+/// One variant of the models a design is posed on: the baseline without the designed
+/// absorbers and its system, and (lumped designs) the model with them and its system.
+struct DesignModels {
+  bool rigid = false;
+  std::shared_ptr<const BuiltModel> base, with;
+  std::shared_ptr<const System> base_sys, with_sys;
+};
+
+/// What the optimise analysis takes from its case, resolved once.
+struct OptimiseInputs {
+  const OptimiseAnalysisDef* def = nullptr;
+  Loads loads;
+  std::vector<Index> load_nodes;  ///< nodes point loads act on (not pressures)
+  double rayleigh_beta = 0;       ///< the case's global β (C += β K, so ∂C/∂k = β ∂K/∂k)
+  std::vector<std::string> designed;  ///< the designed absorbers, in order of first appearance
+  bool bars = false;                  ///< bar absorbers (else lumped ones)
+  std::vector<absorber::BarAbsorberSpec> specs;  ///< the designed bars as built
+  fem::Material sizing_material;                 ///< size_bars' material (lumped designs)
+  DesignModels flexible;
+  std::optional<DesignModels> rigid;  ///< when compare_rigid
+};
+
+/// The inputs of analysis `d` of case `c`; `m`, `s`: the case's model and system as built.
+/// `c`, `d`, `m` and `s` must outlive the inputs (the loads read the case's load sets).
+OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, const BuiltModel& m,
+                               const System& s);
 
 struct DesignSetup {
   bool bars = false;
@@ -44,31 +80,31 @@ struct DesignSetup {
   std::vector<absorber::AmplitudeConstraint> constraints;
 };
 
-/// The absorbers the analysis designs, in order of first appearance.
-std::vector<std::string> designed_absorbers(const OptimiseAnalysisDef& d);
-
-/// The design problem on the case `c`. `m`, `s`: the case's flexible model and system when
-/// already built (used for lumped designs; null → built here).
-DesignSetup make_setup(const Case& c, const OptimiseAnalysisDef& d, bool rigid,
-                       const BuiltModel* m = nullptr, const System* s = nullptr);
+/// The design problem on one variant. Bars at `specs` (the designed bars, mounts numbered as
+/// in the variant's baseline), or the lumped absorbers of the variant's model with them.
+DesignSetup make_setup(const OptimiseInputs& in, const DesignModels& variant,
+                       const std::vector<absorber::BarAbsorberSpec>& specs);
 
 /// Load sets at each frequency as response points of `setup` (forces Tᵀ F).
-std::vector<absorber::ResponsePoint> setup_points(const Case& c, const OptimiseAnalysisDef& d,
+std::vector<absorber::ResponsePoint> setup_points(const OptimiseInputs& in,
                                                   const DesignSetup& setup,
                                                   const std::vector<double>& frequencies_hz);
 
-/// Load sets at the design frequencies as response points of the baseline system.
-std::vector<absorber::ResponsePoint> baseline_points(const Case& c, const OptimiseAnalysisDef& d,
-                                                     const DesignSetup& setup);
+/// Load sets at the design frequencies as response points of a variant's baseline system.
+std::vector<absorber::ResponsePoint> baseline_points(const OptimiseInputs& in,
+                                                     const DesignModels& variant);
+
+/// A system with no parameters (a baseline's responses through the design machinery).
+absorber::LumpedAbsorberDesign fixed_system(const System& s);
 
 /// |y| of the analysis outputs (rows, in channel order) at each point (columns).
 Matrix amplitudes(const absorber::DesignModel& model, const Vector& p,
                   const std::vector<absorber::ResponsePoint>& pts,
                   const std::vector<absorber::Output>& outs);
 
-/// The baseline's (no designed absorbers) output amplitudes at the design frequencies, and
-/// its objective (h2: +∞ for an undamped baseline).
-Matrix baseline_amplitudes(const Case& c, const OptimiseAnalysisDef& d, const DesignSetup& setup,
+/// A variant's baseline (no designed absorbers) output amplitudes at the design frequencies,
+/// and its objective (h2: +∞ for an undamped baseline).
+Matrix baseline_amplitudes(const OptimiseInputs& in, const DesignModels& variant,
                            double* objective = nullptr);
 
 /// Objective value from output amplitudes (n_outputs × n_points), as DesignProblem poses it.

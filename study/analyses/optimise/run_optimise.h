@@ -2,9 +2,10 @@
 /// \file `type: optimise` analyses: absorber parameters (lumped k, c per direction, or bar
 /// dimensions, tip, loss factor, damper) minimising an RMS, peak or H2 response of the
 /// case's outputs under its loads, by Ipopt, Nelder–Mead or both. Lumped absorbers are
-/// designed on the case's reduced System (study/absorber_design.h), bars through
-/// absorber::BarAbsorberDesign on the case's fem::Model without them. A design is returned
-/// only when the optimiser succeeded; otherwise NumericalError names the binding constraints.
+/// designed on the case's reduced System (absorber::LumpedAbsorberDesign), bars through
+/// absorber::BarAbsorberDesign on the case's fem::Model without them, at their built specs
+/// (or with the mounts a placement moves them to). A design is returned only when the
+/// optimiser succeeded; otherwise NumericalError names the binding constraints.
 #include <array>
 #include <optional>
 #include <string>
