@@ -109,9 +109,15 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
       objective_(std::move(objective)),
       constraints_(std::move(constraints)),
       algebra_(algebra) {
-  const Index np = model_.n_parameters();
-  TMDFE_ASSERT(start.size() == np);
+  TMDFE_ASSERT(start.size() == model_.n_parameters());
   if (objective_.kind != ObjectiveKind::h2) check_set(objective_.response, "objective.response");
+  set_variables(start);
+  lay_out_constraints();
+  set_typical_magnitudes();
+}
+
+void DesignProblem::set_variables(const Vector& start) {
+  const Index np = model_.n_parameters();
   const auto& params = model_.parameters();
   const Index nx = n_variables();
   x_lower_.resize(nx);
@@ -126,8 +132,9 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     x_names_.push_back(pi.name);
     start_[i] = std::clamp(start[i], pi.lower, pi.upper);
   }
+}
 
-  // Constraint layout.
+void DesignProblem::lay_out_constraints() {
   if (epigraph()) {
     n_epigraph_ =
         static_cast<Index>(objective_.response.points.size() * objective_.response.outputs.size());
@@ -165,8 +172,11 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     g_lower_[n_epigraph_ + n_amplitude_ + e] = ex[static_cast<size_t>(e)].lower;
     g_upper_[n_epigraph_ + n_amplitude_ + e] = ex[static_cast<size_t>(e)].upper;
   }
+}
 
-  // Typical magnitudes at the start. Epigraph t starts at the start peak (feasible).
+void DesignProblem::set_typical_magnitudes() {
+  const Index np = model_.n_parameters();
+  // Epigraph t starts at the start peak (feasible).
   if (epigraph()) {
     start_[np] = 0.0;
     evaluate(start_, false);
@@ -189,6 +199,7 @@ DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
     const double slope = dj_.cwiseProduct(x_typical_.head(np)).lpNorm<Eigen::Infinity>();
     f_typical_ = slope > 1e-8 * std::abs(j_) ? slope : (j_ != 0 ? std::abs(j_) : 1.0);
   }
+  const Index m = n_constraints();
   g_typical_.resize(m);
   for (Index i = 0; i < m; ++i) {
     if (i < n_epigraph_) {

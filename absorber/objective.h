@@ -114,6 +114,12 @@ class DesignProblem {
   int n_gradient_evaluations() const { return n_gradients_; }
 
  private:
+  /// Bounds, typical magnitudes, names and the clipped start of p (the constructor's parts).
+  void set_variables(const Vector& start);
+  /// Names and bounds of the constraints: epigraph, amplitude, explicit.
+  void lay_out_constraints();
+  /// The epigraph t at the start peak, f_typ and g_typ from the start (see x_typical()).
+  void set_typical_magnitudes();
   void evaluate(const Vector& x, bool gradient);
 
   const DesignModel& model_;

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "../tests/absorber/design_fixtures.h"  // the study's pump on its mounts
 #include "absorber/classical_tuning.h"
 #include "absorber/ipopt_problem.h"
 #include "absorber/lumped_absorber.h"
@@ -20,37 +21,6 @@ using namespace tmdfe;
 using namespace tmdfe::absorber;
 
 namespace {
-
-/// u_p = u + θ × r: the 3 × 6 map from rigid-body DOFs to the point r.
-Eigen::Matrix<double, 3, 6> point_map(const Vec3& r) {
-  Eigen::Matrix<double, 3, 6> t = Eigen::Matrix<double, 3, 6>::Zero();
-  t.leftCols(3).setIdentity();
-  t(0, 4) = r.z();
-  t(0, 5) = -r.y();
-  t(1, 3) = -r.z();
-  t(1, 5) = r.x();
-  t(2, 3) = r.y();
-  t(2, 4) = -r.x();
-  return t;
-}
-
-solver::DynamicSystem pump_on_mounts() {
-  Mat6 K = Mat6::Zero(), C = Mat6::Zero(), M = Mat6::Zero();
-  const Vec3 k(1.0e5, 2.375e5, 2.375e5), c(89, 181.25, 169.25);
-  for (double sx : {-1.0, 1.0}) {
-    for (double sy : {-1.0, 1.0}) {
-      const auto t = point_map(Vec3(0.15 * sx, 0.15 * sy, 0.0));
-      K += t.transpose() * k.asDiagonal() * t;
-      C += t.transpose() * c.asDiagonal() * t;
-    }
-  }
-  M.diagonal() << 65, 65, 65, 2.32, 2.32, 0.73;
-  solver::DynamicSystem s;
-  s.K = K.sparseView();
-  s.C = C.sparseView();
-  s.M = M.sparseView();
-  return s;
-}
 
 void print(const char* method, const DesignResult& r, const DesignProblem& p) {
   std::printf("%-12s %-10s %6d %8d %8d %10.3f  %.9e\n", method, to_string(r.status), r.iterations,
@@ -85,7 +55,7 @@ int main(int argc, char** argv) {
     ab.directions[0].c_choice = {true, 0.01 * t.c, 50 * t.c, t.c};
     abs.push_back(ab);
   }
-  const LumpedAbsorberDesign design(pump_on_mounts(), abs);
+  const LumpedAbsorberDesign design(test::pump_on_mounts(), abs);
   ComplexVector f = ComplexVector::Zero(design.n_dofs());
   f[0] = 3.0;
   f[1] = Complex(0, 1.8);

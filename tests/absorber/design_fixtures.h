@@ -1,5 +1,5 @@
 #pragma once
-// Small design models built in code for the absorber design tests.
+// Small design models built in code for the absorber design tests and bench/absorber_bench.
 #include <cmath>
 #include <numbers>
 #include <vector>
