@@ -41,52 +41,6 @@ ParameterInfo make_info(const std::string& name, const std::string& unit, double
   return {name, unit, choice.lower, choice.upper, typical};
 }
 
-}  // namespace
-
-LumpedAbsorber single_absorber(const std::string& name, const std::string& label,
-                               const Vector& attachment, double mass, double k, double c) {
-  LumpedAbsorber a;
-  a.name = name;
-  a.mass = mass;
-  a.unit_mass_matrix = Matrix::Identity(1, 1);
-  AbsorberDirection d;
-  d.label = label;
-  d.attachment = attachment;
-  d.k = k;
-  d.c = c;
-  a.directions.push_back(d);
-  return a;
-}
-
-LumpedAbsorber three_direction_absorber(const std::string& name, const Matrix& attachment,
-                                        double mass, const Vec3& k, const Vec3& c) {
-  TMDFE_ASSERT(attachment.rows() == 3);
-  LumpedAbsorber a;
-  a.name = name;
-  a.mass = mass;
-  a.unit_mass_matrix = Matrix::Identity(3, 3);
-  for (int d = 0; d < 3; ++d) {
-    a.directions.push_back({kAxis[d], attachment.row(d).transpose(), k[d], c[d], {}, {}});
-  }
-  return a;
-}
-
-LumpedAbsorber rigid_body_absorber(const std::string& name, const Matrix& attachment,
-                                   const Mat6& body_mass, const Vec6& k, const Vec6& c) {
-  TMDFE_ASSERT(attachment.rows() == 6);
-  LumpedAbsorber a;
-  a.name = name;
-  a.mass = body_mass(0, 0);
-  TMDFE_ASSERT(a.mass > 0);
-  a.unit_mass_matrix = body_mass / a.mass;
-  for (int d = 0; d < 6; ++d) {
-    a.directions.push_back({kAxis[d], attachment.row(d).transpose(), k[d], c[d], {}, {}});
-  }
-  return a;
-}
-
-namespace {
-
 /// T_d = [a_dᵀ, −e_uᵀ] over (base, absorber DOF u): triplets of s·T_dᵀT_d, zeros kept for the
 /// pattern.
 void add_direction(const Vector& a, Index u, double s, std::vector<Triplet>& t) {
@@ -150,6 +104,48 @@ LinearParameter appended_parameter(ParameterInfo info, double value, Kind kind, 
 
 }  // namespace
 
+LumpedAbsorber single_absorber(const std::string& name, const std::string& label,
+                               const Vector& attachment, double mass, double k, double c) {
+  LumpedAbsorber a;
+  a.name = name;
+  a.mass = mass;
+  a.unit_mass_matrix = Matrix::Identity(1, 1);
+  AbsorberDirection d;
+  d.label = label;
+  d.attachment = attachment;
+  d.k = k;
+  d.c = c;
+  a.directions.push_back(d);
+  return a;
+}
+
+LumpedAbsorber three_direction_absorber(const std::string& name, const Matrix& attachment,
+                                        double mass, const Vec3& k, const Vec3& c) {
+  TMDFE_ASSERT(attachment.rows() == 3);
+  LumpedAbsorber a;
+  a.name = name;
+  a.mass = mass;
+  a.unit_mass_matrix = Matrix::Identity(3, 3);
+  for (int d = 0; d < 3; ++d) {
+    a.directions.push_back({kAxis[d], attachment.row(d).transpose(), k[d], c[d], {}, {}});
+  }
+  return a;
+}
+
+LumpedAbsorber rigid_body_absorber(const std::string& name, const Matrix& attachment,
+                                   const Mat6& body_mass, const Vec6& k, const Vec6& c) {
+  TMDFE_ASSERT(attachment.rows() == 6);
+  LumpedAbsorber a;
+  a.name = name;
+  a.mass = body_mass(0, 0);
+  TMDFE_ASSERT(a.mass > 0);
+  a.unit_mass_matrix = body_mass / a.mass;
+  for (int d = 0; d < 6; ++d) {
+    a.directions.push_back({kAxis[d], attachment.row(d).transpose(), k[d], c[d], {}, {}});
+  }
+  return a;
+}
+
 LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
                                            std::vector<LumpedAbsorber> absorbers)
     : absorbers_(std::move(absorbers)), n_base_dofs_(base.n_dofs()) {
@@ -192,9 +188,8 @@ LumpedAbsorberDesign::LumpedAbsorberDesign(solver::DynamicSystem base,
         params.push_back(appended_parameter(info, dir.k, Kind::k, n, t));
       }
       if (dir.c_choice.design) {
-        const ParameterInfo info =
-            make_info(a.name + ".c_" + dir.label, rotational ? "N·m·s/rad" : "N·s/m", dir.c,
-                      dir.c_choice);
+        const ParameterInfo info = make_info(
+            a.name + ".c_" + dir.label, rotational ? "N·m·s/rad" : "N·s/m", dir.c, dir.c_choice);
         params.push_back(appended_parameter(info, dir.c, Kind::c, n, t));
       }
     }

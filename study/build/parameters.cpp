@@ -1,6 +1,7 @@
 /// \file resolve_parameters: case ParameterDefs → CaseParameters whose setters keep derived
-/// geometry consistent (platform beam offsets, brace nodes; a bar regenerated from its spec); the system
-/// of a case at a parameter vector; modes with their parameter sensitivities; mode tracking.
+/// geometry consistent (platform beam offsets, brace nodes; a bar regenerated from its spec);
+/// the system of a case at a parameter vector; modes with their parameter sensitivities; mode
+/// tracking.
 #include "study/build/parameters.h"
 
 #include <algorithm>
@@ -424,6 +425,7 @@ CaseParameter absorber_parameter(const ParameterDef& d, const BuiltModel& m) {
   return p;
 }
 
+/// Any other target's fem parameter as a CaseParameter.
 CaseParameter case_parameter(fem::ModelParameter p) {
   CaseParameter out;
   static_cast<fem::ModelParameter&>(out) = std::move(p);

@@ -84,7 +84,7 @@ TEST_F(StudyAbsorbers, IpoptAndNelderMeadAgree) {
 }
 
 TEST_F(StudyAbsorbers, HarmonicAnalysisWithTheDesignReproducesTheOptimiserOutputs) {
-  // Route 1: the optimiser's SpringAbsorberDesign (case matrices + Δp ∂A/∂p, adjoint module).
+  // Route 1: the optimiser's LumpedAbsorberDesign (case matrices + Δp ∂A/∂p, adjoint module).
   // Route 2: a fresh model built with the designed k, c and the ordinary harmonic analysis.
   Case c = *c_;
   AbsorberDef& a = c.absorbers[0];

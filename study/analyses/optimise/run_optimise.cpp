@@ -82,7 +82,8 @@ Designed design_on(const detail::OptimiseInputs& in, const detail::DesignSetup& 
   Designed out;
   const Vector& x0 = start ? *start : st.start;
   if (in.def->reduction && !st.rigid) {
-    out.reduced = reuse ? reuse : std::make_shared<detail::ReducedSetup>(detail::reduce_setup(in, st));
+    out.reduced =
+        reuse ? reuse : std::make_shared<detail::ReducedSetup>(detail::reduce_setup(in, st));
     const absorber::ReducedDesign& r = *out.reduced->model;
     if (log && !reuse) {
       std::ostringstream msg;
