@@ -86,7 +86,7 @@ inverse::PairingRule direction_rule(int direction, int order) {
 
 /// Refuses two parameters writing the same property of the same elements (E of "platform"
 /// and of "platform.cross_tip"): they cannot be fitted together, the later setter would win.
-void check_disjoint(const UpdateAnalysisDef& def, const std::vector<fem::ModelParameter>& params) {
+void check_disjoint(const UpdateAnalysisDef& def, const std::vector<CaseParameter>& params) {
   const auto overlap = [](const std::vector<Index>& x, const std::vector<Index>& y) {
     for (Index i : x) {
       if (std::find(y.begin(), y.end(), i) != y.end()) return true;
@@ -114,7 +114,7 @@ void check_disjoint(const UpdateAnalysisDef& def, const std::vector<fem::ModelPa
 /// The fitted parameters, starting at the model's values (which must lie in their bounds),
 /// with the run's record of names, units, definitions, case keys and bounds.
 std::vector<inverse::UpdatingParameter> fit_parameters(
-    const Case& c, const UpdateAnalysisDef& def, const std::vector<fem::ModelParameter>& params,
+    const Case& c, const UpdateAnalysisDef& def, const std::vector<CaseParameter>& params,
     UpdateRun& run) {
   const Vector start = parameter_values(params);
   std::vector<inverse::UpdatingParameter> fit_params;
@@ -185,10 +185,10 @@ std::vector<inverse::UpdatingTarget> fit_targets(const AnalysisDef& a, const Bui
 /// their sensitivities, effective-mass fractions for the direction rules, and the mode shapes
 /// at the sensor DOFs. Counts its calls in `calls`.
 inverse::UpdatingModel updating_model(const Case& c, const BuiltModel& m, const System& s,
-                                      const std::vector<fem::ModelParameter>& params, int modes,
+                                      const std::vector<CaseParameter>& params, int modes,
                                       const std::vector<Index>& sensor_dofs, int& calls) {
   return [&c, &m, &s, &params, modes, &sensor_dofs, &calls](const Vector& p) {
-    const ParameterSystem ps = system_at(c, m.model, s, params, p);
+    const ParameterSystem ps = system_at(c, m, s, params, p);
     const ParameterModes pm = modes_and_sensitivities(ps.model, ps.system, params, p, modes);
     inverse::UpdatingModes u;
     u.frequencies_hz = pm.freq_hz;
@@ -222,7 +222,7 @@ UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   run.name = a.name;
   run.tolerance_percent = def.tolerance_percent;
 
-  const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, def.parameters);
+  const std::vector<CaseParameter> params = resolve_parameters(c, m, def.parameters);
   check_disjoint(def, params);
   const std::vector<inverse::UpdatingParameter> fit_params = fit_parameters(c, def, params, run);
   std::vector<Index> sensor_dofs;
