@@ -14,6 +14,7 @@
 #include "../tests/absorber/design_fixtures.h"  // the study's pump on its mounts
 #include "absorber/classical_tuning.h"
 #include "absorber/lumped_absorber.h"
+#include "absorber/objective.h"
 #include "optimise/ipopt_adapter.h"
 #include "optimise/nelder_mead.h"
 
