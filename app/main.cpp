@@ -350,6 +350,7 @@ int main(int argc, char** argv) {
     return run_guarded([&] {
       const study::Case c = study::read_case(check_path);
       const study::BuiltModel m = study::build_model(c);
+      study::load_measurements(c);
       const study::System s = study::build_system(c, m);
       study::check_parameters(c, m);
       std::printf("%s: ok (%d nodes, %d free DOF, %zu analyses)\n", check_path.c_str(),
@@ -363,8 +364,9 @@ int main(int argc, char** argv) {
     study::Log log;
     if (!quiet) log = log_line;
     const study::BuiltModel m = study::build_model(c);
+    const study::MeasurementRecords records = study::load_measurements(c);
     const study::System s = study::build_system(c, m);
-    const study::RunResults r = study::run_analyses(c, m, s, log);
+    const study::RunResults r = study::run_analyses(c, records, m, s, log);
     const auto files = study::write_results(c, m, s, r, out_dir);
     print_summary(c, m, s, r);
     const double secs =

@@ -34,8 +34,7 @@ int main(int argc, char** argv) {
       study::read_case(std::string(TMDFE_SOURCE_DIR) + "/tests/cases/rig_small.yaml");
   study::PlatformDef& pd = c.platforms.front().second;
   pd.params.element_size = h;
-  pd.generated = std::make_shared<const mesh::Platform>(mesh::make_platform(pd.params));
-  study::OptimiseAnalysisDef d = c.analyses.front().optimise;
+  study::OptimiseAnalysisDef d = c.analyses.front().as<study::OptimiseAnalysisDef>();
   d.reduction->cutoff_hz = cutoff;
   d.reduction->band_hz = std::array<double, 2>{30.0, 65.0};
 

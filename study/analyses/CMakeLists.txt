@@ -2,7 +2,7 @@
 tmdfe_library(tmdfe_study_analyses tmdfe::study_analyses study/analyses
   SOURCES run_case.cpp run_modal.cpp run_harmonic.cpp run_static.cpp run_simulate.cpp
           run_identify.cpp run_evaluate.cpp run_sensitivity.cpp run_update.cpp
-          absorber_design.cpp
+          load_measurements.cpp absorber_design.cpp
           optimise/run_optimise.cpp optimise/optimise_setup.cpp optimise/optimise_reduction.cpp
           optimise/optimise_placement.cpp
   PUBLIC tmdfe::study_build tmdfe::solver tmdfe::signal tmdfe::absorber tmdfe::identification

@@ -28,9 +28,10 @@ struct RunResults {
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 
-/// Runs every analysis. Throws NumericalError (eigen not converged, missed modes) or
-/// InputError (mechanism detected while solving).
-RunResults run_analyses(const Case& c, const BuiltModel& m, const System& s, const Log& log);
+/// Runs every analysis; `records` of load_measurements(c). Throws NumericalError (eigen not
+/// converged, missed modes) or InputError (mechanism detected while solving).
+RunResults run_analyses(const Case& c, const MeasurementRecords& records, const BuiltModel& m,
+                        const System& s, const Log& log);
 
 /// Runs only the simulate analyses (`tmdfe simulate`).
 std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,

@@ -39,9 +39,10 @@ const char* unit_of(OutputDef::Quantity q, int direction) {
 
 }  // namespace
 
-EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const Log& log) {
+EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const MeasurementRecords& records,
+                         const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const EvaluateAnalysisDef& d = a.evaluate;
+  const EvaluateAnalysisDef& d = a.as<EvaluateAnalysisDef>();
   EvaluateRun run;
   run.name = a.name;
   run.before = d.before;
@@ -56,8 +57,8 @@ EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const Log& log) {
                          quantity_word(ch.quantity));
     run.units.push_back(unit_of(ch.quantity, ch.direction));
   }
-  signal::TimeHistory before = measurement_record(c, d.before);
-  signal::TimeHistory after = measurement_record(c, d.after);
+  signal::TimeHistory before = measurement_record(records, d.before);
+  signal::TimeHistory after = measurement_record(records, d.after);
   before.names = run.labels;
   after.names = run.labels;
 

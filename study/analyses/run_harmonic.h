@@ -1,6 +1,7 @@
 #pragma once
 /// \file Harmonic (frequency-response) analyses of a case: loads → D(ω) q = f over a
-/// frequency grid, by the direct or the modal method, and the requested outputs.
+/// frequency grid (solver::HarmonicDriver chooses the direct or the modal method), and
+/// the requested outputs.
 #include <string>
 #include <vector>
 
@@ -54,9 +55,5 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
 
 /// Unit direction names "x" "y" "z" "rx" "ry" "rz".
 const char* direction_name(int d);
-
-/// Loads of the named sets at circular frequency omega, as a full-size (6·n_nodes) vector.
-Eigen::VectorXcd load_vector(const Case& c, const std::vector<std::string>& sets,
-                             const BuiltModel& m, double omega);
 
 }  // namespace tmdfe::study

@@ -2,6 +2,7 @@
 /// \file Analyses on measurements: `simulate` (a seeded test record of the model's response),
 /// `identify` (forces from a record through the model's receptance) and `evaluate`
 /// (before/after records → band RMS and running-speed reductions). No file output here.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -62,13 +63,27 @@ Matrix sensor_rows(const std::vector<SensorDef>& channels, const BuiltModel& m, 
 Matrix unit_load_shapes(Index node, const std::vector<int>& directions, const BuiltModel& m,
                         const System& s);
 
+/// The samples (SI) of the measurements that identify and evaluate analyses read, by name.
+using MeasurementRecords = std::map<std::string, signal::TimeHistory>;
+
+/// The load step of the measurement analyses: reads the CSV file of every measurement that an
+/// identify or evaluate analysis uses, and checks what depends on its samples (bands below
+/// half the sample rate, segment length within the record, ...). Throws InputError at the
+/// CSV's file:line:col or the case position. Here, not in study/case (reading keeps to what
+/// the case file says) nor study/build (no model depends on a measurement): the records are
+/// inputs of these analyses only. Called right after read_case (`tmdfe check` and `run`), so
+/// a bad record stops the run before any model is built or solved.
+MeasurementRecords load_measurements(const Case& c);
+
+/// The record of measurement `name` (InternalError if it was not loaded).
+const signal::TimeHistory& measurement_record(const MeasurementRecords& records,
+                                              const std::string& name);
+
 SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                          const Log& log);
-IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+IdentifyRun run_identify(const Case& c, const AnalysisDef& a, const MeasurementRecords& records,
+                         const BuiltModel& m, const System& s, const Log& log);
+EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const MeasurementRecords& records,
                          const Log& log);
-EvaluateRun run_evaluate(const Case& c, const AnalysisDef& a, const Log& log);
-
-/// The record of a measurement read by read_case, as a time history (SI).
-signal::TimeHistory measurement_record(const Case& c, const std::string& name);
 
 }  // namespace tmdfe::study

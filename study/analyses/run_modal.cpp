@@ -15,21 +15,22 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
   constexpr double kZeroEnergyHz = 1e-4;
   const Matrix R = fem::rigid_body_modes(m.model.mesh, s.mass.centre);
   const Matrix Rr = s.constraints.restrict(R);
+  const ModalAnalysisDef& d = a.as<ModalAnalysisDef>();
   const auto t0 = std::chrono::steady_clock::now();
   solver::ModalOptions opt;
-  opt.n_modes = a.modal.modes;
-  if (a.modal.band_hz) {
-    opt.band_hz_min = (*a.modal.band_hz)[0];
-    opt.band_hz_max = (*a.modal.band_hz)[1];
+  opt.n_modes = d.modes;
+  if (d.band_hz) {
+    opt.band_hz_min = (*d.band_hz)[0];
+    opt.band_hz_max = (*d.band_hz)[1];
   }
-  if (a.modal.shift_hz) {
-    const double w = 2.0 * std::numbers::pi * *a.modal.shift_hz;
+  if (d.shift_hz) {
+    const double w = 2.0 * std::numbers::pi * *d.shift_hz;
     opt.shift = w * w;
   }
   if (log) {
     std::ostringstream msg;
     msg << a.name << ": " << s.K.rows() << " free DOF, ";
-    if (a.modal.band_hz) {
+    if (d.band_hz) {
       msg << "all modes in " << opt.band_hz_min << "–" << opt.band_hz_max << " Hz";
     } else {
       msg << "lowest " << opt.n_modes << " modes";
@@ -50,7 +51,7 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
     case solver::ModalStatus::missed_modes:
       throw NumericalError(a.name + ": Sturm check failed: " + r.message);
   }
-  if (!a.modal.allow_rigid_modes) {
+  if (!d.allow_rigid_modes) {
     for (Index i = 0; i < r.eigenvalues.size(); ++i) {
       if (std::abs(r.frequencies_hz(i)) < kZeroEnergyHz) {
         Index dof = 0;

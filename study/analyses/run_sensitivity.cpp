@@ -11,7 +11,7 @@ namespace tmdfe::study {
 SensitivityRun run_sensitivity(const Case& c, const AnalysisDef& a, const BuiltModel& m,
                                const System& s, const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SensitivityAnalysisDef& d = a.sensitivity;
+  const SensitivityAnalysisDef& d = a.as<SensitivityAnalysisDef>();
   const std::vector<fem::ModelParameter> params = resolve_parameters(c, m, d.parameters);
   SensitivityRun run;
   run.name = a.name;

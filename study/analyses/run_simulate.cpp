@@ -5,88 +5,20 @@
 
 #include "signal/synthesis.h"
 #include "solver/harmonic_solver.h"
-#include "study/analyses/run_harmonic.h"
 #include "study/analyses/run_measure.h"
 
 namespace tmdfe::study {
 
 namespace {
+
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}  // namespace
 
-Matrix sensor_rows(const std::vector<SensorDef>& channels, const BuiltModel& m, const System& s) {
-  // Row of T of the channel's full DOF: its motion in reduced coordinates (exact for points
-  // tied rigidly to a body).
-  const Eigen::SparseMatrix<double, Eigen::RowMajor, Index> Tr(s.constraints.T());
-  Matrix S = Matrix::Zero(static_cast<Index>(channels.size()), Tr.cols());
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    const Index dof = fem::dof_index(resolve_node(m, channels[i].at), channels[i].direction);
-    for (decltype(Tr)::InnerIterator it(Tr, dof); it; ++it) {
-      S(static_cast<Index>(i), it.col()) = it.value();
-    }
-  }
-  return S;
-}
-
-Matrix unit_load_shapes(Index node, const std::vector<int>& directions, const BuiltModel& m,
-                        const System& s) {
-  Matrix unit = Matrix::Zero(m.model.n_dofs(), static_cast<Index>(directions.size()));
-  for (std::size_t j = 0; j < directions.size(); ++j) {
-    unit(fem::dof_index(node, directions[j]), static_cast<Index>(j)) = 1.0;
-  }
-  return s.constraints.reduce_rhs(unit);
-}
-
-signal::TimeHistory measurement_record(const Case& c, const std::string& name) {
-  const MeasurementDef& d = c.measurements.at(name);
-  if (!d.record) throw InternalError("measurement '" + name + "' was not read by read_case");
-  signal::TimeHistory th;
-  th.sample_rate = d.record->sample_rate;
-  th.start_time = d.record->start_time;
-  th.names = d.record->names;
-  th.samples = d.record->samples;
-  return th;
-}
-
-SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
-                         const Log& log) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const SimulateAnalysisDef& d = a.simulate;
-  const MeasurementDef& meas = c.measurements.at(d.measurement);
-  SimulateRun run;
-  run.name = a.name;
-  run.measurement = d.measurement;
-  run.file = meas.file;
-
-  // Inputs: one per tone (its whole load vector at its frequency), then x, y, z of each
-  // random force point.
+/// The record's channels, and its inputs: one per tone (unit amplitude: the tone's load
+/// vector is its input shape), then x, y, z of each random force point (their PSDs).
+signal::SynthesisOptions synthesis_options(const SimulateAnalysisDef& d,
+                                           const MeasurementDef& meas) {
   const Index n_tones = static_cast<Index>(d.tones.size());
   const Index n_inputs = n_tones + 3 * static_cast<Index>(d.random.size());
-  solver::ComplexMatrix B = solver::ComplexMatrix::Zero(s.K.rows(), n_inputs);
-  const SparseMatrix Tt = s.constraints.T().transpose();
-  for (Index t = 0; t < n_tones; ++t) {
-    const auto& tone = d.tones[static_cast<std::size_t>(t)];
-    B.col(t) = Tt * load_vector(c, tone.loads, m, kTwoPi * tone.frequency_hz);
-  }
-  for (std::size_t r = 0; r < d.random.size(); ++r) {
-    const Matrix shapes = unit_load_shapes(resolve_node(m, d.random[r].at), {0, 1, 2}, m, s);
-    B.middleCols(n_tones + 3 * static_cast<Index>(r), 3) = shapes.cast<Complex>();
-  }
-  const Matrix S = sensor_rows(meas.channels, m, s);
-
-  solver::DynamicSystem sys{s.K, s.M, s.C, s.Kh, SparseMatrix()};
-  solver::DirectHarmonicSolver direct(sys);
-  Index n_solves = 0;
-  const signal::TransferFunction h = [&](double f) -> signal::ComplexMatrix {
-    solver::ComplexMatrix Q;
-    if (direct.solve(kTwoPi * f, 0.0, B, Q) != solver::HarmonicStatus::success) {
-      throw NumericalError(a.name + ": the dynamic stiffness D(ω) is singular at " +
-                           std::to_string(f) + " Hz; add damping");
-    }
-    ++n_solves;
-    return S.cast<Complex>() * Q;
-  };
-
   signal::SynthesisOptions opt;
   opt.sample_rate = meas.sample_rate;
   opt.duration = d.duration;
@@ -113,6 +45,74 @@ SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& 
     opt.noise_rms = Eigen::Map<const Vector>(d.noise.data(), static_cast<Index>(d.noise.size()));
   }
   opt.seed = d.seed;
+  return opt;
+}
+
+}  // namespace
+
+Matrix sensor_rows(const std::vector<SensorDef>& channels, const BuiltModel& m, const System& s) {
+  // Row of T of the channel's full DOF: its motion in reduced coordinates (exact for points
+  // tied rigidly to a body).
+  const Eigen::SparseMatrix<double, Eigen::RowMajor, Index> Tr(s.constraints.T());
+  Matrix S = Matrix::Zero(static_cast<Index>(channels.size()), Tr.cols());
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const Index dof = fem::dof_index(resolve_node(m, channels[i].at), channels[i].direction);
+    for (decltype(Tr)::InnerIterator it(Tr, dof); it; ++it) {
+      S(static_cast<Index>(i), it.col()) = it.value();
+    }
+  }
+  return S;
+}
+
+Matrix unit_load_shapes(Index node, const std::vector<int>& directions, const BuiltModel& m,
+                        const System& s) {
+  Matrix unit = Matrix::Zero(m.model.n_dofs(), static_cast<Index>(directions.size()));
+  for (std::size_t j = 0; j < directions.size(); ++j) {
+    unit(fem::dof_index(node, directions[j]), static_cast<Index>(j)) = 1.0;
+  }
+  return s.constraints.reduce_rhs(unit);
+}
+
+SimulateRun run_simulate(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                         const Log& log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulateAnalysisDef& d = a.as<SimulateAnalysisDef>();
+  const MeasurementDef& meas = c.measurements.at(d.measurement);
+  SimulateRun run;
+  run.name = a.name;
+  run.measurement = d.measurement;
+  run.file = meas.file;
+
+  // Inputs: one per tone (its whole load vector at its frequency), then x, y, z of each
+  // random force point.
+  const Index n_tones = static_cast<Index>(d.tones.size());
+  const Index n_inputs = n_tones + 3 * static_cast<Index>(d.random.size());
+  solver::ComplexMatrix B = solver::ComplexMatrix::Zero(s.K.rows(), n_inputs);
+  const SparseMatrix Tt = s.constraints.T().transpose();
+  for (Index t = 0; t < n_tones; ++t) {
+    const auto& tone = d.tones[static_cast<std::size_t>(t)];
+    B.col(t) = Tt * resolve_loads(c, tone.loads, m).at(kTwoPi * tone.frequency_hz);
+  }
+  for (std::size_t r = 0; r < d.random.size(); ++r) {
+    const Matrix shapes = unit_load_shapes(resolve_node(m, d.random[r].at), {0, 1, 2}, m, s);
+    B.middleCols(n_tones + 3 * static_cast<Index>(r), 3) = shapes.cast<Complex>();
+  }
+  const Matrix S = sensor_rows(meas.channels, m, s);
+
+  solver::DynamicSystem sys{s.K, s.M, s.C, s.Kh, SparseMatrix()};
+  solver::DirectHarmonicSolver direct(sys);
+  Index n_solves = 0;
+  const signal::TransferFunction h = [&](double f) -> signal::ComplexMatrix {
+    solver::ComplexMatrix Q;
+    if (direct.solve(kTwoPi * f, 0.0, B, Q) != solver::HarmonicStatus::success) {
+      throw NumericalError(a.name + ": the dynamic stiffness D(ω) is singular at " +
+                           std::to_string(f) + " Hz; add damping");
+    }
+    ++n_solves;
+    return S.cast<Complex>() * Q;
+  };
+
+  const signal::SynthesisOptions opt = synthesis_options(d, meas);
   if (log) {
     log(a.name + ": simulating " + std::to_string(meas.channels.size()) + " channels, " +
         std::to_string(d.duration) + " s at " + std::to_string(meas.sample_rate) + " Hz");

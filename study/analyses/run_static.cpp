@@ -7,7 +7,6 @@
 
 #include "fem/spring_element.h"
 #include "solver/cholmod_solver.h"
-#include "study/analyses/run_harmonic.h"
 
 namespace tmdfe::study {
 
@@ -19,36 +18,9 @@ Vec6 resultant(const fem::Model& model, const Vector& f) {
   return R.transpose() * f;  // virtual work of f on unit rigid motions
 }
 
-}  // namespace
-
-StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
-                     const Log& log) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const StaticAnalysisDef& d = a.static_;
-  StaticRun run;
-  run.name = a.name;
-  const fem::Model& model = m.model;
-
-  Vector f = Vector::Zero(model.n_dofs());
-  if (!d.loads.empty()) f = load_vector(c, d.loads, m, 0.0).real();
-  if (d.gravity) {
-    // Self-weight: the inertia force of a uniform acceleration g of every mass, f = M r_g.
-    const Matrix R = fem::rigid_body_modes(model.mesh, Vec3::Zero());
-    f += s.full.M * (R.leftCols(3) * *d.gravity);
-  }
-  run.applied = resultant(model, f);
-
-  solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
-  chol.analyze_pattern(s.K);
-  if (chol.factorize(s.K) != solver::FactorStatus::success) {
-    throw NumericalError(a.name + ": K could not be factorised (not positive definite: a "
-                                  "mechanism, or out of memory)");
-  }
-  const Vector u_r = chol.solve(s.constraints.reduce_rhs(f));
-  run.u_full = s.constraints.expand(u_r);
-  if (!run.u_full.allFinite()) throw NumericalError(a.name + ": the solution is not finite");
-
-  // Mounts to ground act on the structure with −K_g u at their node.
+/// Reactions on the structure: of the mounts to ground (−K_g u at their node), then of the
+/// supported nodes; with their resultant about the origin in run.reaction_total.
+void add_reactions(const fem::Model& model, const System& s, const Vector& f, StaticRun& run) {
   std::vector<NodeReaction> mount_reactions;
   Vector r_mounts = Vector::Zero(model.n_dofs());
   for (const fem::Spring& sp : model.springs) {
@@ -87,18 +59,52 @@ StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   r_only += r_mounts;
   run.reactions.insert(run.reactions.end(), mount_reactions.begin(), mount_reactions.end());
   run.reaction_total = resultant(model, r_only);
-  // Relative to the applied force and to the moment it makes over the model's size.
+}
+
+/// |applied + reactions| / |applied|, forces and moments, the moments over the model's size.
+double equilibrium_error(const fem::Model& model, const Vec6& applied, const Vec6& reactions) {
   Vec3 lo = model.mesh.x(0), hi = lo;
   for (const Vec3& x : model.mesh.coordinates()) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
   const double size = std::max((hi - lo).norm(), 1e-300);
-  const double scale = run.applied.head<3>().norm() + run.applied.tail<3>().norm() / size;
-  const Vec6 sum = run.applied + run.reaction_total;
-  run.equilibrium_error =
-      scale > 0 ? (sum.head<3>().norm() + sum.tail<3>().norm() / size) / scale : 0.0;
+  const double scale = applied.head<3>().norm() + applied.tail<3>().norm() / size;
+  const Vec6 sum = applied + reactions;
+  return scale > 0 ? (sum.head<3>().norm() + sum.tail<3>().norm() / size) / scale : 0.0;
+}
 
+}  // namespace
+
+StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
+                     const Log& log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const StaticAnalysisDef& d = a.as<StaticAnalysisDef>();
+  StaticRun run;
+  run.name = a.name;
+  const fem::Model& model = m.model;
+
+  Vector f = Vector::Zero(model.n_dofs());
+  if (!d.loads.empty()) f = resolve_loads(c, d.loads, m).at(0.0).real();
+  if (d.gravity) {
+    // Self-weight: the inertia force of a uniform acceleration g of every mass, f = M r_g.
+    const Matrix R = fem::rigid_body_modes(model.mesh, Vec3::Zero());
+    f += s.full.M * (R.leftCols(3) * *d.gravity);
+  }
+  run.applied = resultant(model, f);
+
+  solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
+  chol.analyze_pattern(s.K);
+  if (chol.factorize(s.K) != solver::FactorStatus::success) {
+    throw NumericalError(a.name + ": K could not be factorised (not positive definite: a "
+                                  "mechanism, or out of memory)");
+  }
+  const Vector u_r = chol.solve(s.constraints.reduce_rhs(f));
+  run.u_full = s.constraints.expand(u_r);
+  if (!run.u_full.allFinite()) throw NumericalError(a.name + ": the solution is not finite");
+
+  add_reactions(model, s, f, run);
+  run.equilibrium_error = equilibrium_error(model, run.applied, run.reaction_total);
   for (Index node = 0; node < model.mesh.n_nodes(); ++node) {
     const double t = run.u_full.segment<3>(fem::dof_index(node, 0)).norm();
     if (t > run.max_displacement) {

@@ -89,7 +89,7 @@ absorber::PairingRule direction_rule(int direction, int order) {
 UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                      const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const UpdateAnalysisDef& def = a.update;
+  const UpdateAnalysisDef& def = a.as<UpdateAnalysisDef>();
   UpdateRun run;
   run.name = a.name;
   run.tolerance_percent = def.tolerance_percent;

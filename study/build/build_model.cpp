@@ -30,6 +30,14 @@ std::string member_label(const MemberDef& m, std::size_t i) {
   return m.name.empty() ? "members[" + std::to_string(i) + "]" : m.name;
 }
 
+/// The section z direction of member m from xa to xb: as given, else global Z (global X for a
+/// member along Z).
+Vec3 member_up(const MemberDef& m, const Vec3& xa, const Vec3& xb) {
+  if (m.up_given) return m.up;
+  const Vec3 e = (xb - xa).normalized();
+  return Vec3::UnitZ().cross(e).norm() < kParallelSine ? Vec3::UnitX() : Vec3::UnitZ();
+}
+
 }  // namespace
 
 Index resolve_node(const BuiltModel& m, const PointRef& ref) {
@@ -39,6 +47,7 @@ Index resolve_node(const BuiltModel& m, const PointRef& ref) {
 
 BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
   BuiltModel out;
+  out.meshes = mesh_case(c);
   fem::Model& model = out.model;
   mesh::Mesh& mesh = model.mesh;
   auto add_node = [&](const Vec3& x, const std::string& name, const SourceLocation& where,
@@ -71,6 +80,7 @@ BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
     const fem::SectionProperties sec = section_properties(c.sections.at(m.section), mat.nu);
     const Index a = resolve_node(out, m.from), b = resolve_node(out, m.to);
     const Vec3 xa = mesh.x(a), xb = mesh.x(b);
+    const Vec3 up = member_up(m, xa, xb);
     const std::string label = member_label(m, i);
     const Index first = static_cast<Index>(model.beams.size());
     Index prev = a;
@@ -81,7 +91,7 @@ BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
         next = add_node(xa + s * (xb - xa), label + "/" + std::to_string(k), m.where,
                         "members[" + std::to_string(i) + "]");
       }
-      model.beams.push_back({prev, next, m.up, sec, mat, static_cast<Index>(i),
+      model.beams.push_back({prev, next, up, sec, mat, static_cast<Index>(i),
                              mdef.loss_factor, ray.alpha, ray.beta});
       prev = next;
     }

@@ -7,6 +7,7 @@
 
 #include "absorber/bar_absorber.h"
 #include "common/error.h"
+#include "fem/loads.h"
 #include "fem/model.h"
 #include "study/case/case.h"
 
@@ -43,12 +44,18 @@ struct BuiltModel {
   std::map<std::string, std::vector<Index>> beam_regions;
   /// First model node of each platform: the platform's node i is model node first + i.
   std::map<std::string, Index> platform_first_node;
+  CaseMeshes meshes;  ///< the platforms as generated (platform frame) and the meshes as read
   std::vector<BuiltAbsorber> absorbers;  ///< lumped ones first, then bars, each in file order
 };
 
-/// Builds the model. Throws InputError for problems only visible once geometry is
-/// resolved (e.g. a support on a rigid-body point, a mount between coincident DOFs of
-/// one body).
+/// Generates the case's platforms (mesh::make_platform) and reads its Gmsh files
+/// (mesh::read_gmsh), then checks what read_case left for them (check_mesh_references).
+/// Throws InputError (the platform's key, the .msh file's line, or the case position).
+CaseMeshes mesh_case(const Case& c);
+
+/// Builds the model (meshing it first with mesh_case). Throws InputError for problems only
+/// visible once geometry is resolved (e.g. a support on a rigid-body point, a mount between
+/// coincident DOFs of one body).
 /// Absorbers named in `skip` are left out (an optimisation's baseline).
 BuiltModel build_model(const Case& c, const std::vector<std::string>& skip = {});
 
@@ -69,8 +76,13 @@ Index resolve_node(const BuiltModel& m, const PointRef& ref);
 /// nodes all lie in a node set. InputError at the reference when there are none.
 std::vector<Index> resolve_shells(const BuiltModel& m, const PointRef& ref);
 
+/// The loads of the named load sets (summed), resolved on the model once: evaluate them at
+/// each frequency with fem::HarmonicLoads::at (force loads at ω = 0 for a static analysis).
+fem::HarmonicLoads resolve_loads(const Case& c, const std::vector<std::string>& sets,
+                                 const BuiltModel& m);
+
 namespace detail {
-/// Fills the model from `platforms` and `meshes` (build_model_shells.cpp).
+/// Fills the model from `platforms` and `meshes` as meshed in out.meshes (build_model_shells.cpp).
 void add_platforms_and_meshes(const Case& c, BuiltModel& out);
 /// Names the nodes of `nodes: NAME: {nearest: ...}` (aliases of existing nodes).
 void add_nearest_nodes(const Case& c, BuiltModel& out);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <set>
 
+#include "mesh/gmsh_reader.h"
+#include "mesh/platform.h"
 #include "mesh/select.h"
 #include "study/build/build_model.h"
 
@@ -56,7 +58,7 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
                   BuiltModel& out) {
   fem::Model& model = out.model;
   mesh::Mesh& mesh = model.mesh;
-  const mesh::Platform& p = *d.generated;
+  const mesh::Platform& p = *out.meshes.platforms.at(name);
   const Index base = mesh.n_nodes();
   out.platform_first_node[name] = base;
   for (Index i = 0; i < p.mesh.n_nodes(); ++i) {
@@ -113,7 +115,7 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
               BuiltModel& out) {
   fem::Model& model = out.model;
   mesh::Mesh& mesh = model.mesh;
-  const mesh::GmshMesh& g = *d.gmsh;
+  const mesh::GmshMesh& g = *out.meshes.meshes.at(name);
   const Index base = mesh.n_nodes();
   for (Index i = 0; i < g.mesh.n_nodes(); ++i) {
     mesh.add_node(g.mesh.x(i));
@@ -196,6 +198,19 @@ void add_node_selections(const Case& c, BuiltModel& out, const std::vector<Index
 }
 
 }  // namespace detail
+
+CaseMeshes mesh_case(const Case& c) {
+  CaseMeshes out;
+  for (const auto& [name, d] : c.platforms) {
+    out.platforms.emplace(name,
+                          std::make_shared<const mesh::Platform>(mesh::make_platform(d.params)));
+  }
+  for (const auto& [name, d] : c.meshes) {
+    out.meshes.emplace(name, std::make_shared<const mesh::GmshMesh>(mesh::read_gmsh(d.file)));
+  }
+  check_mesh_references(c, out);
+  return out;
+}
 
 std::vector<Index> resolve_shells(const BuiltModel& m, const PointRef& ref) {
   std::vector<Index> out;

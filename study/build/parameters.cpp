@@ -94,7 +94,7 @@ PlatformGeometry platform_geometry(const Case& c, const BuiltModel& m, std::size
   g.deck = m.shell_regions.at(name);
   g.section_offset = c.shell_sections.at(d.shell).offset;
   g.underside = d.params.node_plane == mesh::DeckNodePlane::underside;
-  const mesh::Platform& p = *d.generated;
+  const mesh::Platform& p = *m.meshes.platforms.at(name);
   auto default_centroid = [&](const std::string& member) {
     if (member == "edge_beam_neg_y" || member == "edge_beam_pos_y") {
       return d.params.edge_beam_centroid_from_top == 0;
@@ -305,7 +305,7 @@ fem::ModelParameter section_dim_parameter(const Case& c, const BuiltModel& m,
       if (is_depth && g->members[k].default_centroid) f.members.push_back(k);
     }
     // Braces of this section (their own section), and every brace when a deck beam moves.
-    for (const mesh::BraceMember& br : g->def->generated->braces) {
+    for (const mesh::BraceMember& br : m.meshes.platforms.at(g->name)->braces) {
       if (g->def->beam_sections.at(br.name).first == d.name) {
         append(beams, m.beam_regions.at(g->name + "." + br.name));
       }
@@ -514,8 +514,8 @@ std::vector<fem::ModelParameter> resolve_parameters(const Case& c, const BuiltMo
 
 void check_parameters(const Case& c, const BuiltModel& m) {
   for (const AnalysisDef& a : c.analyses) {
-    if (a.type == AnalysisType::sensitivity) resolve_parameters(c, m, a.sensitivity.parameters);
-    if (a.type == AnalysisType::update) resolve_parameters(c, m, a.update.parameters);
+    if (const auto* d = a.get_if<SensitivityAnalysisDef>()) resolve_parameters(c, m, d->parameters);
+    if (const auto* d = a.get_if<UpdateAnalysisDef>()) resolve_parameters(c, m, d->parameters);
   }
 }
 
@@ -536,7 +536,7 @@ fem::Model model_at(const fem::Model& model, const std::vector<fem::ModelParamet
 ParameterSystem system_at(const Case& c, const fem::Model& model, const System& base,
                           const std::vector<fem::ModelParameter>& params, const Vector& values) {
   fem::Model at = model_at(model, params, values);
-  System s = reduced_system(c, at, base.constraints);
+  System s = fem::reduced_system(at, base.constraints, c.rayleigh.alpha, c.rayleigh.beta);
   return ParameterSystem{std::move(at), std::move(s)};
 }
 

@@ -83,7 +83,7 @@ Case read_case(const std::string& path) {
   }
   if (auto f = top.find("title"); f && !f->is_null()) c.title = detail::text(*f, "a line of text");
 
-  detail::CaseReader r{c, {}, {}, {}, {}};
+  detail::CaseReader r{c, {}, {}, {}, {}, {}, {}};
   const auto read = [&](const char* key, void (*reader)(const Field&, detail::CaseReader&)) {
     if (auto f = top.find(key)) reader(*f, r);
   };
@@ -110,7 +110,8 @@ Case read_case(const std::string& path) {
   read("loads", detail::read_loads);
   read("measurements", detail::read_measurements);
   detail::read_analyses(top.require("analyses"), r);
-  detail::load_measurement_records(r);
+  c.pending = std::make_shared<const detail::PendingChecks>(detail::PendingChecks{
+      std::move(r.names), std::move(r.group_checks), std::move(r.member_checks)});
   return c;
 }
 

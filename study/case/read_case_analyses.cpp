@@ -1,6 +1,8 @@
 /// \file Reader for the analyses: modal and harmonic (frequency response).
 #include <algorithm>
 #include <set>
+#include <utility>
+#include <variant>
 
 #include "study/case/read_case_parts.h"
 
@@ -271,6 +273,34 @@ void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& 
   if (auto odf = m.find("ods_hz")) d.ods_hz = frequencies_in_range(*odf, d);
 }
 
+/// A default definition of the type with index `type` (AnalysisType order).
+AnalysisSpec spec_of_type(std::size_t type) {
+  return [type]<std::size_t... I>(std::index_sequence<I...>) {
+    AnalysisSpec out;
+    ((type == I ? void(out.emplace<I>()) : void()), ...);
+    return out;
+  }(std::make_index_sequence<std::variant_size_v<AnalysisSpec>>());
+}
+
+/// Reads the keys of one analysis type into its definition (std::visit of AnalysisSpec).
+struct SpecReader {
+  const MapField& m;
+  const CaseReader& r;
+  void operator()(ModalAnalysisDef& d) const { read_modal(m, d); }
+  void operator()(HarmonicAnalysisDef& d) const { read_harmonic(m, d, r); }
+  void operator()(StaticAnalysisDef& d) const { read_static(m, d, r); }
+  void operator()(IdentifyAnalysisDef& d) const { read_identify(m, d, r); }
+  void operator()(EvaluateAnalysisDef& d) const { read_evaluate(m, d, r); }
+  void operator()(SimulateAnalysisDef& d) const { read_simulate(m, d, r); }
+  void operator()(OptimiseAnalysisDef& d) const {
+    read_optimise(
+        m, d, r, [this](const Field& o, double* w) { return read_output(o, r, w); },
+        [this](const Field& l) { return read_load_sets(l, r); });
+  }
+  void operator()(SensitivityAnalysisDef& d) const { read_sensitivity(m, d, r); }
+  void operator()(UpdateAnalysisDef& d) const { read_update(m, d, r); }
+};
+
 }  // namespace
 
 void read_analyses(const Field& f, CaseReader& r) {
@@ -288,7 +318,7 @@ void read_analyses(const Field& f, CaseReader& r) {
         {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise",
          "sensitivity", "update"},
         "an analysis type");
-    a.type = static_cast<AnalysisType>(type);
+    a.spec = spec_of_type(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {
       a.name = text(*nf, "an analysis name");
@@ -309,27 +339,13 @@ void read_analyses(const Field& f, CaseReader& r) {
     } else {
       unnamed.push_back(r.c.analyses.size());
     }
-    switch (a.type) {
-      case AnalysisType::modal: read_modal(m, a.modal); break;
-      case AnalysisType::harmonic: read_harmonic(m, a.harmonic, r); break;
-      case AnalysisType::static_: read_static(m, a.static_, r); break;
-      case AnalysisType::identify: read_identify(m, a.identify, r); break;
-      case AnalysisType::evaluate: read_evaluate(m, a.evaluate, r); break;
-      case AnalysisType::simulate: read_simulate(m, a.simulate, r); break;
-      case AnalysisType::optimise:
-        read_optimise(
-            m, a.optimise, r, [&](const Field& o, double* w) { return read_output(o, r, w); },
-            [&](const Field& l) { return read_load_sets(l, r); });
-        break;
-      case AnalysisType::sensitivity: read_sensitivity(m, a.sensitivity, r); break;
-      case AnalysisType::update: read_update(m, a.update, r); break;
-    }
+    std::visit(SpecReader{m, r}, a.spec);
     r.c.analyses.push_back(a);
   }
   // Unnamed analyses take the first free name of "<type>", "<type>_2", "<type>_3", ...
   for (std::size_t i : unnamed) {
     AnalysisDef& a = r.c.analyses[i];
-    const std::string base = analysis_keys()[static_cast<std::size_t>(a.type)].first;
+    const std::string base = analysis_keys()[a.spec.index()].first;
     std::string name = base;
     for (int n = 2; used.count(name); ++n) name = base + "_" + std::to_string(n);
     used.insert(name);

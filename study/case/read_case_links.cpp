@@ -13,8 +13,6 @@ namespace {
 
 /// Below this length (m) a member counts as zero.
 constexpr double kTinyLength = 1e-9;
-/// |sin| of the angle below which two directions count as parallel.
-constexpr double kParallel = 1e-6;
 /// |cos| of the angle above which a mount frame's x and z are not orthogonal.
 constexpr double kOrthogonal = 1e-4;
 
@@ -147,32 +145,50 @@ void read_members(const Field& f, CaseReader& r) {
     if (d.from.name == d.to.name) {
       to.fail("'" + d.to.name + "' is also the member's 'from'; expected two different ends");
     }
-    const Vec3 axis = b->x - a->x;
-    if (axis.norm() < kTinyLength) {
-      to.fail("'" + d.to.name + "' is at " + fmt(b->x) + ", the position of 'from' '" +
-              d.from.name + "'; expected a member of length > 0");
-    }
+    // An end inside a platform or mesh has no position before it is meshed.
+    const bool placed = a->kind != NameKind::unmeshed && b->kind != NameKind::unmeshed;
+    MemberCheck check;
+    check.member = r.c.members.size();
+    check.after_refs = r.names.deferred().size();
+    check.to_where = to.where();
+    check.to_path = to.path();
+    if (placed) check_member_length(d, *a, *b, to.where(), to.path());
     d.section = reference(m.require("section"), r.section_names, "section");
     d.material = reference(m.require("material"), r.material_names, "material");
     if (auto ef = m.find("elements")) {
       d.elements = integer(*ef);
       if (d.elements < 1) ef->fail_expected("an integer >= 1");
     }
-    const Vec3 e = axis.normalized();
     if (auto uf = m.find("up")) {
       d.up = direction(*uf, "the up direction [x, y, z]");
       d.up_given = true;
-      if (d.up.normalized().cross(e).norm() < kParallel) {
-        uf->fail(fmt(d.up) + " is parallel to the member ('" + d.from.name + "' -> '" + d.to.name +
-                 "', direction " + fmt(e) +
-                 "); expected an up direction not parallel to the member");
-      }
-    } else {
-      // Global Z, or global X for a member along Z.
-      d.up = Vec3::UnitZ().cross(e).norm() < kParallel ? Vec3::UnitX() : Vec3::UnitZ();
+      check.up_where = uf->where();
+      check.up_path = uf->path();
+      if (placed) check_member_up(d, *a, *b, check.up_where, check.up_path);
     }
     if (auto rf = m.find("rayleigh")) d.rayleigh = read_rayleigh(*rf);
+    if (!placed) r.member_checks.push_back(check);
     r.c.members.push_back(d);
+  }
+}
+
+void check_member_length(const MemberDef& d, const NameInfo& a, const NameInfo& b,
+                         const SourceLocation& to_where, const std::string& to_path) {
+  if ((b.x - a.x).norm() < kTinyLength) {
+    throw InputError(to_where, to_path,
+                     "'" + d.to.name + "' is at " + fmt(b.x) + ", the position of 'from' '" +
+                         d.from.name + "'; expected a member of length > 0");
+  }
+}
+
+void check_member_up(const MemberDef& d, const NameInfo& a, const NameInfo& b,
+                     const SourceLocation& up_where, const std::string& up_path) {
+  const Vec3 e = (b.x - a.x).normalized();
+  if (d.up.normalized().cross(e).norm() < kParallelSine) {
+    throw InputError(up_where, up_path,
+                     fmt(d.up) + " is parallel to the member ('" + d.from.name + "' -> '" +
+                         d.to.name + "', direction " + fmt(e) +
+                         "); expected an up direction not parallel to the member");
   }
 }
 

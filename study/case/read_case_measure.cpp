@@ -1,12 +1,11 @@
 /// \file Readers for measurements (time-history CSV files and their channels) and for the
-/// analyses that use them: identify, evaluate, simulate. CSV files are read here, so a bad
-/// file stops the run before any solve, with the CSV's own file:line:col.
+/// analyses that use them: identify, evaluate, simulate. The CSV files themselves are read
+/// by study::load_measurements (study/analyses/run_measure.h).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
-#include "signal/csv_reader.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -266,77 +265,6 @@ void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& 
     const int seed = integer(*sf);
     if (seed < 0) sf->fail_expected("an integer >= 0");
     d.seed = static_cast<std::uint64_t>(seed);
-  }
-}
-
-void load_measurement_records(CaseReader& r) {
-  std::set<std::string> needed;
-  for (const AnalysisDef& a : r.c.analyses) {
-    if (a.type == AnalysisType::identify) needed.insert(a.identify.measurement);
-    if (a.type == AnalysisType::evaluate) {
-      needed.insert(a.evaluate.before);
-      needed.insert(a.evaluate.after);
-    }
-  }
-  for (const std::string& name : needed) {
-    MeasurementDef& d = r.c.measurements.at(name);
-    signal::CsvReadOptions opt;
-    opt.time_column = d.time_column;
-    opt.sample_rate = d.sample_rate;
-    for (const SensorDef& s : d.channels) opt.channels.push_back({s.column, s.scale});
-    signal::TimeHistory th;
-    try {
-      th = signal::read_time_history_csv(d.file, opt);
-    } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + "; file of measurements." + name + " at " +
-                       d.where.str());
-    }
-    d.record = MeasurementDef::Record{th.sample_rate, th.start_time, th.names, th.samples};
-  }
-  // Checks that need the sample rate.
-  for (std::size_t i = 0; i < r.c.analyses.size(); ++i) {
-    const AnalysisDef& a = r.c.analyses[i];
-    const std::string key = "analyses[" + std::to_string(i) + "]";
-    if (a.type == AnalysisType::identify) {
-      const std::string at = a.identify.band_where.str() + ": " + key + ".band_hz: ";
-      const auto& rec = *r.c.measurements.at(a.identify.measurement).record;
-      const double df = rec.sample_rate / static_cast<double>(rec.samples.rows());
-      if (!(a.identify.f_max_hz < rec.sample_rate / 2)) {
-        throw InputError(at + "top " + fmt(a.identify.f_max_hz) +
-                         " Hz; expected below half the sample rate of '" + a.identify.measurement +
-                         "', " + fmt(rec.sample_rate / 2) + " Hz");
-      }
-      if (std::floor(a.identify.f_max_hz / df) < std::ceil(a.identify.f_min_hz / df) ||
-          a.identify.f_max_hz < df) {
-        throw InputError(at + "[" + fmt(a.identify.f_min_hz) + ", " + fmt(a.identify.f_max_hz) +
-                         "] holds no FFT line above 0 Hz; expected " +
-                         "a band at least one line spacing (" + fmt(df) + " Hz) wide");
-      }
-    }
-    if (a.type == AnalysisType::evaluate) {
-      const std::string at = a.where.str() + ": " + key + ": ";
-      const auto& b = *r.c.measurements.at(a.evaluate.before).record;
-      const auto& f = *r.c.measurements.at(a.evaluate.after).record;
-      if (std::abs(b.sample_rate - f.sample_rate) > 1e-9 * b.sample_rate) {
-        throw InputError(a.evaluate.after_where.str() + ": " + key + ".after: sample rate " +
-                         fmt(f.sample_rate) + " Hz; expected that of before, " +
-                         fmt(b.sample_rate) + " Hz");
-      }
-      const double nyquist = b.sample_rate / 2;
-      if (!(a.evaluate.f_high_hz < nyquist) || !(a.evaluate.running_hz < nyquist)) {
-        throw InputError(at + "band_hz and running_hz must lie below half the sample rate, " +
-                         fmt(nyquist) + " Hz");
-      }
-      const Index n = std::min(b.samples.rows(), f.samples.rows());
-      if (a.evaluate.segment_length > n) {
-        throw InputError(at + "segment_length: " + std::to_string(a.evaluate.segment_length) +
-                         "; expected at most the record length, " + std::to_string(n) + " samples");
-      }
-      if (a.evaluate.skip_s * b.sample_rate >= static_cast<double>(n)) {
-        throw InputError(at + "skip_s: " + fmt(a.evaluate.skip_s) +
-                         " s; expected less than the record duration");
-      }
-    }
   }
 }
 

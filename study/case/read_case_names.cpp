@@ -18,6 +18,8 @@ std::string kind_name(NameKind k) {
       return "node set";
     case NameKind::region:
       return "platform or mesh";
+    case NameKind::unmeshed:
+      return "node or node set";
   }
   return "name";
 }
@@ -41,6 +43,7 @@ bool later(const SourceLocation& a, const SourceLocation& b) {
 
 [[noreturn]] void fail_at(const SourceLocation& where, const std::string& path,
                           const std::string& what) {
+  if (path.empty()) throw InputError(where.str() + ": " + what);
   throw InputError(where, path, what);
 }
 
@@ -68,6 +71,21 @@ void NameTable::add_body_point(const std::string& body, const std::string& point
   order_.push_back(name);
 }
 
+void NameTable::add_unmeshed_region(const std::string& name, const NameInfo& info) {
+  add(name, info);
+  unmeshed_.insert(name);
+}
+
+void NameTable::add_region_names(const std::string& region,
+                                 const std::vector<std::pair<std::string, NameInfo>>& names) {
+  auto at = std::find(order_.begin(), order_.end(), region);
+  TMDFE_ASSERT(at != order_.end() && unmeshed_.erase(region) == 1);
+  for (const auto& [name, info] : names) {
+    table_.emplace(name, info);
+    at = order_.insert(std::next(at), name);
+  }
+}
+
 const NameInfo* NameTable::find(const std::string& name) const {
   const auto it = table_.find(name);
   return it == table_.end() ? nullptr : &it->second;
@@ -81,9 +99,50 @@ std::vector<std::string> NameTable::names_of(std::initializer_list<NameKind> kin
   return out;
 }
 
+const NameInfo* NameTable::resolve_point(const std::string& name, std::size_t dot,
+                                         const SourceLocation& where, const std::string& path,
+                                         RefUse use) const {
+  const std::string body = name.substr(0, dot), point = name.substr(dot + 1);
+  if (point.find('.') != std::string::npos || body.empty() || point.empty()) {
+    fail_at(where, path, "'" + name + "'; expected a " + expected_kinds(use) +
+            " name (a body point is written body.point)");
+  }
+  const NameInfo* b = find(body);
+  if (b && b->kind == NameKind::region) {
+    std::vector<std::string> names;
+    for (const std::string& n : order_) {
+      if (n.rfind(body + ".", 0) == 0 && table_.at(n).kind != NameKind::body_point) {
+        names.push_back(n);
+      }
+    }
+    fail_at(where, path, "'" + name + "': " + kind_name(b->kind) + " '" + body + "' defines no node or set '" +
+            point + "'" + known_list(name, names, "its names", "it defines none"));
+  }
+  if (!b || b->kind != NameKind::body) {
+    const std::string what =
+        b ? " is a " + kind_name(b->kind) + ", not a body" : " is not a known body";
+    fail_at(where, path, "'" + name + "': '" + body + "'" + what +
+            known_list(body, names_of({NameKind::body}), "known bodies",
+            "the case defines no bodies"));
+  }
+  if (const NameInfo* p = find(name)) return p;
+  std::vector<std::string> points;
+  for (const std::string& n : names_of({NameKind::body_point})) {
+    if (table_.at(n).body == body) points.push_back(n.substr(dot + 1));
+  }
+  fail_at(where, path, "'" + name + "': body '" + body + "' has no point '" + point + "'" +
+          known_list(point, points, "its points", "it defines no points"));
+}
+
 const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bool* ground) const {
-  const std::string name = text(f, "a " + expected_kinds(use) + " name");
-  ref.where = f.where();
+  return resolve(text(f, "a " + expected_kinds(use) + " name"), f.where(), f.path(), use, ref,
+                 ground);
+}
+
+const NameInfo* NameTable::resolve(const std::string& name, const SourceLocation& where,
+                                   const std::string& path, RefUse use, PointRef& ref,
+                                   bool* ground) const {
+  ref.where = where;
   ref.name = name;
   if (ground) *ground = false;
   if (name == "ground") {
@@ -91,8 +150,14 @@ const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bo
       *ground = true;
       return nullptr;
     }
-    f.fail("'ground' is only allowed in mounts.between (a mount to ground); expected a " +
-           expected_kinds(use));
+    fail_at(where, path, "'ground' is only allowed in mounts.between (a mount to ground); expected a " +
+            expected_kinds(use));
+  }
+  if (const std::size_t dot = name.find('.');
+      dot != std::string::npos && unmeshed_.count(name.substr(0, dot))) {
+    static const NameInfo unmeshed{NameKind::unmeshed, Vec3::Zero(), "", {}, ""};
+    deferred_.push_back({name, where, path, use});
+    return &unmeshed;
   }
 
   // Platform and mesh names ("deck.m1", "plat.root") contain a dot too: a name defined
@@ -102,61 +167,32 @@ const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bo
     if (whole && (whole->kind == NameKind::region || whole->kind == NameKind::node_set)) {
       return whole;
     }
-    f.fail("'" + name + "' is not a known " + expected_kinds(use) +
-           known_list(name, names_of({NameKind::region, NameKind::node_set}), "known",
-                      "the case defines none"));
+    fail_at(where, path, "'" + name + "' is not a known " + expected_kinds(use) +
+            known_list(name, names_of({NameKind::region, NameKind::node_set}), "known",
+            "the case defines none"));
   }
   if (whole && whole->kind == NameKind::region) {
-    f.fail("'" + name + "' is a platform or mesh; expected a " + expected_kinds(use) +
-           " (a platform's or mesh's points are written NAME.POINT)");
+    fail_at(where, path, "'" + name + "' is a platform or mesh; expected a " + expected_kinds(use) +
+            " (a platform's or mesh's points are written NAME.POINT)");
   }
   const std::size_t dot = name.find('.');
   if (dot != std::string::npos && !(whole && whole->kind != NameKind::body_point)) {
-    const std::string body = name.substr(0, dot), point = name.substr(dot + 1);
-    if (point.find('.') != std::string::npos || body.empty() || point.empty()) {
-      f.fail("'" + name + "'; expected a " + expected_kinds(use) +
-             " name (a body point is written body.point)");
-    }
-    const NameInfo* b = find(body);
-    if (b && b->kind == NameKind::region) {
-      std::vector<std::string> names;
-      for (const std::string& n : order_) {
-        if (n.rfind(body + ".", 0) == 0 && table_.at(n).kind != NameKind::body_point) {
-          names.push_back(n);
-        }
-      }
-      f.fail("'" + name + "': " + kind_name(b->kind) + " '" + body + "' defines no node or set '" +
-             point + "'" + known_list(name, names, "its names", "it defines none"));
-    }
-    if (!b || b->kind != NameKind::body) {
-      const std::string what =
-          b ? " is a " + kind_name(b->kind) + ", not a body" : " is not a known body";
-      f.fail("'" + name + "': '" + body + "'" + what +
-             known_list(body, names_of({NameKind::body}), "known bodies",
-                        "the case defines no bodies"));
-    }
-    if (const NameInfo* p = find(name)) return p;
-    std::vector<std::string> points;
-    for (const std::string& n : names_of({NameKind::body_point})) {
-      if (table_.at(n).body == body) points.push_back(n.substr(dot + 1));
-    }
-    f.fail("'" + name + "': body '" + body + "' has no point '" + point + "'" +
-           known_list(point, points, "its points", "it defines no points"));
+    return resolve_point(name, dot, where, path, use);
   }
 
   const NameInfo* info = find(name);
   if (info && info->kind == NameKind::node_set && use != RefUse::support) {
-    f.fail("'" + name + "' is a node set; expected a single " + expected_kinds(use) +
-           " here (node sets are allowed in supports[].nodes only)");
+    fail_at(where, path, "'" + name + "' is a node set; expected a single " + expected_kinds(use) +
+            " here (node sets are allowed in supports[].nodes only)");
   }
   if (!info) {
     std::vector<std::string> candidates =
         use == RefUse::support
             ? names_of({NameKind::node, NameKind::body, NameKind::body_point, NameKind::node_set})
             : names_of({NameKind::node, NameKind::body, NameKind::body_point});
-    f.fail("'" + name + "' is not a known " +
-           (use == RefUse::support ? expected_kinds(use) : "node, body or body point") +
-           known_list(name, candidates, "known", "the case defines none"));
+    fail_at(where, path, "'" + name + "' is not a known " +
+            (use == RefUse::support ? expected_kinds(use) : "node, body or body point") +
+            known_list(name, candidates, "known", "the case defines none"));
   }
   return info;
 }

@@ -199,15 +199,10 @@ std::vector<OptimiseAnalysisDef::Placement> read_placement(const Field& f, const
   return out;
 }
 
-}  // namespace
-
-void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
-                   const std::function<OutputDef(const Field&, double*)>& read_output,
-                   const std::function<std::vector<std::string>(const Field&)>& read_loads) {
-  const Case& c = r.c;
-  d.loads = read_loads(m.require("loads"));
-  d.frequencies_hz = read_frequencies(m.require("frequency_hz"));
-  const Field of = m.require("outputs");
+/// Displacement outputs with their weights.
+void read_outputs(const Field& of,
+                  const std::function<OutputDef(const Field&, double*)>& read_output,
+                  OptimiseAnalysisDef& d) {
   const std::vector<Field> outputs =
       of.items("a list of outputs, e.g. [{at: pump, directions: [x]}]");
   if (outputs.empty()) of.fail("an empty list; expected at least one output");
@@ -220,11 +215,10 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
     d.outputs.push_back(o);
     d.output_weights.push_back(w);
   }
-  if (auto obf = m.find("objective")) {
-    d.objective = static_cast<OptimiseAnalysisDef::Objective>(
-        choice(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
-  }
-  const Field vf = m.require("variables");
+}
+
+/// The design variables, all of lumped or all of bar absorbers; true for lumped ones.
+bool read_variables(const Field& vf, const Case& c, OptimiseAnalysisDef& d) {
   const std::vector<Field> vars = vf.items("a list of design variables");
   if (vars.empty()) vf.fail("an empty list; expected at least one design variable");
   bool lumped = false, bar = false;
@@ -247,6 +241,53 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
     }
     d.variables.push_back(v);
   }
+  return lumped;
+}
+
+OptimiseAnalysisDef::BarSizing read_size_bars(const Field& bf, const CaseReader& r) {
+  const MapField s(bf, "a bar sizing {section: {b, d}, material, tip_mass}");
+  s.allow_only({"section", "material", "tip_mass"});
+  OptimiseAnalysisDef::BarSizing z;
+  const MapField sec(s.require("section"), "a bar section {b: m, d: m}");
+  sec.allow_only({"b", "d"});
+  z.b = positive(sec.require("b"), "b", "m");
+  z.d = positive(sec.require("d"), "d", "m");
+  z.material = reference(s.require("material"), r.material_names, "material");
+  z.tip_mass = positive(s.require("tip_mass"), "tip_mass", "kg");
+  return z;
+}
+
+/// rank or enumerate; enumerate over at most 64 combinations of candidate points.
+OptimiseAnalysisDef::PlacementRule read_placement_rule(const Field& rf,
+                                                       const OptimiseAnalysisDef& d) {
+  const auto rule = static_cast<OptimiseAnalysisDef::PlacementRule>(
+      choice(rf, {"rank", "enumerate"}, "a placement rule"));
+  std::size_t combinations = 1;
+  for (const auto& p : d.placement) combinations *= p.candidates.size();
+  constexpr std::size_t kMaxCombinations = 64;
+  if (rule == OptimiseAnalysisDef::PlacementRule::enumerate && combinations > kMaxCombinations) {
+    rf.fail("enumerate over " + std::to_string(combinations) +
+            " combinations of candidate points; expected at most " +
+            std::to_string(kMaxCombinations) + " (each is a full design). Use rank, or fewer "
+            "candidates");
+  }
+  return rule;
+}
+
+}  // namespace
+
+void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
+                   const std::function<OutputDef(const Field&, double*)>& read_output,
+                   const std::function<std::vector<std::string>(const Field&)>& read_loads) {
+  const Case& c = r.c;
+  d.loads = read_loads(m.require("loads"));
+  d.frequencies_hz = read_frequencies(m.require("frequency_hz"));
+  read_outputs(m.require("outputs"), read_output, d);
+  if (auto obf = m.find("objective")) {
+    d.objective = static_cast<OptimiseAnalysisDef::Objective>(
+        choice(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
+  }
+  const bool lumped = read_variables(m.require("variables"), c, d);
   if (auto mf = m.find("method")) {
     d.method = static_cast<OptimiseAnalysisDef::Method>(
         choice(*mf, {"ipopt", "nelder_mead", "both"}, "an optimisation method"));
@@ -270,16 +311,7 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto bf = m.find("size_bars")) {
     if (!lumped) bf->fail("given with bar variables; expected size_bars with lumped variables");
-    const MapField s(*bf, "a bar sizing {section: {b, d}, material, tip_mass}");
-    s.allow_only({"section", "material", "tip_mass"});
-    OptimiseAnalysisDef::BarSizing z;
-    const MapField sec(s.require("section"), "a bar section {b: m, d: m}");
-    sec.allow_only({"b", "d"});
-    z.b = positive(sec.require("b"), "b", "m");
-    z.d = positive(sec.require("d"), "d", "m");
-    z.material = reference(s.require("material"), r.material_names, "material");
-    z.tip_mass = positive(s.require("tip_mass"), "tip_mass", "kg");
-    d.size_bars = z;
+    d.size_bars = read_size_bars(*bf, r);
   }
   if (auto rf = m.find("reduction")) d.reduction = read_reduction(*rf);
   if (auto pf = m.find("placement")) {
@@ -288,18 +320,7 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto rf = m.find("placement_rule")) {
     if (d.placement.empty()) rf->fail("given without placement; expected both");
-    d.placement_rule = static_cast<OptimiseAnalysisDef::PlacementRule>(
-        choice(*rf, {"rank", "enumerate"}, "a placement rule"));
-    std::size_t combinations = 1;
-    for (const auto& p : d.placement) combinations *= p.candidates.size();
-    constexpr std::size_t kMaxCombinations = 64;
-    if (d.placement_rule == OptimiseAnalysisDef::PlacementRule::enumerate &&
-        combinations > kMaxCombinations) {
-      rf->fail("enumerate over " + std::to_string(combinations) +
-               " combinations of candidate points; expected at most " +
-               std::to_string(kMaxCombinations) + " (each is a full design). Use rank, or fewer "
-               "candidates");
-    }
+    d.placement_rule = read_placement_rule(*rf, d);
   }
   if (auto cf = m.find("compare_rigid")) d.compare_rigid = boolean(*cf);
 }

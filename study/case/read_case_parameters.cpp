@@ -69,19 +69,8 @@ std::string unit_of(const ParameterDef& d) {
   return "m";
 }
 
-ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBounds bounds) {
-  const Case& c = r.c;
-  const MapField m(item,
-                   "a parameter {region | section | mounts | body | absorber: NAME, property: "
-                   "P, lower, upper}");
-  if (bounds == ParameterBounds::forbidden) {
-    m.allow_only({"region", "section", "mounts", "body", "absorber", "property"});
-  } else {
-    m.allow_only({"region", "section", "mounts", "body", "absorber", "property", "lower", "upper"});
-  }
-  ParameterDef d;
-  d.where = item.where();
-  d.key_path = item.path();
+/// The one target key of a parameter: sets d.target; none or two → an error.
+Field read_target(const MapField& m, const Field& item, ParameterDef& d) {
   std::optional<Field> target;
   for (std::size_t k = 0; k < target_keys().size(); ++k) {
     const auto f = m.find(target_keys()[k]);
@@ -98,99 +87,125 @@ ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBou
         "a parameter without a target; expected exactly one of region, section, mounts, "
         "body, absorber");
   }
+  return *target;
+}
+
+void read_region_target(const Field& target, const Field& pf, const Case& c, ParameterDef& d) {
+  d.name = reference(target, region_names(c), "region");
+  static const std::vector<std::string> props = {"E", "rho", "thickness"};
+  d.property = props[choice(pf, props, "a region property")];
+  bool has_shells = false;
+  for (const auto& [name, p] : c.platforms) {
+    has_shells |= d.name == name || d.name == name + ".deck";
+  }
+  for (const auto& [name, md] : c.meshes) has_shells |= d.name == name && !md.shells.empty();
+  if (d.property == "thickness" && !has_shells) {
+    pf.fail("'thickness' of region '" + d.name +
+            "', which has no shells; expected a platform, its deck or a mesh with shells");
+  }
+}
+
+void read_section_target(const Field& target, const Field& pf, const Case& c, ParameterDef& d) {
+  std::vector<std::string> known;
+  for (const auto& [name, s] : c.sections) known.push_back(name);
+  d.name = reference(target, known, "section");
+  const std::vector<std::string> dims = section_dimensions(c.sections.at(d.name).shape);
+  if (dims.empty()) {
+    pf.fail("'" + text(pf, "a property") + "' of the general section '" + d.name +
+            "'; expected a section with dimensions (rectangle, circle, tube, rect_hollow, "
+            "i_section): a general section's properties are not tied to a dimension");
+  }
+  d.property = dims[choice(pf, dims, "a dimension of this section")];
+}
+
+void read_mounts_target(const Field& target, const Field& pf, const Case& c, ParameterDef& d) {
+  const std::string s = text(target, "all or a mount index");
+  const int n = static_cast<int>(c.mounts.size());
+  if (n == 0) target.fail("'" + s + "', but the case has no mounts");
+  if (s != "all") {
+    double v = 0;
+    if (!parse_number(s, v) || v < 0 || v >= n || v != std::floor(v)) {
+      target.fail_expected("all or a mount index 0.." + std::to_string(n - 1) +
+                           " (position in mounts:)");
+    }
+  }
+  d.name = s;
+  static const std::vector<std::string> props = {"k_x", "k_y", "k_z", "k_rx", "k_ry", "k_rz"};
+  d.property = props[choice(pf, props, "a mount stiffness (local axes)")];
+}
+
+void read_body_target(const Field& target, const Field& pf, const Case& c, ParameterDef& d) {
+  std::vector<std::string> known;
+  for (const auto& [name, b] : c.bodies) known.push_back(name);
+  d.name = reference(target, known, "body");
+  static const std::vector<std::string> props = {"mass", "Ixx", "Iyy", "Izz"};
+  d.property = props[choice(pf, props, "a body property")];
+}
+
+void read_absorber_target(const Field& target, const Field& pf, const Case& c, ParameterDef& d) {
+  std::vector<std::string> known;
+  for (const AbsorberDef& a : c.absorbers) known.push_back(a.name);
+  d.name = reference(target, known, "absorber");
+  const AbsorberDef& a = *std::find_if(c.absorbers.begin(), c.absorbers.end(),
+                                       [&](const AbsorberDef& x) { return x.name == d.name; });
+  if (a.kind != AbsorberDef::Kind::bar) {
+    target.fail("'" + d.name +
+                "' is a lumped absorber; expected a bar absorber (lumped k and c are "
+                "design variables of optimise)");
+  }
+  std::vector<std::string> props;
+  if (a.round) {
+    props = {"diameter", "length"};
+  } else {
+    props = {"width", "depth", "length"};
+  }
+  if (!a.tip_cylinder) props.push_back("tip_mass");
+  d.property = props[choice(pf, props, "a property of this bar (" + join(props) + ")")];
+  if (d.property == "length" && a.tune_hz) {
+    pf.fail("'length' of bar '" + d.name +
+            "', whose length is tuned (tune_hz); expected a bar with a given length");
+  }
+}
+
+/// `lower` and `upper` (SI, > 0, upper > lower) as `bounds` allows or requires them.
+void read_bounds(const MapField& m, const Field& item, ParameterBounds bounds, ParameterDef& d) {
+  if (bounds == ParameterBounds::forbidden) return;
+  const auto lf = m.find("lower"), uf = m.find("upper");
+  if (bounds == ParameterBounds::required && (!lf || !uf)) {
+    item.fail("a parameter without " + std::string(!lf ? "lower" : "upper") +
+              "; expected lower and upper bounds (" + unit_of(d) + ")");
+  }
+  if (lf) d.lower = positive(*lf, "lower", unit_of(d));
+  if (uf) {
+    d.upper = positive(*uf, "upper", unit_of(d));
+    if (d.lower && !(*d.upper > *d.lower)) uf->fail_expected("upper > lower = " + fmt(*d.lower));
+  }
+}
+
+ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBounds bounds) {
+  const Case& c = r.c;
+  const MapField m(item,
+                   "a parameter {region | section | mounts | body | absorber: NAME, property: "
+                   "P, lower, upper}");
+  if (bounds == ParameterBounds::forbidden) {
+    m.allow_only({"region", "section", "mounts", "body", "absorber", "property"});
+  } else {
+    m.allow_only({"region", "section", "mounts", "body", "absorber", "property", "lower", "upper"});
+  }
+  ParameterDef d;
+  d.where = item.where();
+  d.key_path = item.path();
+  const Field target = read_target(m, item, d);
   const Field pf = m.require("property");
   using T = ParameterDef::Target;
   switch (d.target) {
-    case T::region: {
-      d.name = reference(*target, region_names(c), "region");
-      static const std::vector<std::string> props = {"E", "rho", "thickness"};
-      d.property = props[choice(pf, props, "a region property")];
-      bool has_shells = false;
-      for (const auto& [name, p] : c.platforms) {
-        has_shells |= d.name == name || d.name == name + ".deck";
-      }
-      for (const auto& [name, md] : c.meshes) has_shells |= d.name == name && !md.shells.empty();
-      if (d.property == "thickness" && !has_shells) {
-        pf.fail("'thickness' of region '" + d.name +
-                "', which has no shells; expected a platform, its deck or a mesh with shells");
-      }
-      break;
-    }
-    case T::section: {
-      std::vector<std::string> known;
-      for (const auto& [name, s] : c.sections) known.push_back(name);
-      d.name = reference(*target, known, "section");
-      const std::vector<std::string> dims = section_dimensions(c.sections.at(d.name).shape);
-      if (dims.empty()) {
-        pf.fail("'" + text(pf, "a property") + "' of the general section '" + d.name +
-                "'; expected a section with dimensions (rectangle, circle, tube, rect_hollow, "
-                "i_section): a general section's properties are not tied to a dimension");
-      }
-      d.property = dims[choice(pf, dims, "a dimension of this section")];
-      break;
-    }
-    case T::mounts: {
-      const std::string s = text(*target, "all or a mount index");
-      const int n = static_cast<int>(c.mounts.size());
-      if (n == 0) target->fail("'" + s + "', but the case has no mounts");
-      if (s != "all") {
-        double v = 0;
-        if (!parse_number(s, v) || v < 0 || v >= n || v != std::floor(v)) {
-          target->fail_expected("all or a mount index 0.." + std::to_string(n - 1) +
-                                " (position in mounts:)");
-        }
-      }
-      d.name = s;
-      static const std::vector<std::string> props = {"k_x", "k_y", "k_z", "k_rx", "k_ry", "k_rz"};
-      d.property = props[choice(pf, props, "a mount stiffness (local axes)")];
-      break;
-    }
-    case T::body: {
-      std::vector<std::string> known;
-      for (const auto& [name, b] : c.bodies) known.push_back(name);
-      d.name = reference(*target, known, "body");
-      static const std::vector<std::string> props = {"mass", "Ixx", "Iyy", "Izz"};
-      d.property = props[choice(pf, props, "a body property")];
-      break;
-    }
-    case T::absorber: {
-      std::vector<std::string> known;
-      for (const AbsorberDef& a : c.absorbers) known.push_back(a.name);
-      d.name = reference(*target, known, "absorber");
-      const AbsorberDef& a = *std::find_if(c.absorbers.begin(), c.absorbers.end(),
-                                           [&](const AbsorberDef& x) { return x.name == d.name; });
-      if (a.kind != AbsorberDef::Kind::bar) {
-        target->fail("'" + d.name +
-                     "' is a lumped absorber; expected a bar absorber (lumped k and c are "
-                     "design variables of optimise)");
-      }
-      std::vector<std::string> props;
-      if (a.round) {
-        props = {"diameter", "length"};
-      } else {
-        props = {"width", "depth", "length"};
-      }
-      if (!a.tip_cylinder) props.push_back("tip_mass");
-      d.property = props[choice(pf, props, "a property of this bar (" + join(props) + ")")];
-      if (d.property == "length" && a.tune_hz) {
-        pf.fail("'length' of bar '" + d.name +
-                "', whose length is tuned (tune_hz); expected a bar with a given length");
-      }
-      break;
-    }
+    case T::region: read_region_target(target, pf, c, d); break;
+    case T::section: read_section_target(target, pf, c, d); break;
+    case T::mounts: read_mounts_target(target, pf, c, d); break;
+    case T::body: read_body_target(target, pf, c, d); break;
+    case T::absorber: read_absorber_target(target, pf, c, d); break;
   }
-  if (bounds != ParameterBounds::forbidden) {
-    const auto lf = m.find("lower"), uf = m.find("upper");
-    if (bounds == ParameterBounds::required && (!lf || !uf)) {
-      item.fail("a parameter without " + std::string(!lf ? "lower" : "upper") +
-                "; expected lower and upper bounds (" + unit_of(d) + ")");
-    }
-    if (lf) d.lower = positive(*lf, "lower", unit_of(d));
-    if (uf) {
-      d.upper = positive(*uf, "upper", unit_of(d));
-      if (d.lower && !(*d.upper > *d.lower)) uf->fail_expected("upper > lower = " + fmt(*d.lower));
-    }
-  }
+  read_bounds(m, item, bounds, d);
   return d;
 }
 

@@ -10,12 +10,47 @@
 
 namespace tmdfe::study::detail {
 
+/// A member with an end inside a platform or mesh: its length and up direction are checked
+/// once the end's position is known.
+struct MemberCheck {
+  std::size_t member = 0;      ///< index in Case::members
+  std::size_t after_refs = 0;  ///< checked after this many NameTable::deferred() references
+  SourceLocation to_where, up_where;  ///< of the `to` and (when given) `up` values
+  std::string to_path, up_path;
+};
+
+/// A physical group named by meshes.NAME.shells or members, checked against the file (and,
+/// for members, the up direction against its lines) once it is read.
+struct MeshGroupCheck {
+  std::string mesh;
+  bool members = false;  ///< members[index] (1-D group), else shells[index] (2-D)
+  std::size_t index = 0;
+  SourceLocation group_where, up_where;  ///< up_*: where an up parallel to a line is reported
+  std::string group_path, up_path;
+};
+
+/// What read_case could check only once the platforms are meshed and the meshes read.
+struct PendingChecks {
+  NameTable names;
+  std::vector<MeshGroupCheck> groups;
+  std::vector<MemberCheck> members;
+};
+
 /// What the readers share: the case being filled and the names defined so far.
 struct CaseReader {
   Case& c;
   NameTable names;
   std::vector<std::string> material_names, section_names, load_set_names;  ///< in file order
+  std::vector<MeshGroupCheck> group_checks;
+  std::vector<MemberCheck> member_checks;
 };
+
+/// A member's ends at `a` and `b` (positions known) must be apart: an error at its `to`.
+void check_member_length(const MemberDef& d, const NameInfo& a, const NameInfo& b,
+                         const SourceLocation& to_where, const std::string& to_path);
+/// A given up direction must not be parallel to the member a → b: an error at its `up`.
+void check_member_up(const MemberDef& d, const NameInfo& a, const NameInfo& b,
+                     const SourceLocation& up_where, const std::string& up_path);
 
 void read_materials(const Field& f, CaseReader& r);
 void read_sections(const Field& f, CaseReader& r);
@@ -37,9 +72,6 @@ void read_measurements(const Field& f, CaseReader& r);
 void read_identify(const MapField& m, IdentifyAnalysisDef& d, const CaseReader& r);
 void read_evaluate(const MapField& m, EvaluateAnalysisDef& d, const CaseReader& r);
 void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& r);
-/// Reads the CSV files of the measurements that identify/evaluate analyses use (after
-/// read_analyses), and the checks that need their sample rates.
-void load_measurement_records(CaseReader& r);
 void read_absorbers(const Field& f, CaseReader& r);
 /// `type: optimise` (read_case_optimise.cpp); the output and load-set readers are shared
 /// with the harmonic analysis.

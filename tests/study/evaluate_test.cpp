@@ -20,9 +20,10 @@ std::string rig(const std::string& name) {
 
 RunResults run_file(const std::string& path) {
   const Case c = read_case(path);
+  const MeasurementRecords records = load_measurements(c);
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
-  return run_analyses(c, m, s, {});
+  return run_analyses(c, records, m, s, {});
 }
 
 std::string slurp(const fs::path& p) {

@@ -136,7 +136,7 @@ TEST_F(MeasureCase, IdentifiedLoadSpectrumReplaysAsASpectrumLoad) {
   const Case c = read_case(write(rig_model() + body, "identify.yaml"));
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
-  const RunResults r = run_analyses(c, m, s, {});
+  const RunResults r = run_analyses(c, load_measurements(c), m, s, {});
   write_results(c, m, s, r, dir_ / "out");
   ASSERT_TRUE(fs::exists(dir_ / "out" / "identify_loads.csv"));
   const std::string harmonic =
@@ -154,7 +154,7 @@ TEST_F(MeasureCase, IdentifiedLoadSpectrumReplaysAsASpectrumLoad) {
   const Case c2 = read_case(write(replay + "analyses:\n" + h + t, "replay.yaml"));
   const BuiltModel m2 = build_model(c2);
   const System s2 = build_system(c2, m2);
-  const RunResults r2 = run_analyses(c2, m2, s2, {});
+  const RunResults r2 = run_analyses(c2, {}, m2, s2, {});
   ASSERT_EQ(r2.harmonic.size(), 2u);
   for (int k = 0; k < 3; ++k) {
     const Complex replayed = r2.harmonic[0].channels[k].values[1];  // 47 Hz

@@ -38,11 +38,12 @@ TEST_F(MeasureCase, AGoodRecordIsReadInSIWithItsScale) {
   const Case c = read_case(write(
       rig_model() + measurement_yaml(triaxial("pump", "a"), "time_column: time_s") + kIdentify,
       "case.yaml"));
-  const auto& rec = c.measurements.at("rec").record;
-  ASSERT_TRUE(rec.has_value());
-  EXPECT_NEAR(rec->sample_rate, 1000.0, 1e-9);
-  EXPECT_EQ(rec->samples.rows(), 100);
-  EXPECT_DOUBLE_EQ(rec->samples(5, 1), 0.2 * 9.80665);
+  const MeasurementRecords records = load_measurements(c);
+  const auto rec = records.find("rec");
+  ASSERT_TRUE(rec != records.end());
+  EXPECT_NEAR(rec->second.sample_rate, 1000.0, 1e-9);
+  EXPECT_EQ(rec->second.samples.rows(), 100);
+  EXPECT_DOUBLE_EQ(rec->second.samples(5, 1), 0.2 * 9.80665);
 }
 
 TEST_F(MeasureCase, NonNumericCsvValueNamesTheCsvLineAndColumn) {

@@ -104,15 +104,19 @@ class MeasureCase : public ::testing::Test {
   /// Runs every analysis of the case text (the model of rig_model() prepended).
   RunResults run(const std::string& body, const std::string& name = "case.yaml") const {
     const Case c = read_case(write(rig_model() + body, name));
+    const MeasurementRecords records = load_measurements(c);
     const BuiltModel m = build_model(c);
     const System s = build_system(c, m);
-    return run_analyses(c, m, s, {});
+    return run_analyses(c, records, m, s, {});
   }
 
-  /// read_case's InputError message for the case text (model prepended); "" if accepted.
+  /// The InputError message of read_case, mesh_case and load_measurements for the case text
+  /// (model prepended); "" if accepted.
   std::string error_of(const std::string& body) const {
     try {
-      read_case(write(rig_model() + body, "case.yaml"));
+      const Case c = read_case(write(rig_model() + body, "case.yaml"));
+      mesh_case(c);
+      load_measurements(c);
     } catch (const InputError& e) {
       return e.what();
     }

@@ -67,8 +67,8 @@ TEST_F(ReadCase, BarAbsorberIsRead) {
 TEST_F(ReadCase, ShippedAbsorberCasesAreRead) {
   const Case s = read_case(std::string(TMDFE_SOURCE_DIR) + "/cases/study_absorbers.yaml");
   ASSERT_EQ(s.analyses.size(), 2u);
-  const OptimiseAnalysisDef& o = s.analyses[1].optimise;
-  EXPECT_EQ(s.analyses[1].type, AnalysisType::optimise);
+  const OptimiseAnalysisDef& o = s.analyses[1].as<OptimiseAnalysisDef>();
+  EXPECT_EQ(s.analyses[1].type(), AnalysisType::optimise);
   EXPECT_EQ(o.variables.size(), 6u);
   EXPECT_EQ(o.method, OptimiseAnalysisDef::Method::both);
   EXPECT_EQ(o.frequencies_hz, std::vector<double>{47});
@@ -78,8 +78,8 @@ TEST_F(ReadCase, ShippedAbsorberCasesAreRead) {
   ASSERT_EQ(b.absorbers.size(), 3u);
   EXPECT_TRUE(b.absorbers[1].tune_hz.has_value());
   EXPECT_TRUE(b.absorbers[1].tip_cylinder);
-  EXPECT_DOUBLE_EQ(b.analyses[1].optimise.allowable_stress, 250e6);
-  EXPECT_DOUBLE_EQ(b.analyses[1].optimise.space.at("bar_z"), 0.10);
+  EXPECT_DOUBLE_EQ(b.analyses[1].as<OptimiseAnalysisDef>().allowable_stress, 250e6);
+  EXPECT_DOUBLE_EQ(b.analyses[1].as<OptimiseAnalysisDef>().space.at("bar_z"), 0.10);
 }
 
 TEST_F(ReadCase, AbsorberTypeMustBeKnown) {
@@ -167,7 +167,7 @@ TEST_F(ReadCase, OptimiseAnalysisIsRead) {
   const Case c = read_case(write(optimise_case(kLumped, kOptimise + "    method: nelder_mead\n")));
   ASSERT_EQ(c.analyses.size(), 1u);
   EXPECT_EQ(c.analyses[0].name, "optimise");
-  const OptimiseAnalysisDef& o = c.analyses[0].optimise;
+  const OptimiseAnalysisDef& o = c.analyses[0].as<OptimiseAnalysisDef>();
   EXPECT_EQ(o.method, OptimiseAnalysisDef::Method::nelder_mead);
   ASSERT_EQ(o.variables.size(), 2u);
   EXPECT_EQ(o.variables[0].parameter, "k_x");

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Test fixture for study::read_case: writes a case text into a per-test temporary
-/// directory and returns read_case's InputError message.
+/// directory and returns the InputError message of reading it and of the checks `tmdfe
+/// check` makes before assembling (mesh_case, load_measurements).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,8 @@
 #include <string>
 
 #include "common/error.h"
+#include "study/analyses/run_measure.h"
+#include "study/build/build_model.h"
 #include "study/case/case.h"
 
 namespace tmdfe::study::test {
@@ -32,10 +35,13 @@ class ReadCase : public ::testing::Test {
     return p.string();
   }
 
-  /// The InputError message read_case gives for `text` ("" and a test failure if none).
+  /// The InputError message read_case, mesh_case or load_measurements gives for `text` (""
+  /// and a test failure if none).
   std::string error_of(const std::string& text) const {
     try {
-      read_case(write(text));
+      const Case c = read_case(write(text));
+      mesh_case(c);
+      load_measurements(c);
     } catch (const InputError& e) {
       return e.what();
     }

@@ -131,13 +131,13 @@ TEST_F(ReadCase, HarmonicCaseGivesTheWrittenValues) {
   EXPECT_EQ(base[1].table_values[0][5], Complex(5, 6));
 
   ASSERT_EQ(c.analyses.size(), 4u);
-  EXPECT_EQ(c.analyses[0].type, AnalysisType::modal);
+  EXPECT_EQ(c.analyses[0].type(), AnalysisType::modal);
   EXPECT_EQ(c.analyses[0].name, "modal");
   const AnalysisDef& frf = c.analyses[1];
-  EXPECT_EQ(frf.type, AnalysisType::harmonic);
+  EXPECT_EQ(frf.type(), AnalysisType::harmonic);
   EXPECT_EQ(frf.name, "frf");
   EXPECT_EQ(frf.where.line, 30);
-  const HarmonicAnalysisDef& h = frf.harmonic;
+  const HarmonicAnalysisDef& h = frf.as<HarmonicAnalysisDef>();
   EXPECT_EQ(h.loads, (std::vector<std::string>{"unbalance", "base"}));
   EXPECT_DOUBLE_EQ(h.f_min_hz, 5);
   EXPECT_DOUBLE_EQ(h.f_max_hz, 100);
@@ -168,7 +168,7 @@ TEST_F(ReadCase, HarmonicCaseGivesTheWrittenValues) {
   // Unnamed harmonic analyses: defaults, named "harmonic", "harmonic_2".
   EXPECT_EQ(c.analyses[2].name, "harmonic");
   EXPECT_EQ(c.analyses[3].name, "harmonic_2");
-  const HarmonicAnalysisDef& d = c.analyses[2].harmonic;
+  const HarmonicAnalysisDef& d = c.analyses[2].as<HarmonicAnalysisDef>();
   EXPECT_DOUBLE_EQ(d.f_min_hz, 0);
   EXPECT_EQ(d.points, 200);
   EXPECT_FALSE(d.log_spacing);
@@ -506,7 +506,7 @@ TEST_F(ReadCase, ModesNeedTheModalMethodOrResonancePoints) {
   const Case c = read_case(write(kHead + kHarmonic + kHLoads +
                                  "    frequency_hz: {from: 5, to: 100, resonance_points: 3}\n" +
                                  kHOutputs + "    method: direct\n    modes: 20\n"));
-  EXPECT_EQ(c.analyses[0].harmonic.modes, 20);
+  EXPECT_EQ(c.analyses[0].as<HarmonicAnalysisDef>().modes, 20);
 }
 
 TEST_F(ReadCase, ModalDampingNeedsTheModalMethod) {

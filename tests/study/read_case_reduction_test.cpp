@@ -42,7 +42,7 @@ TEST_F(ReadCase, ReductionPlacementAndCompareRigidAreRead) {
                                      "    placement: {bar1: [pump.m2, pump.a2]}\n"
                                      "    placement_rule: enumerate\n"
                                      "    compare_rigid: true\n")));
-  const OptimiseAnalysisDef& d = c.analyses[0].optimise;
+  const OptimiseAnalysisDef& d = c.analyses[0].as<OptimiseAnalysisDef>();
   ASSERT_TRUE(d.reduction.has_value());
   EXPECT_EQ(d.reduction->cutoff_hz, 120.0);
   EXPECT_EQ(d.reduction->modes, 0);
@@ -55,8 +55,8 @@ TEST_F(ReadCase, ReductionPlacementAndCompareRigidAreRead) {
   EXPECT_EQ(d.placement_rule, OptimiseAnalysisDef::PlacementRule::enumerate);
   EXPECT_TRUE(d.compare_rigid);
   const Case m = read_case(write(rig("    reduction: {method: craig_bampton, modes: 12}\n")));
-  EXPECT_EQ(m.analyses[0].optimise.reduction->modes, 12);
-  EXPECT_FALSE(m.analyses[0].optimise.compare_rigid);
+  EXPECT_EQ(m.analyses[0].as<OptimiseAnalysisDef>().reduction->modes, 12);
+  EXPECT_FALSE(m.analyses[0].as<OptimiseAnalysisDef>().compare_rigid);
 }
 
 TEST_F(ReadCase, ReductionErrorsNameTheKey) {

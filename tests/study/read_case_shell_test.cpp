@@ -64,7 +64,7 @@ TEST_F(ReadCase, ShellSectionAndPlatformValuesArriveInSI) {
   EXPECT_EQ(d.params.stiffeners[0].depth, 0.1);
   EXPECT_EQ(d.beam_sections.at("edge_beam_pos_y").first, "rhs");
   EXPECT_EQ(d.params.node_plane, mesh::DeckNodePlane::underside);
-  ASSERT_TRUE(d.generated);
+  ASSERT_TRUE(mesh_case(c).platforms.at("deck"));
 }
 
 TEST_F(ReadCase, PlatformFromTheCaseEqualsThePlatformBuiltInCode) {
@@ -137,13 +137,13 @@ TEST_F(ReadCase, PressureResultantIsPressureTimesArea) {
   EXPECT_EQ(c.loads.at("p")[0].pressure, 1500);
   const BuiltModel m = build_model(c);
   const Matrix R = fem::rigid_body_modes(m.model.mesh, Vec3::Zero());
-  const Vector f = load_vector(c, {"p"}, m, 0.0).real();
+  const Vector f = resolve_loads(c, {"p"}, m).at(0.0).real();
   const Vector r = R.transpose() * f;
   EXPECT_NEAR(r(2) / (1500 * 2.0 * 1.0), 1.0, 1e-12);  // deck normals +z
   EXPECT_NEAR(std::hypot(r(0), r(1)), 0.0, 1e-9);
   // Moment about the global x axis of a uniform load centred at y = 2: F·y.
   EXPECT_NEAR(r(3) / (1500 * 2.0 * 2.0), 1.0, 1e-12);
-  const Vector fh = load_vector(c, {"half"}, m, 0.0).real();
+  const Vector fh = resolve_loads(c, {"half"}, m).at(0.0).real();
   EXPECT_NEAR((R.transpose() * fh)(2) / (-800 * 1.0 * 1.0), 1.0, 1e-12);
 }
 
@@ -153,7 +153,7 @@ TEST_F(ReadCase, HarmonicPressureIsAPhasor) {
       "loads: {p: [{type: pressure, on: deck, pressure: 100, phase_deg: 90}]}\n";
   const Case c = read_case(write(text));
   const BuiltModel m = build_model(c);
-  const Eigen::VectorXcd f = load_vector(c, {"p"}, m, 10.0);
+  const Eigen::VectorXcd f = resolve_loads(c, {"p"}, m).at(10.0);
   const Matrix R = fem::rigid_body_modes(m.model.mesh, Vec3::Zero());
   const Complex fz = (R.col(2).cast<Complex>().transpose() * f)(0);
   EXPECT_NEAR(fz.real(), 0.0, 1e-9);
@@ -223,7 +223,7 @@ TEST_F(ReadCase, GmshMeshGroupsBecomeShellsSetsAndPoints) {
                            "point_masses: [{node: g.tmd_centre, mass: 1}]\n";
   const Case c = read_case(write(text));
   ASSERT_EQ(c.meshes.size(), 1u);
-  EXPECT_EQ(c.meshes[0].second.gmsh->mesh.n_nodes(), 444);
+  EXPECT_EQ(mesh_case(c).meshes.at("g")->mesh.n_nodes(), 444);
   const BuiltModel m = build_model(c);
   EXPECT_EQ(m.model.shells.size(), 400u);
   EXPECT_EQ(m.model.mesh.x(*m.model.mesh.find("g.tmd_centre")), Vec3(5.4, 0, 0));
@@ -290,7 +290,7 @@ TEST_F(ReadCase, GmshMemberGroupBecomesOffsetBeams) {
   EXPECT_EQ(md.up, Vec3(0, 0, 1));
   EXPECT_EQ(md.offset, Vec3(0, 0, -0.05));
   const BuiltModel m = build_model(c);
-  EXPECT_EQ(m.model.beams.size(), c.meshes[0].second.gmsh->element_groups.at("root").size());
+  EXPECT_EQ(m.model.beams.size(), m.meshes.meshes.at("g")->element_groups.at("root").size());
   EXPECT_TRUE(m.model.shells.empty());
   double length = 0;
   for (const auto& b : m.model.beams) {

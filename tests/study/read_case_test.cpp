@@ -171,14 +171,14 @@ TEST_F(ReadCase, FullCaseGivesTheWrittenValues) {
 
   ASSERT_EQ(c.analyses.size(), 3u);
   EXPECT_EQ(c.analyses[0].name, "modal");
-  EXPECT_EQ(c.analyses[0].modal.modes, 12);
-  EXPECT_FALSE(c.analyses[0].modal.band_hz.has_value());
+  EXPECT_EQ(c.analyses[0].as<ModalAnalysisDef>().modes, 12);
+  EXPECT_FALSE(c.analyses[0].as<ModalAnalysisDef>().band_hz.has_value());
   EXPECT_EQ(c.analyses[1].name, "band");
-  ASSERT_TRUE(c.analyses[1].modal.band_hz.has_value());
-  EXPECT_DOUBLE_EQ((*c.analyses[1].modal.band_hz)[1], 100);
+  ASSERT_TRUE(c.analyses[1].as<ModalAnalysisDef>().band_hz.has_value());
+  EXPECT_DOUBLE_EQ((*c.analyses[1].as<ModalAnalysisDef>().band_hz)[1], 100);
   EXPECT_EQ(c.analyses[2].name, "modal_2");
-  EXPECT_TRUE(c.analyses[2].modal.allow_rigid_modes);
-  EXPECT_DOUBLE_EQ(c.analyses[2].modal.shift_hz.value_or(-1), 0.5);
+  EXPECT_TRUE(c.analyses[2].as<ModalAnalysisDef>().allow_rigid_modes);
+  EXPECT_DOUBLE_EQ(c.analyses[2].as<ModalAnalysisDef>().shift_hz.value_or(-1), 0.5);
   EXPECT_EQ(c.analyses[2].where.line, 48);
 }
 
@@ -186,9 +186,9 @@ TEST_F(ReadCase, MinimalCaseUsesDefaults) {
   const Case c = read_case(write("nodes: {A: [0, 0, 0]}\nanalyses: [{type: modal}]\n"));
   EXPECT_EQ(c.title, "");
   ASSERT_EQ(c.analyses.size(), 1u);
-  EXPECT_EQ(c.analyses[0].modal.modes, 10);
-  EXPECT_FALSE(c.analyses[0].modal.allow_rigid_modes);
-  EXPECT_FALSE(c.analyses[0].modal.shift_hz.has_value());
+  EXPECT_EQ(c.analyses[0].as<ModalAnalysisDef>().modes, 10);
+  EXPECT_FALSE(c.analyses[0].as<ModalAnalysisDef>().allow_rigid_modes);
+  EXPECT_FALSE(c.analyses[0].as<ModalAnalysisDef>().shift_hz.has_value());
 }
 
 TEST_F(ReadCase, EmptyCollectionsAreAllowed) {

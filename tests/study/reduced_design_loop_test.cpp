@@ -55,7 +55,7 @@ class RigSmall : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     c_ = new Case(read_case(test_case("rig_small.yaml")));
-    d_ = &named(*c_, "sizing").optimise;
+    d_ = &named(*c_, "sizing").as<OptimiseAnalysisDef>();
     setup_ = new detail::DesignSetup(detail::make_setup(*c_, *d_, false));
   }
   static void TearDownTestSuite() {

@@ -23,7 +23,7 @@ std::string case_file(const std::string& name) {
 
 const AnalysisDef& analysis(const Case& c, AnalysisType t) {
   for (const AnalysisDef& a : c.analyses)
-    if (a.type == t) return a;
+    if (a.type() == t) return a;
   throw std::logic_error("no such analysis");
 }
 
@@ -93,14 +93,14 @@ TEST_F(StudyAbsorbers, HarmonicAnalysisWithTheDesignReproducesTheOptimiserOutput
     a.c[i] = run_->runs[0].result.design(static_cast<Index>(2 * i + 1));
   }
   AnalysisDef h;
-  h.type = AnalysisType::harmonic;
   h.name = "check";
-  h.harmonic.loads = {"unbalance_47hz"};
-  h.harmonic.f_min_hz = 46;
-  h.harmonic.f_max_hz = 48;
-  h.harmonic.points = 3;
-  h.harmonic.method = HarmonicAnalysisDef::Method::direct;
-  h.harmonic.outputs = c.analyses[1].optimise.outputs;
+  HarmonicAnalysisDef& hd = h.spec.emplace<HarmonicAnalysisDef>();
+  hd.loads = {"unbalance_47hz"};
+  hd.f_min_hz = 46;
+  hd.f_max_hz = 48;
+  hd.points = 3;
+  hd.method = HarmonicAnalysisDef::Method::direct;
+  hd.outputs = c.analyses[1].as<OptimiseAnalysisDef>().outputs;
   c.analyses = {h};
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
@@ -195,7 +195,7 @@ TEST(OptimiseSdof, PeakOptimumIsTheMinimaxOfDenHartog) {
 
 TEST(OptimiseSdof, LumpedMassOverBudgetIsInfeasible) {
   Case c = read_text(sdof_case("rms", "{tones: [5]}"), "budget");
-  c.analyses[0].optimise.mass_budget = 4.0;  // the absorber has 5 kg
+  c.analyses[0].as<OptimiseAnalysisDef>().mass_budget = 4.0;  // the absorber has 5 kg
   EXPECT_THROW(
       {
         try {
@@ -217,7 +217,7 @@ TEST(OptimiseSdof, PerDirectionAbsorberMassRidesAlongInTheOtherDirections) {
   const Case c = read_text(text, "ride");
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
-  const RunResults res = run_analyses(c, m, s, {});
+  const RunResults res = run_analyses(c, {}, m, s, {});
   const Vector& f = res.modal[0].result.frequencies_hz;
   const double fy = std::sqrt(2e5 / 105.0) / (2 * std::numbers::pi);
   bool found = false;
@@ -261,7 +261,7 @@ TEST_F(StudyBars, LengthLimitShorterThanFreeOptimumIsActive) {
   const OptimiseRun free = optimise(c_);
   const double l_free = design_value(free, 0, "bar_x.length");
   const double space = l_free - 0.5e-3;
-  c_.analyses[1].optimise.space["bar_x"] = space;
+  c_.analyses[1].as<OptimiseAnalysisDef>().space["bar_x"] = space;
   const OptimiseRun r = optimise(c_);
   const double l = design_value(r, 0, "bar_x.length");
   // Ipopt meets constraints to its tolerance: 1e-8 relative here (0.8 nm on 78 mm)
@@ -274,7 +274,7 @@ TEST_F(StudyBars, LengthLimitShorterThanFreeOptimumIsActive) {
 
 TEST_F(StudyBars, MassBudgetBelowTheTipMassesIsInfeasible) {
   // three tips of 0.64 kg each: a 1.5 kg budget cannot be met by changing the lengths
-  c_.analyses[1].optimise.mass_budget = 1.5;
+  c_.analyses[1].as<OptimiseAnalysisDef>().mass_budget = 1.5;
   try {
     optimise(c_);
     ADD_FAILURE() << "an infeasible design was accepted";
@@ -284,7 +284,7 @@ TEST_F(StudyBars, MassBudgetBelowTheTipMassesIsInfeasible) {
 }
 
 TEST_F(StudyBars, InfeasibleStressLimitIsANumericalErrorNamingIt) {
-  c_.analyses[1].optimise.allowable_stress = 1e3;  // 1 kPa: no bar can meet it
+  c_.analyses[1].as<OptimiseAnalysisDef>().allowable_stress = 1e3;  // 1 kPa: no bar can meet it
   try {
     optimise(c_);
     ADD_FAILURE() << "an infeasible design was accepted";

@@ -27,7 +27,7 @@ class Static : public ReadCase {
     c_ = read_case(write(text));
     m_ = build_model(c_);
     s_ = std::make_unique<System>(build_system(c_, m_));
-    return run_analyses(c_, m_, *s_, {});
+    return run_analyses(c_, {}, m_, *s_, {});
   }
   Case c_;
   BuiltModel m_;

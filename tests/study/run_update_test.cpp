@@ -79,7 +79,7 @@ class UpdatePlatform : public ::testing::Test {
     try {
       const Case c = read_case(write(text));
       const BuiltModel m = build_model(c);
-      run_analyses(c, m, build_system(c, m), {});
+      run_analyses(c, {}, m, build_system(c, m), {});
     } catch (const InputError& e) {
       return e.what();
     }
@@ -99,7 +99,7 @@ class UpdatePlatform : public ::testing::Test {
                                            "  - {type: modal, modes: 12}\n")));
     BuiltModel m = build_model(c);
     System s = build_system(c, m);
-    RunResults r = run_analyses(c, m, s, {});
+    RunResults r = run_analyses(c, {}, m, s, {});
     return {std::move(c), std::move(m), std::move(s), std::move(r.modal.at(0))};
   }
 
@@ -120,7 +120,7 @@ class UpdatePlatform : public ::testing::Test {
     Case c = read_case(write(text));
     const BuiltModel m = build_model(c);
     const System s = build_system(c, m);
-    RunResults r = run_analyses(c, m, s, {});
+    RunResults r = run_analyses(c, {}, m, s, {});
     if (out_case) *out_case = c;
     return r;
   }

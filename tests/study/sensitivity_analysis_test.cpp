@@ -87,7 +87,7 @@ class Sensitivity : public ReadCase {
   Built build(const std::string& node_plane, const std::string& params = kAllParameters) {
     Built b{read_case(write(platform_case(node_plane, params))), {}, {}};
     b.m = build_model(b.c);
-    b.p = resolve_parameters(b.c, b.m, b.c.analyses[0].sensitivity.parameters);
+    b.p = resolve_parameters(b.c, b.m, b.c.analyses[0].as<SensitivityAnalysisDef>().parameters);
     return b;
   }
 };
@@ -250,7 +250,7 @@ TEST_F(Sensitivity, ResolveRejectsMixedMaterialRegions) {
   const Case c = read_case(write(text));
   const BuiltModel m = build_model(c);
   try {
-    resolve_parameters(c, m, c.analyses[0].sensitivity.parameters);
+    resolve_parameters(c, m, c.analyses[0].as<SensitivityAnalysisDef>().parameters);
     ADD_FAILURE() << "mixed E accepted";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("case.yaml:31:"), HasSubstr("analyses[0].parameters[0]"),
@@ -264,7 +264,7 @@ TEST(SensitivityAnalysis, CaseFileEndToEnd) {
   const Case c = read_case(file);
   const BuiltModel m = build_model(c);
   const System s = build_system(c, m);
-  const RunResults r = run_analyses(c, m, s, {});
+  const RunResults r = run_analyses(c, {}, m, s, {});
   ASSERT_EQ(r.sensitivity.size(), 1u);
   const SensitivityRun& run = r.sensitivity[0];
   ASSERT_EQ(run.normalised.rows(), 6);

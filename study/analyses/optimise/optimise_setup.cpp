@@ -38,10 +38,11 @@ std::vector<absorber::ResponsePoint> response_points(const Case& c, const Optimi
                                                      const std::vector<double>& freqs) {
   std::vector<absorber::ResponsePoint> pts;
   const SparseMatrix Tt = T.transpose();
+  const fem::HarmonicLoads loads = resolve_loads(c, d.loads, loads_model);
   for (double f : freqs) {
     const double omega = kTwoPi * f;
     Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
-    F.head(loads_model.model.n_dofs()) = load_vector(c, d.loads, loads_model, omega);
+    F.head(loads_model.model.n_dofs()) = loads.at(omega);
     pts.push_back({omega, 0.0, Tt * F, 1.0 / static_cast<double>(freqs.size())});
   }
   return pts;

@@ -105,7 +105,7 @@ Designed design_on(const Case& c, const OptimiseAnalysisDef& d, const detail::De
 OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                          const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const OptimiseAnalysisDef& d = a.optimise;
+  const OptimiseAnalysisDef& d = a.as<OptimiseAnalysisDef>();
   OptimiseRun run;
   run.name = a.name;
   run.objective = d.objective == OptimiseAnalysisDef::Objective::rms    ? "rms"
