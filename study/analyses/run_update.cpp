@@ -147,7 +147,7 @@ std::vector<inverse::UpdatingParameter> fit_parameters(
 /// DOFs appended to sensor_dofs.
 std::vector<inverse::UpdatingTarget> fit_targets(const AnalysisDef& a, const BuiltModel& m,
                                                  std::vector<Index>& sensor_dofs, UpdateRun& run) {
-  const UpdateAnalysisDef& def = a.update;
+  const UpdateAnalysisDef& def = a.as<UpdateAnalysisDef>();
   std::map<Index, Index> row_of;
   std::vector<inverse::UpdatingTarget> targets;
   const Index nt = static_cast<Index>(def.targets.size());
@@ -217,7 +217,7 @@ inverse::UpdatingModel updating_model(const Case& c, const BuiltModel& m, const 
 UpdateRun run_update(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                      const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const UpdateAnalysisDef& def = a.update;
+  const UpdateAnalysisDef& def = a.as<UpdateAnalysisDef>();
   UpdateRun run;
   run.name = a.name;
   run.tolerance_percent = def.tolerance_percent;

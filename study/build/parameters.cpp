@@ -94,7 +94,7 @@ PlatformGeometry platform_geometry(const Case& c, const BuiltModel& m, std::size
   g.deck = m.shell_regions.at(name);
   g.section_offset = c.shell_sections.at(d.shell).offset;
   g.underside = d.params.node_plane == mesh::DeckNodePlane::underside;
-  const mesh::Platform& p = *d.generated;
+  const mesh::Platform& p = *m.meshes.platforms.at(name);
   auto default_centroid = [&](const std::string& member) {
     if (member == "edge_beam_neg_y" || member == "edge_beam_pos_y") {
       return d.params.edge_beam_centroid_from_top == 0;
@@ -305,7 +305,7 @@ fem::ModelParameter section_dim_parameter(const Case& c, const BuiltModel& m,
       if (is_depth && g->members[k].default_centroid) f.members.push_back(k);
     }
     // Braces of this section (their own section), and every brace when a deck beam moves.
-    for (const mesh::BraceMember& br : g->def->generated->braces) {
+    for (const mesh::BraceMember& br : m.meshes.platforms.at(g->name)->braces) {
       if (g->def->beam_sections.at(br.name).first == d.name) {
         append(beams, m.beam_regions.at(g->name + "." + br.name));
       }
@@ -513,8 +513,8 @@ std::vector<CaseParameter> resolve_parameters(const Case& c, const BuiltModel& m
 
 void check_parameters(const Case& c, const BuiltModel& m) {
   for (const AnalysisDef& a : c.analyses) {
-    if (a.type == AnalysisType::sensitivity) resolve_parameters(c, m, a.sensitivity.parameters);
-    if (a.type == AnalysisType::update) resolve_parameters(c, m, a.update.parameters);
+    if (const auto* d = a.get_if<SensitivityAnalysisDef>()) resolve_parameters(c, m, d->parameters);
+    if (const auto* d = a.get_if<UpdateAnalysisDef>()) resolve_parameters(c, m, d->parameters);
   }
 }
 
@@ -537,7 +537,7 @@ BuiltModel model_at(const BuiltModel& m, const std::vector<CaseParameter>& param
 ParameterSystem system_at(const Case& c, const BuiltModel& m, const System& base,
                           const std::vector<CaseParameter>& params, const Vector& values) {
   BuiltModel at = model_at(m, params, values);
-  System s = reduced_system(c, at.model, base.constraints);
+  System s = fem::reduced_system(at.model, base.constraints, c.rayleigh.alpha, c.rayleigh.beta);
   return ParameterSystem{std::move(at), std::move(s)};
 }
 

@@ -55,7 +55,7 @@ class RigSmall : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     c_ = new Case(read_case(test_case("rig_small.yaml")));
-    d_ = &named(*c_, "sizing").optimise;
+    d_ = &named(*c_, "sizing").as<OptimiseAnalysisDef>();
     m_ = new BuiltModel(build_model(*c_));
     s_ = new System(build_system(*c_, *m_));
     in_ = new detail::OptimiseInputs(detail::optimise_inputs(*c_, *d_, *m_, *s_));

@@ -27,10 +27,11 @@ std::vector<absorber::ResponsePoint> response_points(const OptimiseInputs& in,
                                                      const std::vector<double>& freqs) {
   std::vector<absorber::ResponsePoint> pts;
   const SparseMatrix Tt = T.transpose();
+  const fem::HarmonicLoads loads = in.loads(loads_model);
   for (double f : freqs) {
     const double omega = kTwoPi * f;
     Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
-    F.head(loads_model.model.n_dofs()) = in.loads(loads_model, omega);
+    F.head(loads_model.model.n_dofs()) = loads.at(omega);
     pts.push_back({omega, 0.0, Tt * F, 1.0 / static_cast<double>(freqs.size())});
   }
   return pts;
@@ -226,9 +227,7 @@ OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, cons
                                const System& s) {
   OptimiseInputs in;
   in.def = &d;
-  in.loads = [&c, &d](const BuiltModel& model, double omega) {
-    return load_vector(c, d.loads, model, omega);
-  };
+  in.loads = [&c, &d](const BuiltModel& model) { return resolve_loads(c, d.loads, model); };
   for (const std::string& set : d.loads) {
     for (const LoadDef& l : c.loads.at(set)) {
       if (l.kind != LoadDef::Kind::pressure) in.load_nodes.push_back(resolve_node(m, l.at));

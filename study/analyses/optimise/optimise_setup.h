@@ -35,8 +35,8 @@ std::vector<char> structural_nodes(const BuiltModel& m);
 /// fixed: the rigid frame.
 BuiltModel rigid_frame(const BuiltModel& m);
 
-/// The analysis' loads on a model (full DOFs of that model) at circular frequency ω.
-using Loads = std::function<Eigen::VectorXcd(const BuiltModel& model, double omega)>;
+/// The analysis' load sets resolved on a model (full DOFs of that model); F(ω) by .at(ω).
+using Loads = std::function<fem::HarmonicLoads(const BuiltModel& model)>;
 
 /// One variant of the models a design is posed on: the baseline without the designed
 /// absorbers and its system, and (lumped designs) the model with them and its system.

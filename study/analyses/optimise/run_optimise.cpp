@@ -333,7 +333,7 @@ const char* objective_name(OptimiseAnalysisDef::Objective o) {
 OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                          const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  const OptimiseAnalysisDef& d = a.optimise;
+  const OptimiseAnalysisDef& d = a.as<OptimiseAnalysisDef>();
   const detail::OptimiseInputs in = detail::optimise_inputs(c, d, m, s);
   OptimiseRun run;
   run.name = a.name;
