@@ -13,6 +13,7 @@
 
 #include "absorber/classical_tuning.h"
 #include "absorber/lumped_absorber.h"
+#include "absorber/objective.h"
 #include "optimise/ipopt_adapter.h"
 #include "optimise/nelder_mead.h"
 
