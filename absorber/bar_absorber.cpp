@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "fem/assembly.h"
 #include "fem/beam_element.h"
 #include "fem/constraints.h"
@@ -20,12 +21,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v); }
 
 [[noreturn]] void bad(const BarAbsorberSpec& s, const std::string& field,
                       const std::string& value, const std::string& rule) {

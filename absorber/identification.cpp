@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace tmdfe::absorber {
 
@@ -17,11 +18,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return format_number(v); }
 
 std::string line_name(const std::vector<double>& frequency_hz, std::size_t j) {
   return "line " + std::to_string(j) + " (" + num(frequency_hz[j]) + " Hz)";

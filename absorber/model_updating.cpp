@@ -5,13 +5,13 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "solver/modal_sensitivity.h"
 
 namespace tmdfe::absorber {
@@ -21,11 +21,7 @@ namespace {
 using Ipopt::Number;
 using IpIndex = Ipopt::Index;
 
-std::string num(double v, const char* format = "%.6g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+std::string num(double v, const char* format = "%.6g") { return format_number(v, format); }
 
 /// A trial point whose modes cannot be tracked: Ipopt is told the evaluation failed and cuts
 /// its step back.

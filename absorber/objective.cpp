@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <utility>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace tmdfe::absorber {
 
@@ -14,11 +14,7 @@ namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-std::string hz_label(double omega) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", omega / kTwoPi);
-  return buf;
-}
+std::string hz_label(double omega) { return format_number(omega / kTwoPi); }
 
 void check_set(const ResponseSet& set, const std::string& key) {
   if (set.points.empty() || set.outputs.empty()) {

@@ -3,10 +3,11 @@
 // check points; the modal method (Sturm-checked modes + static correction) on all 1 000;
 // prints time per point for both and the modal error against direct at the check points.
 // Usage: harmonic_bench [nx ny] [points]
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <vector>
 
 #include "bench_util.h"
 #include "fem/assembly.h"
@@ -51,16 +52,69 @@ fem::Model grillage(int nx, int ny) {
   return m;
 }
 
+/// What the benchmark measured: sizes, times (s) and the modal error against direct.
+struct Report {
+  int nx = 0, ny = 0, points = 0, checks = 0;
+  double f_max = 0;
+  std::size_t n_beams = 0, n_dashpots = 0;
+  long n_free = 0, nnz_k = 0, n_modes = 0, n_augmentation = 0;
+  int sturm_count = 0, sturm_expected = 0;
+  double t_model = 0, t_modes = 0, t_modal_setup = 0, t_modal = 0, t_direct_setup = 0,
+         t_direct = 0, worst = 0;
+};
+
+void print_report(const Report& r) {
+  std::printf("harmonic_bench: grillage %d x %d nodes, %zu beams, %zu dashpots\n", r.nx, r.ny,
+              r.n_beams, r.n_dashpots);
+  std::printf("  DOF (free)                 %ld\n", r.n_free);
+  std::printf("  non-zeros of K             %ld\n", r.nnz_k);
+  std::printf("  model + reduction          %.2f s\n", r.t_model);
+  std::printf("  modes below %.0f Hz         %ld in %.2f s (Sturm %d = %d)\n", 2 * r.f_max,
+              r.n_modes, r.t_modes, r.sturm_count, r.sturm_expected);
+  std::printf("  modal set-up (projection)  %.3f s, %ld static-residual vectors added\n",
+              r.t_modal_setup, r.n_augmentation);
+  std::printf("  modal sweep                %d points, %.3f ms/point\n", r.points,
+              1e3 * r.t_modal / r.points);
+  std::printf("  direct set-up (symbolic)   %.3f s\n", r.t_direct_setup);
+  std::printf("  direct                     %.1f ms/point (mean of %d); %d points would take %.0f s\n",
+              1e3 * r.t_direct / r.checks, r.checks, r.points, r.t_direct / r.checks * r.points);
+  std::printf("  speed-up modal vs direct   %.0f x per point (%.1f x including the mode solve)\n",
+              (r.t_direct / r.checks) / (r.t_modal / r.points),
+              (r.t_direct / r.checks * r.points) / (r.t_modal + r.t_modes + r.t_modal_setup));
+  std::printf("  modal error vs direct      max %.2e relative at %d check points\n", r.worst,
+              r.checks);
+  std::printf("  peak memory (RSS)          %.1f MiB\n", peak_rss_mib());
+}
+
+/// Times the direct solve at `checks` points spread over the grid (into r.t_direct) and
+/// records the largest relative modal error there (r.worst).
+void check_against_direct(const solver::DynamicSystem& sys, solver::ModalHarmonicSolver& modal,
+                          const std::vector<double>& grid, const solver::ComplexMatrix& F,
+                          Report& r) {
+  double t = now();
+  solver::DirectHarmonicSolver direct(sys);
+  r.t_direct_setup = now() - t;
+  for (int k = 0; k < r.checks; ++k) {
+    const double f = grid[(k * (grid.size() - 1)) / (r.checks - 1)];
+    solver::ComplexMatrix qd, qm;
+    const double t0 = now();
+    direct.solve(2 * std::numbers::pi * f, 0.0, F, qd);
+    r.t_direct += now() - t0;
+    modal.solve(2 * std::numbers::pi * f, 0.0, F, qm);
+    r.worst = std::max(r.worst, (qm - qd).norm() / qd.norm());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int nx = 130, ny = 130, points = 1000;
-  if (argc >= 3) {
-    nx = std::atoi(argv[1]);
-    ny = std::atoi(argv[2]);
-  }
-  if (argc >= 4) points = std::atoi(argv[3]);
-  const double f_max = 20.0;  // band of the sweep: 1–20 Hz; modes kept up to 40 Hz
+  Report r;
+  r.nx = argc >= 3 ? std::atoi(argv[1]) : 130;
+  r.ny = argc >= 3 ? std::atoi(argv[2]) : 130;
+  r.points = argc >= 4 ? std::atoi(argv[3]) : 1000;
+  r.checks = 20;
+  r.f_max = 20.0;  // band of the sweep: 1–20 Hz; modes kept up to 40 Hz
+  const int nx = r.nx, ny = r.ny;
 
   double t = now();
   const fem::Model m = grillage(nx, ny);
@@ -68,8 +122,11 @@ int main(int argc, char** argv) {
   const fem::Constraints con(m);
   solver::DynamicSystem sys{con.reduce(g.K), con.reduce(g.M), con.reduce(g.C), SparseMatrix(),
                             SparseMatrix()};
-  const double t_model = now() - t;
-  const Index n = sys.K.rows();
+  r.t_model = now() - t;
+  r.n_beams = m.beams.size();
+  r.n_dashpots = m.springs.size();
+  r.n_free = static_cast<long>(sys.K.rows());
+  r.nnz_k = static_cast<long>(sys.K.nonZeros());
 
   // unit vertical force near a quarter point
   Vector f_full = Vector::Zero(m.n_dofs());
@@ -78,13 +135,16 @@ int main(int argc, char** argv) {
 
   t = now();
   solver::ModalOptions mo;
-  mo.band_hz_max = 2.0 * f_max;
+  mo.band_hz_max = 2.0 * r.f_max;
   const auto modes = solver::solve_modes(sys.K, sys.M, mo);
-  const double t_modes = now() - t;
+  r.t_modes = now() - t;
   if (modes.status != solver::ModalStatus::success) {
     std::printf("modal solve failed: %s\n", modes.message.c_str());
     return 1;
   }
+  r.n_modes = static_cast<long>(modes.eigenvalues.size());
+  r.sturm_count = modes.sturm_count;
+  r.sturm_expected = modes.sturm_expected;
   t = now();
   // modal truncation augmentation: static residuals of the load and of every dashpot DOF
   std::vector<Index> dofs = {fem::dof_index((ny / 4) * nx + nx / 3, 2)};
@@ -94,49 +154,16 @@ int main(int argc, char** argv) {
   solver::ModalHarmonicOptions mopt;
   mopt.load_shapes = con.reduce_rhs(unit);
   solver::ModalHarmonicSolver modal(sys, modes.modes, modes.eigenvalues, mopt);
-  const double t_modal_setup = now() - t;
+  r.t_modal_setup = now() - t;
+  r.n_augmentation = static_cast<long>(modal.n_augmentation_vectors());
 
-  const auto grid = solver::frequency_grid(1.0, f_max, points, false);
+  const auto grid = solver::frequency_grid(1.0, r.f_max, r.points, false);
   t = now();
   solver::ComplexMatrix Q;
   for (double f : grid) modal.solve(2 * std::numbers::pi * f, 0.0, F, Q);
-  const double t_modal = now() - t;
+  r.t_modal = now() - t;
 
-  t = now();
-  solver::DirectHarmonicSolver direct(sys);
-  const double t_direct_setup = now() - t;
-  double worst = 0, t_direct = 0;
-  const int checks = 20;
-  for (int k = 0; k < checks; ++k) {
-    const double f = grid[(k * (grid.size() - 1)) / (checks - 1)];
-    solver::ComplexMatrix qd, qm;
-    const double t0 = now();
-    direct.solve(2 * std::numbers::pi * f, 0.0, F, qd);
-    t_direct += now() - t0;
-    modal.solve(2 * std::numbers::pi * f, 0.0, F, qm);
-    worst = std::max(worst, (qm - qd).norm() / qd.norm());
-  }
-
-  std::printf("harmonic_bench: grillage %d x %d nodes, %zu beams, %zu dashpots\n", nx, ny,
-              m.beams.size(), m.springs.size());
-  std::printf("  DOF (free)                 %ld\n", static_cast<long>(n));
-  std::printf("  non-zeros of K             %ld\n", static_cast<long>(sys.K.nonZeros()));
-  std::printf("  model + reduction          %.2f s\n", t_model);
-  std::printf("  modes below %.0f Hz         %ld in %.2f s (Sturm %d = %d)\n", 2 * f_max,
-              static_cast<long>(modes.eigenvalues.size()), t_modes, modes.sturm_count,
-              modes.sturm_expected);
-  std::printf("  modal set-up (projection)  %.3f s, %ld static-residual vectors added\n",
-              t_modal_setup, static_cast<long>(modal.n_augmentation_vectors()));
-  std::printf("  modal sweep                %d points, %.3f ms/point\n", points,
-              1e3 * t_modal / points);
-  std::printf("  direct set-up (symbolic)   %.3f s\n", t_direct_setup);
-  std::printf("  direct                     %.1f ms/point (mean of %d); %d points would take %.0f s\n",
-              1e3 * t_direct / checks, checks, points, t_direct / checks * points);
-  std::printf("  speed-up modal vs direct   %.0f x per point (%.1f x including the mode solve)\n",
-              (t_direct / checks) / (t_modal / points),
-              (t_direct / checks * points) / (t_modal + t_modes + t_modal_setup));
-  std::printf("  modal error vs direct      max %.2e relative at %d check points\n", worst,
-              checks);
-  std::printf("  peak memory (RSS)          %.1f MiB\n", peak_rss_mib());
+  check_against_direct(sys, modal, grid, F, r);
+  print_report(r);
   return 0;
 }

@@ -22,6 +22,11 @@ class InputError : public std::runtime_error {
   InputError(const SourceLocation& where, const std::string& key_path, const std::string& what);
 };
 
+/// InputError at `where`, or without the leading "file:line:col: " when `where` names no file
+/// (the values were built in code, not read from a file).
+InputError input_error(const SourceLocation& where, const std::string& key_path,
+                       const std::string& what);
+
 /// A numerical failure the user must hear about (not positive definite, not converged, ...).
 class NumericalError : public std::runtime_error {
  public:

@@ -479,29 +479,7 @@ class Reader {
         e.entity_tag = static_cast<int>(etag);
         e.physical_tags = phys;
         e.line = t.line;
-        const std::string ekey = key + ": element " + std::to_string(tag);
-        for (int k = 0; k < n_element_nodes(e.type); ++k) {
-          const Token nt = lex_.next(ekey, "a node tag");
-          if (nt.line != t.line) {
-            lex_.fail(nt, ekey,
-                      "line ended after " + std::to_string(k) + " node tags; expected " +
-                          std::to_string(n_element_nodes(e.type)) + " for a " +
-                          type_description(type));
-          }
-          const long long node_tag = parse_count(nt, ekey);
-          auto it = node_index_.find(node_tag);
-          if (it == node_index_.end()) {
-            lex_.fail(
-                nt, ekey,
-                "unknown node tag " + std::to_string(node_tag) + "; expected a tag from $Nodes");
-          }
-          e.nodes.push_back(it->second);
-        }
-        if (!lex_.line_is_done()) {
-          lex_.fail(t, ekey,
-                    "more than " + std::to_string(n_element_nodes(e.type)) +
-                        " node tags; expected exactly that many for a " + type_description(type));
-        }
+        read_element_nodes(t, key + ": element " + std::to_string(tag), e);
         elements_.push_back(std::move(e));
       }
     }
@@ -511,6 +489,32 @@ class Reader {
                     std::to_string(seen));
     }
     lex_.expect_end("Elements");
+  }
+
+  /// The node tags of element e (of type e.type), on the line of its tag `t`, as node indices.
+  void read_element_nodes(const Token& t, const std::string& ekey, GmshElement& e) {
+    const long long type = static_cast<long long>(e.type);
+    for (int k = 0; k < n_element_nodes(e.type); ++k) {
+      const Token nt = lex_.next(ekey, "a node tag");
+      if (nt.line != t.line) {
+        lex_.fail(nt, ekey,
+                  "line ended after " + std::to_string(k) + " node tags; expected " +
+                      std::to_string(n_element_nodes(e.type)) + " for a " +
+                      type_description(type));
+      }
+      const long long node_tag = parse_count(nt, ekey);
+      auto it = node_index_.find(node_tag);
+      if (it == node_index_.end()) {
+        lex_.fail(nt, ekey,
+                  "unknown node tag " + std::to_string(node_tag) + "; expected a tag from $Nodes");
+      }
+      e.nodes.push_back(it->second);
+    }
+    if (!lex_.line_is_done()) {
+      lex_.fail(t, ekey,
+                "more than " + std::to_string(n_element_nodes(e.type)) +
+                    " node tags; expected exactly that many for a " + type_description(type));
+    }
   }
 
   void skip_section(const Token& start, const std::string& name) {

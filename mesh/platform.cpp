@@ -4,24 +4,11 @@
 #include <cmath>
 #include <optional>
 #include <set>
-#include <sstream>
+
+#include "common/format.h"
 
 namespace tmdfe::mesh {
 namespace {
-
-/// InputError without the leading "file:line:col: " when the caller gave no location (the
-/// parameters were built in code, not read from a file).
-InputError input_error(const SourceLocation& where, const std::string& key,
-                       const std::string& what) {
-  if (where.file.empty()) return InputError(key + ": " + what);
-  return InputError(where, key, what);
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 class Builder {
  public:
@@ -49,7 +36,7 @@ class Builder {
 
  private:
   [[noreturn]] void fail(const std::string& key, double value, const std::string& rule) const {
-    throw input_error(p_.where, p_.key + "." + key, num(value) + "; expected " + rule);
+    throw input_error(p_.where, p_.key + "." + key, format_number(value) + "; expected " + rule);
   }
   [[noreturn]] void fail_name(const std::string& key, const std::string& name,
                               const std::string& rule) const {
@@ -61,7 +48,7 @@ class Builder {
   }
   void in_range(const std::string& key, double v, double lo, double hi) const {
     if (!(v >= lo - tol_ && v <= hi + tol_)) {
-      fail(key, v, "a value in [" + num(lo) + ", " + num(hi) + "] (m)");
+      fail(key, v, "a value in [" + format_number(lo) + ", " + format_number(hi) + "] (m)");
     }
   }
   void new_name(const std::string& key, const std::string& name) {
@@ -142,7 +129,8 @@ class Builder {
       const PlatformBrace& b = p_.braces[k];
       new_name(key + ".name", b.name);
       if (b.x <= tol_ || b.x > p_.length + tol_) {
-        fail(key + ".x", b.x, "a value in (0, " + num(p_.length) + "] (m; not on the wall)");
+        fail(key + ".x", b.x,
+             "a value in (0, " + format_number(p_.length) + "] (m; not on the wall)");
       }
       in_range(key + ".y", b.y, -half, half);
       if (std::abs(b.wall_point.x()) > tol_)
@@ -153,7 +141,7 @@ class Builder {
       if (b.divisions < 1) fail(key + ".divisions", b.divisions, "an integer >= 1");
       if (!beam_under(b.x, b.y)) {
         throw input_error(p_.where, p_.key + "." + key,
-                          "top end (" + num(b.x) + ", " + num(b.y) +
+                          "top end (" + format_number(b.x) + ", " + format_number(b.y) +
                               ") is on no beam line; expected a point on an edge beam, "
                               "stiffener or cross beam");
       }

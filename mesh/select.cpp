@@ -8,14 +8,6 @@
 namespace tmdfe::mesh {
 namespace {
 
-/// InputError without the leading "file:line:col: " when the caller gave no location (the
-/// parameters were built in code, not read from a file).
-InputError input_error(const SourceLocation& where, const std::string& key,
-                       const std::string& what) {
-  if (where.file.empty()) return InputError(key + ": " + what);
-  return InputError(where, key, what);
-}
-
 std::vector<Index> sorted_unique(std::vector<Index> v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace tmdfe::signal {
 
@@ -15,13 +15,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 enum class Kind { low, high, band };
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 void check_order(int order) {
   if (order < 1 || order > 32) {
@@ -32,11 +25,11 @@ void check_order(int order) {
 
 void check_frequency(const char* what, double f, double fs) {
   if (!(fs > 0.0) || !std::isfinite(fs)) {
-    throw InputError("butterworth: sample_rate = " + fmt(fs) + " Hz; expected > 0");
+    throw InputError("butterworth: sample_rate = " + format_number(fs, 10) + " Hz; expected > 0");
   }
   if (!(f > 0.0 && f < 0.5 * fs)) {
-    throw InputError(std::string("butterworth: ") + what + " = " + fmt(f) +
-                     " Hz; expected 0 < f < fs/2 = " + fmt(0.5 * fs) + " Hz");
+    throw InputError(std::string("butterworth: ") + what + " = " + format_number(f, 10) +
+                     " Hz; expected 0 < f < fs/2 = " + format_number(0.5 * fs, 10) + " Hz");
   }
 }
 
@@ -131,8 +124,8 @@ SosFilter butterworth_band_pass(int order, double f_low, double f_high, double s
   check_frequency("f_low", f_low, sample_rate);
   check_frequency("f_high", f_high, sample_rate);
   if (!(f_low < f_high)) {
-    throw InputError("butterworth: f_low = " + fmt(f_low) + " Hz, f_high = " + fmt(f_high) +
-                     " Hz; expected f_low < f_high");
+    throw InputError("butterworth: f_low = " + format_number(f_low, 10) +
+                     " Hz, f_high = " + format_number(f_high, 10) + " Hz; expected f_low < f_high");
   }
   const double wa = prewarp(f_low, sample_rate), wb = prewarp(f_high, sample_rate);
   const double theta0 = 2.0 * std::atan(std::sqrt(wa * wb) / (2.0 * sample_rate));
@@ -234,8 +227,9 @@ Vector filter_zero_phase(const SosFilter& filter, const Vector& x) {
 
 TimeHistory apply_filter(const SosFilter& filter, const TimeHistory& th, bool zero_phase) {
   if (std::abs(filter.sample_rate - th.sample_rate) > 1e-9 * th.sample_rate) {
-    throw InputError("filter: designed for " + fmt(filter.sample_rate) +
-                     " Hz; expected the record's sample rate " + fmt(th.sample_rate) + " Hz");
+    throw InputError("filter: designed for " + format_number(filter.sample_rate, 10) +
+                     " Hz; expected the record's sample rate " + format_number(th.sample_rate, 10) +
+                     " Hz");
   }
   TimeHistory out = th;
   for (Index c = 0; c < th.n_channels(); ++c) {

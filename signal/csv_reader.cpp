@@ -1,5 +1,4 @@
-/// \file CSV time-history reader and writers. Hand-written: no Debian-packaged C++ CSV library
-/// reports line and column of each field, which the error messages need.
+/// \file CSV time-history reader (signal/csv_table.h splits the rows) and writers.
 #include "signal/csv_reader.h"
 
 #include <algorithm>
@@ -8,52 +7,16 @@
 #include <fstream>
 #include <iomanip>
 #include <optional>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
+#include "signal/csv_table.h"
 
 namespace tmdfe::signal {
 
 namespace {
 
-struct Field {
-  std::string text;  ///< trimmed, quotes removed
-  int column = 0;    ///< 1-based character column of the field's start
-};
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
-/// Splits one line at the delimiter, outside double quotes.
-std::vector<Field> split(const std::string& line, char delim) {
-  std::vector<Field> fields;
-  std::string cur;
-  int start = 1;
-  bool quoted = false;
-  for (size_t i = 0; i <= line.size(); ++i) {
-    if (i == line.size() || (line[i] == delim && !quoted)) {
-      std::string t = trim(cur);
-      if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
-      fields.push_back({trim(t), start});
-      cur.clear();
-      start = static_cast<int>(i) + 2;
-      continue;
-    }
-    if (line[i] == '"') quoted = !quoted;
-    cur += line[i];
-  }
-  return fields;
-}
-
-std::string show(double v) {
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
-}
+std::string show(double v) { return format_number(v, 10); }
 
 struct Reader {
   const std::string& file;
@@ -79,7 +42,7 @@ Column make_column(const std::string& name, size_t index, double scale) {
   return c;
 }
 
-double parse_number(Reader& r, const Field& f, int line, const std::string& key) {
+double parse_number(Reader& r, const CsvField& f, int line, const std::string& key) {
   const char* b = f.text.data();
   const char* e = b + f.text.size();
   if (b != e && *b == '+') ++b;
@@ -95,93 +58,96 @@ double parse_number(Reader& r, const Field& f, int line, const std::string& key)
   return v;
 }
 
-}  // namespace
-
-TimeHistory parse_time_history_csv(std::istream& in, const std::string& file_name,
-                                   const CsvReadOptions& o) {
-  Reader r{file_name};
-  std::string line;
-  int line_no = 0;
-  std::vector<Field> header;
-  int header_line = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    header = split(line, o.delimiter);
-    header_line = line_no;
-    break;
-  }
-  if (header_line == 0) {
+/// The first row: column names, none empty, none twice.
+CsvRow read_header(CsvTableReader& rows, Reader& r) {
+  CsvRow header;
+  if (!rows.next(header)) {
     r.fail(1, 1, "header", "empty file; expected a header row of column names");
   }
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (header[i].text.empty()) {
-      r.fail(header_line, header[i].column, "header",
+  const std::vector<CsvField>& names = header.fields;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i].text.empty()) {
+      r.fail(header.line, names[i].column, "header",
              "empty column name (column " + std::to_string(i + 1) + "); expected a name");
     }
     for (size_t j = 0; j < i; ++j) {
-      if (header[j].text == header[i].text) {
-        r.fail(header_line, header[i].column, "header",
-               "'" + header[i].text + "' appears twice; expected unique column names");
+      if (names[j].text == names[i].text) {
+        r.fail(header.line, names[i].column, "header",
+               "'" + names[i].text + "' appears twice; expected unique column names");
       }
     }
   }
-  auto find_column = [&](const std::string& name, const std::string& key) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i].text == name) return i;
-    }
-    std::string names;
-    for (const Field& f : header) names += (names.empty() ? "" : ", ") + f.text;
-    r.fail(header_line, 1, key, "'" + name + "' not in the header; expected one of: " + names);
-  };
+  return header;
+}
 
+size_t find_column(const CsvRow& header, const std::string& name, const std::string& key,
+                   Reader& r) {
+  std::vector<std::string> names;
+  for (size_t i = 0; i < header.fields.size(); ++i) {
+    if (header.fields[i].text == name) return i;
+    names.push_back(header.fields[i].text);
+  }
+  r.fail(header.line, 1, key, "'" + name + "' not in the header; expected one of: " + join(names));
+}
+
+/// The columns to read: the time column first (when there is one), then the channels.
+std::vector<Column> select_columns(const CsvRow& header, const CsvReadOptions& o, Reader& r) {
   std::vector<Column> cols;
   const bool has_time = !o.time_column.empty();
-  if (has_time) cols.push_back(make_column(o.time_column, find_column(o.time_column, "time_column"), 1.0));
+  if (has_time) {
+    cols.push_back(
+        make_column(o.time_column, find_column(header, o.time_column, "time_column", r), 1.0));
+  }
   if (o.channels.empty()) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (!has_time || i != cols[0].index) cols.push_back(make_column(header[i].text, i, 1.0));
+    for (size_t i = 0; i < header.fields.size(); ++i) {
+      if (!has_time || i != cols[0].index) {
+        cols.push_back(make_column(header.fields[i].text, i, 1.0));
+      }
     }
   } else {
     for (const CsvChannel& ch : o.channels) {
       if (!std::isfinite(ch.scale) || ch.scale == 0.0) {
-        r.fail(header_line, 1, "channels." + ch.column + ".scale",
+        r.fail(header.line, 1, "channels." + ch.column + ".scale",
                show(ch.scale) + "; expected a finite non-zero factor to SI");
       }
-      cols.push_back(make_column(ch.column, find_column(ch.column, "channels"), ch.scale));
+      cols.push_back(
+          make_column(ch.column, find_column(header, ch.column, "channels", r), ch.scale));
     }
   }
   if (cols.size() == (has_time ? 1u : 0u)) {
-    r.fail(header_line, 1, "channels", "no channel column; expected at least one besides time");
+    r.fail(header.line, 1, "channels", "no channel column; expected at least one besides time");
   }
+  return cols;
+}
 
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    const std::vector<Field> fields = split(line, o.delimiter);
-    if (fields.size() < header.size()) {
-      r.fail(line_no, static_cast<int>(line.size()) + 1, "row",
+/// Parses the selected fields of every data row (one field per header column).
+void read_values(CsvTableReader& rows, size_t n_header, std::vector<Column>& cols, Reader& r) {
+  CsvRow row;
+  while (rows.next(row)) {
+    const std::vector<CsvField>& fields = row.fields;
+    if (fields.size() < n_header) {
+      r.fail(row.line, row.end_column, "row",
              "missing field: " + std::to_string(fields.size()) + " fields; expected " +
-                 std::to_string(header.size()) + " (one per header column)");
+                 std::to_string(n_header) + " (one per header column)");
     }
-    if (fields.size() > header.size()) {
-      r.fail(line_no, fields[header.size()].column, "row",
+    if (fields.size() > n_header) {
+      r.fail(row.line, fields[n_header].column, "row",
              "extra field: " + std::to_string(fields.size()) + " fields; expected " +
-                 std::to_string(header.size()) + " (one per header column)");
+                 std::to_string(n_header) + " (one per header column)");
     }
     for (Column& c : cols) {
-      const Field& f = fields[c.index];
+      const CsvField& f = fields[c.index];
       c.values.push_back(f.text.empty() ? std::nullopt
-                                        : std::optional(parse_number(r, f, line_no, c.name)));
-      c.line.push_back(line_no);
+                                        : std::optional(parse_number(r, f, row.line, c.name)));
+      c.line.push_back(row.line);
       c.col.push_back(f.column);
     }
   }
+}
 
-  // Lengths: a column ends at its first empty field; a value after that is a gap.
+/// The number of samples: a column ends at its first empty field (a value after that is a
+/// gap), and every selected column must end at the same row.
+Index common_length(const std::vector<Column>& cols, Reader& r) {
   std::vector<size_t> length(cols.size());
   for (size_t j = 0; j < cols.size(); ++j) {
     const Column& c = cols[j];
@@ -205,45 +171,61 @@ TimeHistory parse_time_history_csv(std::istream& in, const std::string& file_nam
                  "; expected every selected column to have the same length");
     }
   }
-  const Index n = static_cast<Index>(length[0]);
+  return static_cast<Index>(length[0]);
+}
+
+/// Sample rate and start time from the first n values of the time column, which must increase
+/// strictly and uniformly (within o.time_step_tolerance of the median step).
+void read_time_axis(const Column& t, Index n, const CsvReadOptions& o, Reader& r, TimeHistory& th) {
+  for (Index i = 1; i < n; ++i) {
+    if (!(*t.values[i] > *t.values[i - 1])) {
+      r.fail(t.line[i], t.col[i], t.name,
+             show(*t.values[i]) + " s after " + show(*t.values[i - 1]) +
+                 " s; expected strictly increasing time");
+    }
+  }
+  // Reference step: the median, so one skipped sample is blamed on its own row.
+  std::vector<double> steps;
+  for (Index i = 1; i < n; ++i) steps.push_back(*t.values[i] - *t.values[i - 1]);
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (Index i = 1; i < n; ++i) {
+    if (std::abs(steps[i - 1] - median) > o.time_step_tolerance * median) {
+      r.fail(t.line[i], t.col[i], t.name,
+             "time step " + show(steps[i - 1]) + " s against the median step " + show(median) +
+                 " s; expected uniform sampling within a relative " + show(o.time_step_tolerance) +
+                 " (time_step_tolerance)");
+    }
+  }
+  const double dt = (*t.values[n - 1] - *t.values[0]) / (n - 1);
+  th.sample_rate = 1.0 / dt;
+  th.start_time = *t.values[0];
+}
+
+}  // namespace
+
+TimeHistory parse_time_history_csv(std::istream& in, const std::string& file_name,
+                                   const CsvReadOptions& o) {
+  Reader r{file_name};
+  CsvTableReader rows(in, {.delimiter = o.delimiter});
+  const CsvRow header = read_header(rows, r);
+  std::vector<Column> cols = select_columns(header, o, r);
+  read_values(rows, header.fields.size(), cols, r);
+  const Index n = common_length(cols, r);
   if (n < o.min_samples) {
-    const int at = n > 0 ? cols[0].line[n - 1] : header_line;
+    const int at = n > 0 ? cols[0].line[n - 1] : header.line;
     r.fail(at, 1, "record", std::to_string(n) + " samples; expected at least " +
                                 std::to_string(o.min_samples) + " (min_samples)");
   }
 
   TimeHistory th;
-  size_t first_channel = 0;
-  if (has_time) {
-    const Column& t = cols[0];
-    first_channel = 1;
-    for (Index i = 1; i < n; ++i) {
-      if (!(*t.values[i] > *t.values[i - 1])) {
-        r.fail(t.line[i], t.col[i], t.name,
-               show(*t.values[i]) + " s after " + show(*t.values[i - 1]) +
-                   " s; expected strictly increasing time");
-      }
-    }
-    // Reference step: the median, so one skipped sample is blamed on its own row.
-    std::vector<double> steps;
-    for (Index i = 1; i < n; ++i) steps.push_back(*t.values[i] - *t.values[i - 1]);
-    std::vector<double> sorted = steps;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    for (Index i = 1; i < n; ++i) {
-      if (std::abs(steps[i - 1] - median) > o.time_step_tolerance * median) {
-        r.fail(t.line[i], t.col[i], t.name,
-               "time step " + show(steps[i - 1]) + " s against the median step " + show(median) +
-                   " s; expected uniform sampling within a relative " +
-                   show(o.time_step_tolerance) + " (time_step_tolerance)");
-      }
-    }
-    const double dt = (*t.values[n - 1] - *t.values[0]) / (n - 1);
-    th.sample_rate = 1.0 / dt;
-    th.start_time = *t.values[0];
+  const size_t first_channel = o.time_column.empty() ? 0 : 1;
+  if (first_channel == 1) {
+    read_time_axis(cols[0], n, o, r, th);
   } else {
     if (!(o.sample_rate > 0.0) || !std::isfinite(o.sample_rate)) {
-      r.fail(header_line, 1, "sample_rate",
+      r.fail(header.line, 1, "sample_rate",
              show(o.sample_rate) + " Hz; expected a positive sample rate (no time column)");
     }
     th.sample_rate = o.sample_rate;
@@ -262,9 +244,7 @@ Index TimeHistory::channel(const std::string& name) const {
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return static_cast<Index>(i);
   }
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw InputError("channel '" + name + "' not in the record; expected one of: " + list);
+  throw InputError("channel '" + name + "' not in the record; expected one of: " + join(names));
 }
 
 TimeHistory read_time_history_csv(const std::filesystem::path& file, const CsvReadOptions& o) {

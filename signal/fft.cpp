@@ -34,6 +34,29 @@ FftwArray<T> allocate(Index n) {
   return FftwArray<T>(p);
 }
 
+/// An FFTW plan, made and destroyed under the planner mutex.
+class Plan {
+ public:
+  /// make() returns the new plan (called with the mutex held).
+  template <class Make>
+  explicit Plan(Make make) {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    plan_ = make();
+    TMDFE_ASSERT(plan_ != nullptr);
+  }
+  ~Plan() {
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    fftw_destroy_plan(plan_);
+  }
+  Plan(const Plan&) = delete;
+  Plan& operator=(const Plan&) = delete;
+
+  void execute() const { fftw_execute(plan_); }
+
+ private:
+  fftw_plan plan_ = nullptr;
+};
+
 }  // namespace
 
 ComplexVector real_fft(const Vector& x) {
@@ -42,20 +65,11 @@ ComplexVector real_fft(const Vector& x) {
   const Index m = n / 2 + 1;
   auto in = allocate<double>(n);
   auto out = allocate<fftw_complex>(m);
-  fftw_plan plan;
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    plan = fftw_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE);
-  }
-  TMDFE_ASSERT(plan != nullptr);
+  const Plan plan([&] { return fftw_plan_dft_r2c_1d(n, in.get(), out.get(), FFTW_ESTIMATE); });
   std::memcpy(in.get(), x.data(), sizeof(double) * static_cast<size_t>(n));
-  fftw_execute(plan);
+  plan.execute();
   ComplexVector X(m);
   for (Index k = 0; k < m; ++k) X[k] = Complex(out[k][0], out[k][1]);
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    fftw_destroy_plan(plan);
-  }
   return X;
 }
 
@@ -64,26 +78,16 @@ Vector inverse_real_fft(const ComplexVector& X, Index n) {
   const Index m = n / 2 + 1;
   auto in = allocate<fftw_complex>(m);
   auto out = allocate<double>(n);
-  fftw_plan plan;
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    // c2r destroys its input by default; the input is a private copy.
-    plan = fftw_plan_dft_c2r_1d(n, in.get(), out.get(), FFTW_ESTIMATE);
-  }
-  TMDFE_ASSERT(plan != nullptr);
+  // c2r destroys its input by default; the input is a private copy.
+  const Plan plan([&] { return fftw_plan_dft_c2r_1d(n, in.get(), out.get(), FFTW_ESTIMATE); });
   for (Index k = 0; k < m; ++k) {
     in[k][0] = X[k].real();
     in[k][1] = X[k].imag();
   }
   in[0][1] = 0.0;
   if (n % 2 == 0) in[m - 1][1] = 0.0;
-  fftw_execute(plan);
-  Vector x = Eigen::Map<const Vector>(out.get(), n);
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    fftw_destroy_plan(plan);
-  }
-  return x;
+  plan.execute();
+  return Eigen::Map<const Vector>(out.get(), n);
 }
 
 }  // namespace tmdfe::signal

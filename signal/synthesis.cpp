@@ -47,9 +47,15 @@ ComplexMatrix checked_h(const TransferFunction& h, double f, Index n_ch, Index n
   return m;
 }
 
-}  // namespace
+/// Record length and widths, from the checked options.
+struct Sizes {
+  Index n_samples = 0;
+  Index n_channels = 0;
+  Index n_inputs = 0;  ///< the same for every tone and random band
+};
 
-TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
+/// Checks the options (InputError naming the key) and returns the record's sizes.
+Sizes check_options(const SynthesisOptions& o) {
   const double fs = o.sample_rate;
   if (!(fs > 0.0) || !std::isfinite(fs)) fail("sample_rate", "expected > 0 Hz");
   if (!(o.duration > 0.0) || !std::isfinite(o.duration)) fail("duration", "expected > 0 s");
@@ -95,71 +101,107 @@ TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
     if (!(r.f_low <= r.f_high)) fail(key, "expected f_low ≤ f_high");
     if (!(r.psd.array() >= 0.0).all()) fail(key + ".psd", "expected ≥ 0 N²/Hz");
   }
+  return {n, n_ch, n_in};
+}
 
-  TimeHistory th;
-  th.sample_rate = fs;
-  th.names = o.names;
-  th.samples = Matrix::Zero(n, n_ch);
-  const double df = fs / n;
-  auto omega_power = [&](double f, Index c) {
-    return std::pow(Complex(0.0, 2.0 * kPi * f), static_cast<int>(o.quantities[c]));
-  };
+/// (iω)^q: the factor from displacement to the channel's quantity (q = 0, 1, 2 derivatives).
+Complex omega_power(double f, Quantity q) {
+  return std::pow(Complex(0.0, 2.0 * kPi * f), static_cast<int>(q));
+}
 
-  // Tones, exactly at their frequency: y(t_i) = Re(Y e^{iωt_i}).
+/// Adds the tones, exactly at their frequency (or its nearest line when snapped):
+/// y(t_i) = Re(Y e^{iωt_i}).
+void add_tones(const TransferFunction& h, const SynthesisOptions& o, const Sizes& z,
+               Matrix& samples) {
+  const double fs = o.sample_rate;
+  const double df = fs / z.n_samples;
   for (const Tone& tone : o.tones) {
     const double f = o.snap_tones_to_lines ? std::round(tone.frequency / df) * df
                                            : tone.frequency;
-    const ComplexVector y = checked_h(h, f, n_ch, n_in) * tone.amplitude;
-    for (Index c = 0; c < n_ch; ++c) {
-      const Complex yc = omega_power(f, c) * y[c];
-      for (Index i = 0; i < n; ++i) {
-        th.samples(i, c) += (yc * std::polar(1.0, 2.0 * kPi * f * i / fs)).real();
+    const ComplexVector y = checked_h(h, f, z.n_channels, z.n_inputs) * tone.amplitude;
+    for (Index c = 0; c < z.n_channels; ++c) {
+      const Complex yc = omega_power(f, o.quantities[c]) * y[c];
+      for (Index i = 0; i < z.n_samples; ++i) {
+        samples(i, c) += (yc * std::polar(1.0, 2.0 * kPi * f * i / fs)).real();
       }
     }
   }
+}
 
-  // Random-phase multisine on the record's lines, one inverse FFT per channel. A line's
-  // contribution Re(Y e^{iωt}) is X_m = Y/2 in the unnormalised c2r sum over ±m.
-  Rng rng(o.seed);
-  std::map<long long, ComplexMatrix> grid;  // H at j·transfer_step, computed once each
-  auto random_h = [&](double f) -> ComplexMatrix {
-    if (!(o.transfer_step > 0.0)) return checked_h(h, f, n_ch, n_in);
-    const double g = f / o.transfer_step;
+/// H at any frequency: evaluated there (step 0), or interpolated linearly between its values
+/// at j·step, each computed once.
+class SampledTransfer {
+ public:
+  SampledTransfer(const TransferFunction& h, double step, const Sizes& z)
+      : h_(h), step_(step), z_(z) {}
+
+  ComplexMatrix operator()(double f) {
+    if (!(step_ > 0.0)) return checked_h(h_, f, z_.n_channels, z_.n_inputs);
+    const double g = f / step_;
     const long long j = static_cast<long long>(std::floor(g));
-    auto at = [&](long long i) -> const ComplexMatrix& {
-      auto it = grid.find(i);
-      if (it == grid.end()) {
-        it = grid.emplace(i, checked_h(h, static_cast<double>(i) * o.transfer_step, n_ch, n_in))
-                 .first;
-      }
-      return it->second;
-    };
     const double t = g - static_cast<double>(j);
     if (t < 1e-12) return at(j);
     return (1.0 - t) * at(j) + t * at(j + 1);
-  };
-  if (!o.random.empty()) {
-    ComplexMatrix X = ComplexMatrix::Zero(n / 2 + 1, n_ch);
-    for (Index m = 1; m <= (n - 1) / 2; ++m) {  // below Nyquist: no real-valued-line issues
-      const double f = m * df;
-      Vector psd = Vector::Zero(n_in);
-      for (const RandomBand& r : o.random) {
-        if (f >= r.f_low && f <= r.f_high) psd += r.psd;
-      }
-      if (!(psd.array() > 0.0).any()) continue;
-      ComplexVector u(n_in);
-      for (Index j = 0; j < n_in; ++j) {
-        u[j] = std::polar(std::sqrt(2.0 * psd[j] * df), 2.0 * kPi * rng.uniform());
-      }
-      const ComplexVector y = random_h(f) * u;
-      for (Index c = 0; c < n_ch; ++c) X(m, c) = 0.5 * omega_power(f, c) * y[c];
-    }
-    for (Index c = 0; c < n_ch; ++c) th.samples.col(c) += inverse_real_fft(X.col(c), n);
   }
 
+ private:
+  const ComplexMatrix& at(long long i) {
+    auto it = grid_.find(i);
+    if (it == grid_.end()) {
+      it = grid_.emplace(i, checked_h(h_, static_cast<double>(i) * step_, z_.n_channels,
+                                      z_.n_inputs))
+               .first;
+    }
+    return it->second;
+  }
+
+  const TransferFunction& h_;
+  double step_;
+  Sizes z_;
+  std::map<long long, ComplexMatrix> grid_;
+};
+
+/// Adds the random-phase multisine on the record's lines, one inverse FFT per channel. A line's
+/// contribution Re(Y e^{iωt}) is X_m = Y/2 in the unnormalised c2r sum over ±m.
+void add_random(const TransferFunction& h, const SynthesisOptions& o, const Sizes& z, Rng& rng,
+                Matrix& samples) {
+  const Index n = z.n_samples;
+  const double df = o.sample_rate / n;
+  SampledTransfer random_h(h, o.transfer_step, z);
+  ComplexMatrix X = ComplexMatrix::Zero(n / 2 + 1, z.n_channels);
+  for (Index m = 1; m <= (n - 1) / 2; ++m) {  // below Nyquist: no real-valued-line issues
+    const double f = m * df;
+    Vector psd = Vector::Zero(z.n_inputs);
+    for (const RandomBand& r : o.random) {
+      if (f >= r.f_low && f <= r.f_high) psd += r.psd;
+    }
+    if (!(psd.array() > 0.0).any()) continue;
+    ComplexVector u(z.n_inputs);
+    for (Index j = 0; j < z.n_inputs; ++j) {
+      u[j] = std::polar(std::sqrt(2.0 * psd[j] * df), 2.0 * kPi * rng.uniform());
+    }
+    const ComplexVector y = random_h(f) * u;
+    for (Index c = 0; c < z.n_channels; ++c) {
+      X(m, c) = 0.5 * omega_power(f, o.quantities[c]) * y[c];
+    }
+  }
+  for (Index c = 0; c < z.n_channels; ++c) samples.col(c) += inverse_real_fft(X.col(c), n);
+}
+
+}  // namespace
+
+TimeHistory synthesize(const TransferFunction& h, const SynthesisOptions& o) {
+  const Sizes z = check_options(o);
+  TimeHistory th;
+  th.sample_rate = o.sample_rate;
+  th.names = o.names;
+  th.samples = Matrix::Zero(z.n_samples, z.n_channels);
+  add_tones(h, o, z, th.samples);
+  Rng rng(o.seed);
+  if (!o.random.empty()) add_random(h, o, z, rng, th.samples);
   if (o.noise_rms.size() != 0) {
-    for (Index c = 0; c < n_ch; ++c) {
-      for (Index i = 0; i < n; ++i) th.samples(i, c) += o.noise_rms[c] * rng.normal();
+    for (Index c = 0; c < z.n_channels; ++c) {
+      for (Index i = 0; i < z.n_samples; ++i) th.samples(i, c) += o.noise_rms[c] * rng.normal();
     }
   }
   return th;

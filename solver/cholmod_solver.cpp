@@ -96,6 +96,83 @@ struct CholmodSolver::Impl {
     }
     return finite;
   }
+
+  /// Column k of the factorised P A Pᵀ as a column of A (L->minor and the pivots are permuted).
+  Index original(size_t k) const {
+    const auto* perm = static_cast<const Index*>(factor->Perm);
+    return perm ? perm[k] : static_cast<Index>(k);
+  }
+
+  /// After a supernodal LLᵀ of the n×n matrix in `upper`: the first column (of A) whose pivot
+  /// is zero at working precision, or -1.
+  Index tiny_llt_pivot(size_t n) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    const auto* ax = static_cast<const double*>(upper->x);
+    row_count.assign(n, 0);
+    // CHOLMOD (LAPACK potrf) only rejects l_jj² ≤ 0. A pivot below its rounding-error bound,
+    // l_jj² ≤ γ_{r_j+1}·a_jj (Higham, ASNA 2nd ed., Thm 10.3: |ΔA| ≤ γ|Lᵀ||L|, whose diagonal
+    // is γ·Σ_k l_jk² = γ·a_jj), is zero at working precision: a mechanism that rounding happened
+    // to leave positive. r_j = off-diagonal entries in row j of L.
+    TMDFE_ASSERT(factor->is_super);
+    const auto* super = static_cast<const Index*>(factor->super);
+    const auto* pi = static_cast<const Index*>(factor->pi);
+    const auto* px = static_cast<const Index*>(factor->px);
+    const auto* ls = static_cast<const Index*>(factor->s);
+    const auto* lx = static_cast<const double*>(factor->x);
+    const auto n_super = static_cast<Index>(factor->nsuper);
+    for (Index sn = 0; sn < n_super; ++sn) {
+      const Index k1 = super[sn], k2 = super[sn + 1];
+      for (Index t = pi[sn]; t < pi[sn + 1]; ++t) {
+        const Index i = ls[t];
+        row_count[i] += (i >= k2) ? (k2 - k1) : (i - k1);
+      }
+    }
+    for (Index sn = 0; sn < n_super; ++sn) {
+      const Index k1 = super[sn], k2 = super[sn + 1], n_rows = pi[sn + 1] - pi[sn];
+      for (Index j = k1; j < k2; ++j) {
+        const double l_jj = lx[px[sn] + (j - k1) * (n_rows + 1)];
+        const double a_jj = ax[diag_pos[original(j)]];
+        if (!(l_jj * l_jj > (row_count[j] + 1) * eps * std::abs(a_jj))) return original(j);
+      }
+    }
+    return -1;
+  }
+
+  /// After a simplicial LDLᵀ of the n×n matrix in `upper`: the first column (of A) whose pivot
+  /// has no reliable sign, or -1 with the number of negative pivots in `negative`.
+  Index tiny_ldlt_pivot(size_t n, Index& negative) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    const auto* ax = static_cast<const double*>(upper->x);
+    row_count.assign(n, 0);
+    // Simplicial LDLᵀ, computed WITHOUT pivoting (CHOLMOD never pivots): D(j) = Lx[Lp[j]].
+    // CHOLMOD only rejects an exactly zero pivot. We also reject a pivot below its own rounding
+    // error bound: the computed factors satisfy A + ΔA = L D Lᵀ with
+    // |ΔA_jj| ≤ γ_{r_j+1} (|a_jj| + Σ_k l_jk² |d_k|), r_j = off-diagonal entries in row j of L
+    // (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., Thm 9.3 with U = D Lᵀ).
+    // Such a d_j has no reliable sign, so the inertia would be meaningless.
+    TMDFE_ASSERT(!factor->is_ll && !factor->is_super);
+    const auto* lp = static_cast<const Index*>(factor->p);
+    const auto* li = static_cast<const Index*>(factor->i);
+    const auto* lnz = static_cast<const Index*>(factor->nz);
+    const auto* lx = static_cast<const double*>(factor->x);
+    pivot_scale.assign(n, 0.0);
+    for (size_t j = 0; j < n; ++j) pivot_scale[j] = std::abs(ax[diag_pos[original(j)]]);
+    for (size_t k = 0; k < n; ++k) {
+      const double dk = std::abs(lx[lp[k]]);
+      for (Index p = lp[k] + 1; p < lp[k] + lnz[k]; ++p) {
+        pivot_scale[li[p]] += lx[p] * lx[p] * dk;
+        ++row_count[li[p]];
+      }
+    }
+    negative = 0;
+    for (size_t j = 0; j < n; ++j) {
+      const double d = lx[lp[j]];
+      const double bound = (row_count[j] + 1) * eps * pivot_scale[j];
+      if (!std::isfinite(d) || std::abs(d) <= bound) return original(j);
+      if (d < 0.0) ++negative;
+    }
+    return -1;
+  }
 };
 
 CholmodSolver::CholmodSolver(FactorKind kind) : impl_(std::make_unique<Impl>()), kind_(kind) {}
@@ -176,83 +253,22 @@ FactorStatus CholmodSolver::factorize(const SparseMatrix& A, double sigma, const
   s.common.final_ll = 0;
   cholmod_factorize(s.upper, s.factor, &s.common);
   const auto n = static_cast<size_t>(n_);
-  const auto* perm = static_cast<const Index*>(s.factor->Perm);
-  // L->minor is a column of the permuted matrix P A Pᵀ; report the original column.
-  const auto original = [&](size_t k) { return perm ? perm[k] : static_cast<Index>(k); };
   if (s.common.status == CHOLMOD_OUT_OF_MEMORY) return status_ = FactorStatus::out_of_memory;
   if (s.common.status < CHOLMOD_OK) return status_ = FactorStatus::failed;
   if (s.common.status == CHOLMOD_NOT_POSDEF || s.factor->minor < n) {
-    failed_column_ = s.factor->minor < n ? original(s.factor->minor) : -1;
+    failed_column_ = s.factor->minor < n ? s.original(s.factor->minor) : -1;
     return status_ = kind_ == FactorKind::supernodal_llt ? FactorStatus::not_positive_definite
                                                          : FactorStatus::singular;
   }
-  constexpr double eps = std::numeric_limits<double>::epsilon();
-  const auto* ax = static_cast<const double*>(s.upper->x);
-  s.row_count.assign(n, 0);
   if (kind_ == FactorKind::supernodal_llt) {
-    // CHOLMOD (LAPACK potrf) only rejects l_jj² ≤ 0. A pivot below its rounding-error bound,
-    // l_jj² ≤ γ_{r_j+1}·a_jj (Higham, ASNA 2nd ed., Thm 10.3: |ΔA| ≤ γ|Lᵀ||L|, whose diagonal
-    // is γ·Σ_k l_jk² = γ·a_jj), is zero at working precision: a mechanism that rounding happened
-    // to leave positive. r_j = off-diagonal entries in row j of L.
-    TMDFE_ASSERT(s.factor->is_super);
-    const auto* super = static_cast<const Index*>(s.factor->super);
-    const auto* pi = static_cast<const Index*>(s.factor->pi);
-    const auto* px = static_cast<const Index*>(s.factor->px);
-    const auto* ls = static_cast<const Index*>(s.factor->s);
-    const auto* lx = static_cast<const double*>(s.factor->x);
-    const auto n_super = static_cast<Index>(s.factor->nsuper);
-    for (Index sn = 0; sn < n_super; ++sn) {
-      const Index k1 = super[sn], k2 = super[sn + 1];
-      for (Index t = pi[sn]; t < pi[sn + 1]; ++t) {
-        const Index i = ls[t];
-        s.row_count[i] += (i >= k2) ? (k2 - k1) : (i - k1);
-      }
-    }
-    for (Index sn = 0; sn < n_super; ++sn) {
-      const Index k1 = super[sn], k2 = super[sn + 1], n_rows = pi[sn + 1] - pi[sn];
-      for (Index j = k1; j < k2; ++j) {
-        const double l_jj = lx[px[sn] + (j - k1) * (n_rows + 1)];
-        const double a_jj = ax[s.diag_pos[original(j)]];
-        if (!(l_jj * l_jj > (s.row_count[j] + 1) * eps * std::abs(a_jj))) {
-          failed_column_ = original(j);
-          return status_ = FactorStatus::not_positive_definite;
-        }
-      }
-    }
+    failed_column_ = s.tiny_llt_pivot(n);
+    if (failed_column_ >= 0) return status_ = FactorStatus::not_positive_definite;
     s.n_negative = 0;  // LLᵀ exists ⇒ positive definite
     return status_ = FactorStatus::success;
   }
-
-  // Simplicial LDLᵀ, computed WITHOUT pivoting (CHOLMOD never pivots): D(j) = Lx[Lp[j]].
-  // CHOLMOD only rejects an exactly zero pivot. We also reject a pivot below its own rounding
-  // error bound: the computed factors satisfy A + ΔA = L D Lᵀ with
-  // |ΔA_jj| ≤ γ_{r_j+1} (|a_jj| + Σ_k l_jk² |d_k|), r_j = off-diagonal entries in row j of L
-  // (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., Thm 9.3 with U = D Lᵀ).
-  // Such a d_j has no reliable sign, so the inertia would be meaningless.
-  TMDFE_ASSERT(!s.factor->is_ll && !s.factor->is_super);
-  const auto* lp = static_cast<const Index*>(s.factor->p);
-  const auto* li = static_cast<const Index*>(s.factor->i);
-  const auto* lnz = static_cast<const Index*>(s.factor->nz);
-  const auto* lx = static_cast<const double*>(s.factor->x);
-  s.pivot_scale.assign(n, 0.0);
-  for (size_t j = 0; j < n; ++j) s.pivot_scale[j] = std::abs(ax[s.diag_pos[original(j)]]);
-  for (size_t k = 0; k < n; ++k) {
-    const double dk = std::abs(lx[lp[k]]);
-    for (Index p = lp[k] + 1; p < lp[k] + lnz[k]; ++p) {
-      s.pivot_scale[li[p]] += lx[p] * lx[p] * dk;
-      ++s.row_count[li[p]];
-    }
-  }
   Index negative = 0;
-  for (size_t j = 0; j < n; ++j) {
-    const double d = lx[lp[j]];
-    const double bound = (s.row_count[j] + 1) * eps * s.pivot_scale[j];
-    if (!std::isfinite(d) || std::abs(d) <= bound) {
-      failed_column_ = original(j);
-      return status_ = FactorStatus::singular;
-    }
-    if (d < 0.0) ++negative;
-  }
+  failed_column_ = s.tiny_ldlt_pivot(n, negative);
+  if (failed_column_ >= 0) return status_ = FactorStatus::singular;
   s.n_negative = negative;
   return status_ = FactorStatus::success;
 }

@@ -25,6 +25,48 @@ double eigenvalue_scale(const SparseMatrix& K, const SparseMatrix& M) {
   return r[r.size() / 2];
 }
 
+/// CHOLMOD's LLᵀ of A = K − σM, which names the failing DOF of a mechanism (neither stiffness
+/// nor mass); false, with `res` saying so, when A is not positive definite.
+bool check_positive_definite(const SparseMatrix& A, ModalResult& res) {
+  CholmodSolver chol(FactorKind::supernodal_llt);
+  chol.analyze_pattern(A);
+  res.n_factorizations = 1;
+  if (chol.factorize(A) == FactorStatus::success) return true;
+  res.status = ModalStatus::factorization_failed;
+  res.failed_dof = chol.failed_column();
+  res.message = "K - sigma*M is not positive definite at DOF " + std::to_string(res.failed_dof) +
+                " (no stiffness and no mass there)";
+  return false;
+}
+
+/// The modes φ = L⁻ᵀ y of the picked eigenvectors y (columns of Y), mass-normalised with the
+/// largest entry positive, their eigenvalues, frequencies and residuals, into `res`.
+void fill_modes(ModalResult& res, const Matrix& L, const Matrix& Y, const std::vector<Index>& pick,
+                const SparseMatrix& K, const SparseMatrix& M, double sigma) {
+  const Index n = K.rows();
+  const Index m = static_cast<Index>(pick.size());
+  res.eigenvalues.resize(m);
+  res.modes.resize(n, m);
+  res.frequencies_hz.resize(m);
+  res.relative_residuals.resize(m);
+  for (Index j = 0; j < m; ++j) {
+    Vector phi = L.transpose().triangularView<Eigen::Upper>().solve(Y.col(pick[j]));
+    phi /= std::sqrt(phi.dot(M * phi));
+    // The Rayleigh quotient φᵀKφ (φᵀMφ = 1), not σ + 1/θ: the latter loses the digits of λ
+    // that 1/θ shares with σ when |σ| ≪ λ (a light bar under a heavy tip: 2e-5 relative).
+    const double lambda = phi.dot(K * phi);
+    Index big = 0;
+    phi.cwiseAbs().maxCoeff(&big);
+    if (phi(big) < 0) phi = -phi;
+    res.eigenvalues(j) = lambda;
+    res.modes.col(j) = phi;
+    res.frequencies_hz(j) = std::copysign(std::sqrt(std::abs(lambda)), lambda) / (2 * std::numbers::pi);
+    const Vector kphi = K * phi, mphi = M * phi;
+    const double scale = std::max(kphi.norm(), std::abs(sigma) * mphi.norm());
+    res.relative_residuals(j) = (kphi - lambda * mphi).norm() / scale;
+  }
+}
+
 }  // namespace
 
 ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
@@ -37,19 +79,7 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
   const double sigma = -1e-3 * eigenvalue_scale(K, M);
   res.shift_used = sigma;
   const SparseMatrix A = K - sigma * M;
-  {
-    // CHOLMOD names the failing DOF of a mechanism (neither stiffness nor mass).
-    CholmodSolver chol(FactorKind::supernodal_llt);
-    chol.analyze_pattern(A);
-    res.n_factorizations = 1;
-    if (chol.factorize(A) != FactorStatus::success) {
-      res.status = ModalStatus::factorization_failed;
-      res.failed_dof = chol.failed_column();
-      res.message = "K - sigma*M is not positive definite at DOF " +
-                    std::to_string(res.failed_dof) + " (no stiffness and no mass there)";
-      return res;
-    }
-  }
+  if (!check_positive_definite(A, res)) return res;
   const Eigen::LLT<Matrix> llt{Matrix(A)};
   Matrix C = llt.matrixL().solve(Matrix(M));
   C = llt.matrixL().solve(Matrix(C.transpose()));  // L⁻¹ M L⁻ᵀ (M symmetric)
@@ -78,28 +108,8 @@ ModalResult solve_modes_dense(const SparseMatrix& K, const SparseMatrix& M,
       pick.push_back(i);
     }
   }
+  fill_modes(res, llt.matrixL(), es.eigenvectors(), pick, K, M, sigma);
   const Index m = static_cast<Index>(pick.size());
-  res.eigenvalues.resize(m);
-  res.modes.resize(n, m);
-  res.frequencies_hz.resize(m);
-  res.relative_residuals.resize(m);
-  const Matrix Ld = llt.matrixL();
-  for (Index j = 0; j < m; ++j) {
-    Vector phi = Ld.transpose().triangularView<Eigen::Upper>().solve(es.eigenvectors().col(pick[j]));
-    phi /= std::sqrt(phi.dot(M * phi));
-    // The Rayleigh quotient φᵀKφ (φᵀMφ = 1), not σ + 1/θ: the latter loses the digits of λ
-    // that 1/θ shares with σ when |σ| ≪ λ (a light bar under a heavy tip: 2e-5 relative).
-    const double lambda = phi.dot(K * phi);
-    Index big = 0;
-    phi.cwiseAbs().maxCoeff(&big);
-    if (phi(big) < 0) phi = -phi;
-    res.eigenvalues(j) = lambda;
-    res.modes.col(j) = phi;
-    res.frequencies_hz(j) = std::copysign(std::sqrt(std::abs(lambda)), lambda) / (2 * std::numbers::pi);
-    const Vector kphi = K * phi, mphi = M * phi;
-    const double scale = std::max(kphi.norm(), std::abs(sigma) * mphi.norm());
-    res.relative_residuals(j) = (kphi - lambda * mphi).norm() / scale;
-  }
   // The whole finite spectrum is known: the count below the check shift is exact.
   res.sturm_shift = band ? hi : (m > 0 ? res.eigenvalues(m - 1) : sigma);
   res.sturm_count = m;

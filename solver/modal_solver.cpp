@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
@@ -233,6 +234,73 @@ std::string missing_message(const RunStats& stats, bool dense, Index need, Index
   return msg.str();
 }
 
+/// The two LDLᵀ factorisations of K − σM that Sturm counts use (detail::sturm_nudged),
+/// analysed once on the union pattern.
+struct Inertia {
+  CholmodSolver ldlt{FactorKind::simplicial_ldlt};
+  MumpsInertia mumps;
+
+  explicit Inertia(const SparseMatrix& pattern) {
+    ldlt.analyze_pattern(pattern);
+    mumps.analyze_pattern(pattern);
+  }
+  /// Eigenvalues below sigma (sigma nudged by step off a singular shift), -1 if K − σM never
+  /// factorises.
+  Index count(const SparseMatrix& K, const SparseMatrix& M, double& sigma, double step,
+              int& n_factorizations) {
+    return detail::sturm_nudged(mumps, ldlt, K, M, sigma, step, n_factorizations);
+  }
+  /// `res` failed with the last count's factorisation at sigma.
+  ModalResult failed(ModalResult res, double sigma) const {
+    return factorization_failed(std::move(res), ldlt.status(), ldlt.failed_column(), sigma);
+  }
+};
+
+/// One search for modes about a factorised shift: the modes found so far and the statistics of
+/// the runs. `refine`: sigma is still the automatic σ₀, which the next run may move
+/// (run_and_refine); `dense`: all modes by dense runs (see use_dense).
+struct Search {
+  CholmodShiftInvertOp& op;
+  const SparseMatrix& K;
+  const SparseMatrix& M;
+  const ModalOptions& opts;
+  double sigma;
+  bool refine;
+  bool dense;
+  ModeSet found;
+  RunStats stats;
+
+  /// The first run: dense with the shift refined for the wanted mode `top` (ascending index),
+  /// or Lanczos for nev modes.
+  void start(Index top, Index nev) {
+    if (dense) {
+      run_dense(op, K, M, top, sigma, found, stats);
+    } else {
+      run_and_refine(op, M, nev, nev, opts, sigma, refine, found, stats);
+    }
+  }
+  /// A further Lanczos run for nev more modes; n_first as for run_and_refine.
+  void more(Index nev, Index n_first) {
+    run_and_refine(op, M, nev, n_first, opts, sigma, refine, found, stats);
+  }
+  /// Gives up when the runs are used up or no run can add a mode: false, with `res` saying why
+  /// (`need` modes missing, Sturm count `count`, `computed` found).
+  bool can_continue(ModalResult& res, Index need, Index count, Index computed) const {
+    if (stats.n_runs < kMaxRuns && !stats.exhausted) return true;
+    res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
+    res.message = missing_message(stats, dense, need, count, computed);
+    return false;
+  }
+  /// Fills `res` from the final `modes` (purified here) and the runs.
+  void finish_with(ModalResult& res, ModeSet modes, int n_fact, double lambda_ref) {
+    res.shift_used = sigma;
+    res.n_iterations = stats.n_iterations;
+    res.n_factorizations = n_fact + op.n_factorizations();
+    detail::purify(op, K, M, modes);
+    finish(res, modes, K, M, lambda_ref);
+  }
+};
+
 ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& pattern,
                          const ModalOptions& opts, double lambda_ref) {
   ModalResult res;
@@ -248,19 +316,11 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
     return factorization_failed(res, op->status(), op->failed_column(), sigma);
   }
 
-  CholmodSolver ldlt(FactorKind::simplicial_ldlt);
-  ldlt.analyze_pattern(pattern);
-  MumpsInertia mumps;
-  mumps.analyze_pattern(pattern);
-  ModeSet found;
-  RunStats stats;
-  bool refine = automatic;
-  if (dense) {
-    res.method = kDenseMethod;
-    run_dense(*op, K, M, n_req - 1, sigma, found, stats);
-  } else {
-    run_and_refine(*op, M, n_req, n_req, opts, sigma, refine, found, stats);
-  }
+  Inertia inertia(pattern);
+  Search search{*op, K, M, opts, sigma, automatic, dense, {}, {}};
+  if (dense) res.method = kDenseMethod;
+  search.start(n_req - 1, n_req);
+  ModeSet& found = search.found;
   while (true) {
     found.sort();
     Index need = n_req - found.size();
@@ -271,12 +331,12 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
       const double lambda_n = found.lambda[n_req - 1];
       double sigma_c = lambda_n + kSturmRel * std::abs(lambda_n) + kScale * lambda_ref;
       const double step = kSturmRel * std::abs(sigma_c) + kScale * lambda_ref;
-      const Index count = detail::sturm_nudged(mumps, ldlt, K, M, sigma_c, step, n_fact);
+      const Index count = inertia.count(K, M, sigma_c, step, n_fact);
       if (count < 0) {
         // Singular at four shifts: K and M share a null vector, a mechanism that rounding let
         // pass the LLᵀ of the shift.
         res.n_factorizations = n_fact + op->n_factorizations();
-        return factorization_failed(res, ldlt.status(), ldlt.failed_column(), sigma_c);
+        return inertia.failed(res, sigma_c);
       }
       res.sturm_count = count;
       res.sturm_expected = found.count_below(sigma_c);
@@ -292,25 +352,35 @@ ModalResult solve_lowest(const SparseMatrix& K, const SparseMatrix& M, const Spa
         break;
       }
     }
-    if (stats.n_runs >= kMaxRuns || stats.exhausted) {
-      res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
-      res.message = missing_message(stats, dense, need, res.sturm_count, res.sturm_expected);
-      break;
-    }
-    run_and_refine(*op, M, need + std::max<Index>(2, need / 2), n_req, opts, sigma, refine, found,
-                   stats);
+    if (!search.can_continue(res, need, res.sturm_count, res.sturm_expected)) break;
+    search.more(need + std::max<Index>(2, need / 2), n_req);
   }
-  res.shift_used = sigma;
-  res.n_iterations = stats.n_iterations;
-  res.n_factorizations = n_fact + op->n_factorizations();
-  ModeSet lowest = found.head(n_req);
-  detail::purify(*op, K, M, lowest);
-  finish(res, lowest, K, M, lambda_ref);
+  search.finish_with(res, found.head(n_req), n_fact, lambda_ref);
   if (opts.n_modes > n_req) {
     res.message += (res.message.empty() ? "" : "; ") + std::string("n_modes capped at n - 1 = ") +
                    std::to_string(n_req);
   }
   return res;
+}
+
+/// The operator for a band [λ_lo, λ_hi): at the automatic negative shift with the fast LLᵀ when
+/// the band's modes are the lowest ones (`lowest`), else at the band centre (indefinite, LDLᵀ;
+/// the band modes are then exactly the ones nearest σ), moved by 1e-3 of the band, at most
+/// twice, off a singular shift. Sets sigma to the shift used.
+std::unique_ptr<CholmodShiftInvertOp> band_operator(const SparseMatrix& K, const SparseMatrix& M,
+                                                    const SparseMatrix& pattern, bool lowest,
+                                                    double lambda_lo, double lambda_hi,
+                                                    double lambda_ref, double& sigma,
+                                                    int& n_factorizations) {
+  sigma = lowest ? -kScale * lambda_ref : 0.5 * (lambda_lo + lambda_hi);
+  if (lowest) return make_operator(K, M, pattern, sigma, true, n_factorizations);
+  auto op = std::make_unique<CholmodShiftInvertOp>(K, M, FactorKind::simplicial_ldlt, &pattern);
+  op->set_shift(sigma);
+  for (int r = 1; r < 3 && op->status() == FactorStatus::singular; ++r) {
+    op->set_shift(sigma + r * 1e-3 * (lambda_hi - lambda_lo));
+  }
+  sigma = op->shift();
+  return op;
 }
 
 ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& pattern,
@@ -325,16 +395,12 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
 
   // Sturm counts at the band edges: [λ_lo, λ_hi) holds N(λ_hi) − N(λ_lo) modes. An edge on an
   // eigenvalue (K − σM singular) is moved outwards by δ.
-  CholmodSolver ldlt(FactorKind::simplicial_ldlt);
-  ldlt.analyze_pattern(pattern);
-  MumpsInertia mumps;
-  mumps.analyze_pattern(pattern);
-  const Index n_hi = detail::sturm_nudged(mumps, ldlt, K, M, lambda_hi,
-                                          kSturmRel * lambda_hi + kScale * lambda_ref, n_fact);
-  if (n_hi < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_hi);
-  const Index n_lo =
-      has_lo ? detail::sturm_nudged(mumps, ldlt, K, M, lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
-  if (n_lo < 0) return factorization_failed(res, ldlt.status(), ldlt.failed_column(), lambda_lo);
+  Inertia inertia(pattern);
+  const Index n_hi =
+      inertia.count(K, M, lambda_hi, kSturmRel * lambda_hi + kScale * lambda_ref, n_fact);
+  if (n_hi < 0) return inertia.failed(res, lambda_hi);
+  const Index n_lo = has_lo ? inertia.count(K, M, lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
+  if (n_lo < 0) return inertia.failed(res, lambda_lo);
   const Index count = n_hi - n_lo;
   res.sturm_count = count;
   res.sturm_shift = lambda_hi;
@@ -350,41 +416,24 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
     return res;
   }
 
-  // Nothing below the band: its modes are the lowest ones, found about the automatic negative
-  // shift with the fast LLᵀ. Otherwise shift to the band centre (indefinite, LDLᵀ): the band
-  // modes are then exactly the `count` nearest σ.
+  // Nothing below the band: its modes are the lowest ones.
   const Index nev = count + std::max<Index>(3, count / 5);
   const bool dense = use_dense(n, nev);  // all modes at the automatic shift, then the band
   const bool lowest = dense || n_lo == 0;
-  double sigma = lowest ? -kScale * lambda_ref : 0.5 * (lambda_lo + lambda_hi);
-  std::unique_ptr<CholmodShiftInvertOp> op;
-  if (lowest) {
-    op = make_operator(K, M, pattern, sigma, true, n_fact);
-  } else {
-    op = std::make_unique<CholmodShiftInvertOp>(K, M, FactorKind::simplicial_ldlt, &pattern);
-    op->set_shift(sigma);
-    for (int r = 1; r < 3 && op->status() == FactorStatus::singular; ++r) {
-      op->set_shift(sigma + r * 1e-3 * (lambda_hi - lambda_lo));
-    }
-    sigma = op->shift();
-  }
+  double sigma = 0.0;
+  const auto op =
+      band_operator(K, M, pattern, lowest, lambda_lo, lambda_hi, lambda_ref, sigma, n_fact);
   if (!op->ok()) {
     res.n_factorizations = n_fact + op->n_factorizations();
     return factorization_failed(res, op->status(), op->failed_column(), sigma);
   }
 
-  ModeSet found;
-  RunStats stats;
-  bool refine = lowest;
-  if (dense) {
-    res.method = kDenseMethod;
-    run_dense(*op, K, M, n_hi - 1, sigma, found, stats);
-  } else {
-    run_and_refine(*op, M, nev, nev, opts, sigma, refine, found, stats);
-  }
+  Search search{*op, K, M, opts, sigma, lowest, dense, {}, {}};
+  if (dense) res.method = kDenseMethod;
+  search.start(n_hi - 1, nev);
   ModeSet band;
   while (true) {
-    band = found.in_range(lambda_lo, lambda_hi);
+    band = search.found.in_range(lambda_lo, lambda_hi);
     res.sturm_expected = band.size();
     const Index need = count - band.size();
     if (need == 0) break;
@@ -396,20 +445,11 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
       res.message = msg.str();
       break;
     }
-    if (stats.n_runs >= kMaxRuns || stats.exhausted) {
-      res.status = stats.all_converged ? ModalStatus::missed_modes : ModalStatus::not_converged;
-      res.message = missing_message(stats, dense, need, count, band.size());
-      break;
-    }
-    run_and_refine(*op, M, need + std::max<Index>(3, need / 2), nev, opts, sigma, refine, found,
-                   stats);
+    if (!search.can_continue(res, need, count, band.size())) break;
+    search.more(need + std::max<Index>(3, need / 2), nev);
   }
-  res.shift_used = sigma;
   band.sort();
-  detail::purify(*op, K, M, band);
-  res.n_iterations = stats.n_iterations;
-  res.n_factorizations = n_fact + op->n_factorizations();
-  finish(res, band, K, M, lambda_ref);
+  search.finish_with(res, std::move(band), n_fact, lambda_ref);
   return res;
 }
 

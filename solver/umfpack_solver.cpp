@@ -17,6 +17,15 @@ namespace {
 const double* packed(const Complex* z) { return reinterpret_cast<const double*>(z); }
 double* packed(Complex* z) { return reinterpret_cast<double*>(z); }
 
+/// A in compressed storage, as UMFPACK's column pointers need: A itself or a compressed copy
+/// in `storage`.
+const ComplexSparse& compressed(const ComplexSparse& A, ComplexSparse& storage) {
+  if (A.isCompressed()) return A;
+  storage = A;
+  storage.makeCompressed();
+  return storage;
+}
+
 }  // namespace
 
 const char* to_string(HarmonicStatus status) {
@@ -79,17 +88,12 @@ HarmonicStatus UmfpackSolver::analyze_pattern(const ComplexSparse& A) {
   rcond_ = 0.0;
   n_ = A.rows();
 
-  ComplexSparse compressed;
-  const ComplexSparse* a = &A;
-  if (!A.isCompressed()) {
-    compressed = A;
-    compressed.makeCompressed();
-    a = &compressed;
-  }
-  const Index nnz = a->nonZeros();
-  s.col_ptr.assign(a->outerIndexPtr(), a->outerIndexPtr() + n_ + 1);
-  s.row_ind.assign(a->innerIndexPtr(), a->innerIndexPtr() + nnz);
-  s.values.assign(a->valuePtr(), a->valuePtr() + nnz);
+  ComplexSparse storage;
+  const ComplexSparse& a = compressed(A, storage);
+  const Index nnz = a.nonZeros();
+  s.col_ptr.assign(a.outerIndexPtr(), a.outerIndexPtr() + n_ + 1);
+  s.row_ind.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
+  s.values.assign(a.valuePtr(), a.valuePtr() + nnz);
   s.wi.assign(static_cast<size_t>(n_), 0);
   s.w.assign(10 * static_cast<size_t>(n_), 0.0);
 
@@ -112,24 +116,19 @@ HarmonicStatus UmfpackSolver::factorize(const ComplexSparse& A) {
   rcond_ = 0.0;
   if (!s.symbolic) return status_;
 
-  ComplexSparse compressed;
-  const ComplexSparse* a = &A;
-  if (!A.isCompressed()) {
-    compressed = A;
-    compressed.makeCompressed();
-    a = &compressed;
-  }
-  const Index nnz = a->nonZeros();
-  const bool same_pattern = a->rows() == n_ && a->cols() == n_ &&
+  ComplexSparse storage;
+  const ComplexSparse& a = compressed(A, storage);
+  const Index nnz = a.nonZeros();
+  const bool same_pattern = a.rows() == n_ && a.cols() == n_ &&
                             nnz == static_cast<Index>(s.row_ind.size()) &&
-                            std::equal(s.col_ptr.begin(), s.col_ptr.end(), a->outerIndexPtr()) &&
-                            std::equal(s.row_ind.begin(), s.row_ind.end(), a->innerIndexPtr());
+                            std::equal(s.col_ptr.begin(), s.col_ptr.end(), a.outerIndexPtr()) &&
+                            std::equal(s.row_ind.begin(), s.row_ind.end(), a.innerIndexPtr());
   if (!same_pattern) {
     throw InternalError(
         "UmfpackSolver::factorize: the pattern differs from the one given to "
         "analyze_pattern");
   }
-  s.values.assign(a->valuePtr(), a->valuePtr() + nnz);
+  s.values.assign(a.valuePtr(), a.valuePtr() + nnz);
   if (!std::all_of(s.values.begin(), s.values.end(), [](const Complex& z) {
         return std::isfinite(z.real()) && std::isfinite(z.imag());
       })) {

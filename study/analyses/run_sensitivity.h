@@ -2,11 +2,9 @@
 /// \file The `sensitivity` analysis: ∂f/∂p of the case's lowest modes for each model
 /// parameter (study/parameters.h), raw and normalised (p/f)(∂f/∂p), with repeated
 /// eigenvalues detected and reported.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "common/atomic_output.h"
 #include "study/build/system.h"
 
 namespace tmdfe::study {
@@ -34,12 +32,5 @@ struct SensitivityRun {
 /// solve fails.
 SensitivityRun run_sensitivity(const Case& c, const AnalysisDef& a, const BuiltModel& m,
                                const System& s, const Log& log);
-
-namespace detail {
-/// results.json entry (j[name]) and `<name>_sensitivity.csv` of each run (write_sensitivity.cpp).
-void write_sensitivity_results(const std::vector<SensitivityRun>& runs, AtomicOutput& out,
-                               nlohmann::json& j, nlohmann::json& list,
-                               std::vector<std::string>& names);
-}  // namespace detail
 
 }  // namespace tmdfe::study

@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <sstream>
 
+#include "common/format.h"
 #include "study/build/parameters.h"
 
 namespace tmdfe::study {
 
 namespace {
 
-std::string num(double v, const char* format = "%.9g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+std::string num(double v, const char* format = "%.9g") { return format_number(v, format); }
 
 const char* target_word(ParameterDef::Target t) {
   switch (t) {

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
+
+#include "common/format.h"
 
 namespace tmdfe::study::detail {
 
@@ -275,11 +276,7 @@ void check_name(const Field& f, const std::string& name, std::string_view what) 
   }
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmt(double v) { return format_number(v); }
 
 std::string fmt(const Vec3& v) {
   std::string out = "[";

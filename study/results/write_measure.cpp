@@ -1,16 +1,13 @@
 /// \file results.json entries and CSV files of simulate, identify and evaluate analyses.
 #include "study/results/write_measure.h"
 
-#include <numbers>
-#include <unistd.h>
-
-#include <cstdio>
 #include <fstream>
+#include <numbers>
 
 #include "signal/csv_reader.h"
 #include "signal/evaluation.h"
 #include "study/analyses/run_harmonic.h"
-#include "study/results/write_results.h"
+#include "study/results/write_records.h"
 
 namespace tmdfe::study {
 
@@ -32,23 +29,6 @@ const char* solve_name(absorber::LineSolve s) {
 
 void check(const std::ofstream& f, const std::filesystem::path& p) {
   if (!f) throw std::runtime_error("error writing " + p.string());
-}
-
-/// "time_s,<columns…>" with 8 significant digits (a 24-bit recorder's resolution; keeps the
-/// shipped records small — signal::write_time_history_csv writes 17).
-void write_record_csv(const std::filesystem::path& p, const signal::TimeHistory& th) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot create " + p.string());
-  std::fputs("time_s", f);
-  for (const std::string& n : th.names) std::fprintf(f, ",%s", n.c_str());
-  std::fputc('\n', f);
-  for (Index i = 0; i < th.n_samples(); ++i) {
-    std::fprintf(f, "%.8g", th.start_time + static_cast<double>(i) / th.sample_rate);
-    for (Index c = 0; c < th.n_channels(); ++c) std::fprintf(f, ",%.8g", th.samples(i, c));
-    std::fputc('\n', f);
-  }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error writing " + p.string());
 }
 
 json simulate_json(const SimulateRun& run) {
@@ -199,34 +179,5 @@ void write_measure_results(const RunResults& r, AtomicOutput& out, json& j, json
 }
 
 }  // namespace detail
-
-std::vector<std::filesystem::path> write_records(const std::vector<SimulateRun>& runs,
-                                                 const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
-  // Every record to a temporary file next to its target, then all renamed: no partial set.
-  std::vector<std::pair<fs::path, fs::path>> staged;
-  try {
-    for (const SimulateRun& run : runs) {
-      const fs::path target =
-          dir.empty() ? fs::path(run.file) : dir / fs::path(run.file).filename();
-      if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
-      const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
-      staged.emplace_back(tmp, target);
-      write_record_csv(tmp, run.record);
-    }
-  } catch (...) {
-    for (const auto& [tmp, target] : staged) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
-    throw;
-  }
-  std::vector<fs::path> written;
-  for (const auto& [tmp, target] : staged) {
-    fs::rename(tmp, target);
-    written.push_back(target);
-  }
-  return written;
-}
 
 }  // namespace tmdfe::study

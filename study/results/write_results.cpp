@@ -8,16 +8,15 @@
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
 #include "study/results/write_measure.h"
+#include "study/results/write_optimise.h"
+#include "study/results/write_sensitivity.h"
 #include "study/results/write_update.h"
-#include "study/analyses/run_sensitivity.h"
-#include "study/results/write_optimise_variants.h"
 
 namespace tmdfe::study {
 
 namespace {
 
 using nlohmann::json;
-const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 json vec_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
@@ -27,10 +26,10 @@ json modal_json(const ModalRun& run, const System& s) {
   for (Index i = 0; i < r.eigenvalues.size(); ++i) {
     json eff = json::object(), gamma = json::object(), frac = json::object();
     for (int d = 0; d < 6; ++d) {
-      gamma[kDirections[d]] = run.participation(i, d);
-      eff[kDirections[d]] = run.effective_mass(i, d);
+      gamma[direction_name(d)] = run.participation(i, d);
+      eff[direction_name(d)] = run.effective_mass(i, d);
       const double ref = s.mass.free_mass(d);
-      frac[kDirections[d]] = ref > 0 ? run.effective_mass(i, d) / ref : 0.0;
+      frac[direction_name(d)] = ref > 0 ? run.effective_mass(i, d) / ref : 0.0;
     }
     modes.push_back({{"index", i + 1},
                      {"frequency_hz", r.frequencies_hz(i)},
@@ -43,8 +42,8 @@ json modal_json(const ModalRun& run, const System& s) {
   json sums = json::object(), sum_frac = json::object();
   for (int d = 0; d < 6; ++d) {
     const double total = run.effective_mass.rows() ? run.effective_mass.col(d).sum() : 0.0;
-    sums[kDirections[d]] = total;
-    sum_frac[kDirections[d]] = s.mass.free_mass(d) > 0 ? total / s.mass.free_mass(d) : 0.0;
+    sums[direction_name(d)] = total;
+    sum_frac[direction_name(d)] = s.mass.free_mass(d) > 0 ? total / s.mass.free_mass(d) : 0.0;
   }
   return {{"type", "modal"},
           {"n_modes", r.eigenvalues.size()},
@@ -68,7 +67,7 @@ void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
   std::ofstream out(path);
   out.precision(10);
   out << "mode,frequency_hz,eigenvalue,relative_residual";
-  for (const char* d : kDirections) out << ",effective_mass_" << d;
+  for (int d = 0; d < 6; ++d) out << ",effective_mass_" << direction_name(d);
   out << '\n';
   const auto& r = run.result;
   for (Index i = 0; i < r.eigenvalues.size(); ++i) {
@@ -297,124 +296,6 @@ void write_static_vtu(const std::filesystem::path& path, const fem::Model& model
 
 }  // namespace
 
-json design_result_json(const OptimiseMethodRun& r, const OptimiseRun& run) {
-  const absorber::DesignResult& d = r.result;
-  json history = json::array();
-  for (const auto& h : d.history) {
-    history.push_back({{"iteration", h.iteration},
-                       {"objective", h.objective},
-                       {"constraint_violation", h.constraint_violation}});
-  }
-  json design = json::object(), constraints = json::object();
-  for (std::size_t i = 0; i < run.variables.size(); ++i) {
-    design[run.variables[i]] = d.design(static_cast<Index>(i));
-  }
-  for (std::size_t i = 0; i < run.constraint_names.size() && i < std::size_t(d.constraints.size()); ++i) {
-    constraints[run.constraint_names[i]] = d.constraints(static_cast<Index>(i));
-  }
-  return {{"method", r.method},
-          {"status", absorber::to_string(d.status)},
-          {"message", d.message},
-          {"iterations", d.iterations},
-          {"objective", d.objective},
-          {"objective_evaluations", d.n_objective_evaluations},
-          {"gradient_evaluations", d.n_gradient_evaluations},
-          {"seconds", d.wall_seconds},
-          {"design", design},
-          {"constraints", constraints},
-          {"active_constraints", d.active_constraints},
-          {"active_bounds", d.active_bounds},
-          {"history", history}};
-}
-
-json optimise_json(const OptimiseRun& run) {
-  json methods = json::array();
-  for (const auto& r : run.runs) methods.push_back(design_result_json(r, run));
-  json start = json::object();
-  for (std::size_t i = 0; i < run.variables.size(); ++i) {
-    start[run.variables[i]] = run.start(static_cast<Index>(i));
-  }
-  json channels = json::array();
-  for (const auto& ch : run.channels) {
-    channels.push_back({{"point", ch.point},
-                        {"direction", kDirections[ch.direction]},
-                        {"before", ch.before},
-                        {"start", ch.start},
-                        {"after", ch.after},
-                        {"before_rms", ch.before_rms},
-                        {"after_rms", ch.after_rms},
-                        {"reduction_percent", ch.reduction_percent}});
-  }
-  json table = json::array();
-  for (const auto& t : run.table) {
-    table.push_back({{"absorber", t.absorber},
-                     {"direction", t.direction},
-                     {"mass", t.mass},
-                     {"k", t.k},
-                     {"c", t.c},
-                     {"frequency_hz", t.f_hz},
-                     {"damping_ratio", t.zeta},
-                     {"b", t.b},
-                     {"d", t.d},
-                     {"length_formula", t.length_formula},
-                     {"length_fe", t.length_fe},
-                     {"tuning_error_percent", t.tuning_error_percent},
-                     {"relative_amplitude", t.relative_amplitude},
-                     {"root_stress", t.root_stress}});
-  }
-  json out = {{"type", "optimise"},
-          {"objective", run.objective},
-          {"frequencies_hz", run.frequencies_hz},
-          {"variables", run.variables},
-          {"units", run.units},
-          {"start", start},
-          {"constraint_names", run.constraint_names},
-          {"objective_before", run.objective_before},
-          {"objective_start", run.objective_start},
-          {"objective_after", run.objective_after},
-          {"methods", methods},
-          {"outputs", channels},
-          {"design_table", table},
-          {"added_mass", run.added_mass},
-          {"seconds", run.seconds}};
-  add_optimise_variants_json(run, out);
-  return out;
-}
-
-json bars_json(const std::vector<BarReport>& bars) {
-  json out = json::object();
-  for (const BarReport& b : bars) {
-    json j = {{"length", b.spec.length},
-              {"bar_mass", b.estimates.bar_mass},
-              {"tip_mass", b.estimates.tip_mass},
-              {"k_y", b.estimates.k_y},
-              {"k_z", b.estimates.k_z},
-              {"formula_hz_y", b.estimates.formula_hz_y},
-              {"formula_hz_z", b.estimates.formula_hz_z},
-              {"rayleigh_hz_y", b.estimates.rayleigh_hz_y},
-              {"rayleigh_hz_z", b.estimates.rayleigh_hz_z},
-              {"fe_hz_y", b.fe.bending_y},
-              {"fe_hz_z", b.fe.bending_z},
-              {"fe_torsion_hz", b.fe.torsion},
-              {"fe_axial_hz", b.fe.axial}};
-    if (b.tuning) {
-      j["tuning"] = {{"target_hz", b.tuning->target_hz},
-                     {"plane", b.tuning->plane == 1 ? "y" : "z"},
-                     {"length_formula", b.tuning->length_formula},
-                     {"length_fe", b.tuning->length_fe},
-                     {"tuning_error_percent", b.tuning->tuning_error_percent},
-                     {"length_error_percent", b.tuning->length_error_percent}};
-    }
-    if (b.operating_amplitude > 0) {
-      j["operating_amplitude"] = b.operating_amplitude;
-      j["root_stress_y"] = b.root_stress_y;
-      j["root_stress_z"] = b.root_stress_z;
-    }
-    out[b.name] = j;
-  }
-  return out;
-}
-
 std::string modes_csv_name(const std::string& analysis_name) {
   return analysis_name == "modal" ? "modes.csv" : analysis_name + "_modes.csv";
 }
@@ -479,13 +360,9 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     list.push_back({{"name", run.name}, {"type", "static"}});
   }
   detail::write_measure_results(r, out, j, list, names);
-  for (const OptimiseRun& run : r.optimise) {
-    j[run.name] = optimise_json(run);
-    list.push_back({{"name", run.name}, {"type", "optimise"}});
-  }
+  detail::write_optimise_results(r, j, list);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
-  if (!r.bars.empty()) j["bar_absorbers"] = bars_json(r.bars);
   j["analyses"] = list;
   {
     std::ofstream f(out.path("results.json"));

@@ -15,12 +15,6 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
                                                  const System& s, const RunResults& r,
                                                  const std::filesystem::path& dir);
 
-/// Writes each simulated record as its measurement's CSV: to the measurement's file, or with
-/// that file name into `dir` when dir is not empty. All records are written to temporary
-/// files first and renamed at the end. Returns the paths written.
-std::vector<std::filesystem::path> write_records(const std::vector<SimulateRun>& runs,
-                                                 const std::filesystem::path& dir);
-
 /// Output file stem of an analysis ("modal" → "modes.csv"; others "<name>_modes.csv").
 std::string modes_csv_name(const std::string& analysis_name);
 

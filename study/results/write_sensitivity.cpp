@@ -1,14 +1,15 @@
 /// \file results.json entries and CSV files of sensitivity analyses (docs/results.md).
+#include "study/results/write_sensitivity.h"
+
 #include <fstream>
 
-#include "study/analyses/run_sensitivity.h"
+#include "study/analyses/run_harmonic.h"
 
 namespace tmdfe::study::detail {
 
 namespace {
 
 using nlohmann::json;
-const char* kDirections[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 json rows_json(const Matrix& a) {
   json out = json::array();
@@ -43,11 +44,12 @@ json sensitivity_json(const SensitivityRun& r) {
   }
   json modes = json::array();
   for (Index i = 0; i < r.frequencies_hz.size(); ++i) {
-    modes.push_back({{"index", i + 1},
-                     {"frequency_hz", r.frequencies_hz(i)},
-                     {"dominant_direction", kDirections[r.dominant[static_cast<std::size_t>(i)]]},
-                     {"dominant_effective_mass_fraction", fraction(r, i)},
-                     {"cluster", cluster_of(r, static_cast<int>(i))}});
+    modes.push_back(
+        {{"index", i + 1},
+         {"frequency_hz", r.frequencies_hz(i)},
+         {"dominant_direction", direction_name(r.dominant[static_cast<std::size_t>(i)])},
+         {"dominant_effective_mass_fraction", fraction(r, i)},
+         {"cluster", cluster_of(r, static_cast<int>(i))}});
   }
   json clusters = json::array();
   for (const auto& cl : r.clusters) {
@@ -78,7 +80,7 @@ void write_csv(const std::string& path, const SensitivityRun& r) {
   out << '\n';
   for (Index i = 0; i < r.frequencies_hz.size(); ++i) {
     out << i + 1 << ',' << r.frequencies_hz(i) << ','
-        << kDirections[r.dominant[static_cast<std::size_t>(i)]] << ',' << fraction(r, i) << ','
+        << direction_name(r.dominant[static_cast<std::size_t>(i)]) << ',' << fraction(r, i) << ','
         << cluster_of(r, static_cast<int>(i));
     for (Index j = 0; j < r.normalised.cols(); ++j) out << ',' << r.normalised(i, j);
     for (Index j = 0; j < r.raw.cols(); ++j) out << ',' << r.raw(i, j);

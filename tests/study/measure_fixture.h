@@ -12,6 +12,7 @@
 #include "study/build/build_model.h"
 #include "study/case/case.h"
 #include "study/analyses/run_case.h"
+#include "study/results/write_records.h"
 #include "study/results/write_results.h"
 
 namespace tmdfe::study::test {
