@@ -153,13 +153,13 @@ struct CholmodSolver::Impl {
     TMDFE_ASSERT(!factor->is_ll && !factor->is_super);
     const auto* lp = static_cast<const Index*>(factor->p);
     const auto* li = static_cast<const Index*>(factor->i);
-    const auto* lnz = static_cast<const Index*>(factor->nz);
+    const auto* col_nz = static_cast<const Index*>(factor->nz);  // entries per column of L
     const auto* lx = static_cast<const double*>(factor->x);
     pivot_scale.assign(n, 0.0);
     for (size_t j = 0; j < n; ++j) pivot_scale[j] = std::abs(ax[diag_pos[original(j)]]);
     for (size_t k = 0; k < n; ++k) {
       const double dk = std::abs(lx[lp[k]]);
-      for (Index p = lp[k] + 1; p < lp[k] + lnz[k]; ++p) {
+      for (Index p = lp[k] + 1; p < lp[k] + col_nz[k]; ++p) {
         pivot_scale[li[p]] += lx[p] * lx[p] * dk;
         ++row_count[li[p]];
       }

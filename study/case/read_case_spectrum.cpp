@@ -29,7 +29,9 @@ constexpr const char* kHeaderRule =
     "My_re, My_im, Mz_re, Mz_im)";
 
 /// 'text' (built by append: g++ 12 warns falsely on "'" + std::string).
-std::string quoted(std::string_view text) { return std::string("'").append(text).append("'"); }
+std::string single_quoted(std::string_view text) {
+  return std::string("'").append(text).append("'");
+}
 
 /// Reports problems as "csv:line:col: column: what; file of <key> at <case position>".
 class SpectrumFile {
@@ -51,13 +53,13 @@ class SpectrumFile {
   void check_header(const std::vector<signal::CsvField>& cells, int line) const {
     if (cells.size() == 1 && cells[0].text.find_first_of(";\t") != std::string_view::npos) {
       fail(line, 1, "header",
-           quoted(cells[0].text) + "; expected columns separated by commas, e.g. " +
+           single_quoted(cells[0].text) + "; expected columns separated by commas, e.g. " +
                "f_hz,Fx_re,Fx_im,Fy_re,Fy_im,Fz_re,Fz_im");
     }
     for (std::size_t i = 0; i < std::min(cells.size(), kAllColumns); ++i) {
       if (cells[i].text != kColumns[i]) {
         fail(line, cells[i].column, label(i),
-             quoted(cells[i].text) + "; expected the column name '" + kColumns[i] +
+             single_quoted(cells[i].text) + "; expected the column name '" + kColumns[i] +
                  "' (the first line names the columns)");
       }
     }
@@ -95,7 +97,7 @@ class SpectrumFile {
   double value(const signal::CsvField& cell, int line, std::size_t i) const {
     double v = 0;
     if (!parse_number(cell.text, v)) {
-      const std::string shown = cell.text.empty() ? "no value" : quoted(cell.text);
+      const std::string shown = cell.text.empty() ? "no value" : single_quoted(cell.text);
       const char* unit = i == 0 ? "Hz" : i < kForceColumns ? "N" : "N*m";
       fail(line, cell.column, label(i), shown + "; expected a number (" + unit + ")");
     }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/format.h"
+#include "study/analyses/run_harmonic.h"
 
 namespace tmdfe::study::detail {
 

@@ -16,8 +16,11 @@ void print_sensitivity(const SensitivityRun& r) {
                 r.values(static_cast<Index>(j)), r.units[j].c_str());
   }
   std::printf("    mode  frequency_hz  dir  eff.mass ");
-  for (std::size_t j = 0; j < r.parameters.size(); ++j)
-    std::printf("  %8s", ("P" + std::to_string(j + 1)).c_str());
+  for (std::size_t j = 0; j < r.parameters.size(); ++j) {
+    char label[24];  // "P<j>"; "P" + std::to_string trips GCC 12 -Wrestrict
+    std::snprintf(label, sizeof label, "P%zu", j + 1);
+    std::printf("  %8s", label);
+  }
   std::printf("\n");
   for (Index i = 0; i < r.frequencies_hz.size(); ++i) {
     bool repeated = false;

@@ -4,4 +4,5 @@ tmdfe_add_test(signal_tests
   synthesis_test.cpp
   evaluation_test.cpp
   csv_reader_test.cpp
+  csv_table_test.cpp
   LIBS tmdfe::signal)
