@@ -6,5 +6,5 @@ tmdfe_library(tmdfe_study_results tmdfe::study_results study/results
           print_summary.cpp print_measure.cpp print_optimise.cpp print_sensitivity.cpp
           print_update.cpp
   PUBLIC tmdfe::study_analyses
-  PRIVATE tmdfe::meshgen tmdfe::signal nlohmann_json::nlohmann_json)
+  PRIVATE tmdfe::mesh tmdfe::signal nlohmann_json::nlohmann_json)
 target_compile_definitions(tmdfe_study_results PRIVATE TMDFE_VERSION="${PROJECT_VERSION}")

@@ -1,10 +1,11 @@
 /// \file results.json entries and CSV files of simulate, identify and evaluate analyses.
 #include "study/results/write_measure.h"
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <numbers>
 
-#include "signal/csv_reader.h"
 #include "signal/evaluation.h"
 #include "study/analyses/run_harmonic.h"
 #include "study/results/write_records.h"

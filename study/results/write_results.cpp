@@ -1,3 +1,5 @@
+/// \file results.json with the model and the modal, harmonic and static entries and files
+/// here; the other analyses' entries come from write_<kind>.cpp.
 #include "study/results/write_results.h"
 
 #include <cstdio>
