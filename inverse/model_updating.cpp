@@ -3,11 +3,11 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "optimise/ipopt_adapter.h"
 #include "solver/modal_sensitivity.h"
 
@@ -15,11 +15,7 @@ namespace tmdfe::inverse {
 
 namespace {
 
-std::string num(double v, const char* format = "%.6g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+std::string num(double v, const char* format = "%.6g") { return format_number(v, format); }
 
 /// A trial point whose modes cannot be tracked: the optimiser is told the evaluation failed
 /// and cuts its step back.
