@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "common/format.h"
 #include "signal/csv_reader.h"
 #include "study/analyses/run_measure.h"
 
@@ -13,11 +14,7 @@ namespace tmdfe::study {
 namespace {
 
 /// "%.6g", the number format of read_case's messages.
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmt(double v) { return format_number(v, 6); }
 
 signal::TimeHistory read_record(const std::string& name, const MeasurementDef& d) {
   signal::CsvReadOptions opt;
