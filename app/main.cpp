@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
     return run_guarded([&] {
       const study::Case c = study::read_case(check_path);
       const study::BuiltModel m = study::build_model(c);
+      study::load_measurements(c);
       const study::System s = study::build_system(c, m);
       study::check_parameters(c, m);
       study::print_check_summary(check_path, c, m, s);
@@ -101,8 +102,9 @@ int main(int argc, char** argv) {
     study::Log log;
     if (!quiet) log = log_line;
     const study::BuiltModel m = study::build_model(c);
+    const study::MeasurementRecords records = study::load_measurements(c);
     const study::System s = study::build_system(c, m);
-    const study::RunResults r = study::run_analyses(c, m, s, log);
+    const study::RunResults r = study::run_analyses(c, records, m, s, log);
     const auto files = study::write_results(c, m, s, r, out_dir);
     study::print_summary(c, m, s, r);
     study::print_files_written(
