@@ -30,14 +30,6 @@ std::string member_label(const MemberDef& m, std::size_t i) {
   return m.name.empty() ? "members[" + std::to_string(i) + "]" : m.name;
 }
 
-/// The section z direction of member m from xa to xb: as given, else global Z (global X for a
-/// member along Z).
-Vec3 member_up(const MemberDef& m, const Vec3& xa, const Vec3& xb) {
-  if (m.up_given) return m.up;
-  const Vec3 e = (xb - xa).normalized();
-  return Vec3::UnitZ().cross(e).norm() < kParallelSine ? Vec3::UnitX() : Vec3::UnitZ();
-}
-
 }  // namespace
 
 Index resolve_node(const BuiltModel& m, const PointRef& ref) {
@@ -80,7 +72,7 @@ BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
     const fem::SectionProperties sec = section_properties(c.sections.at(m.section), mat.nu);
     const Index a = resolve_node(out, m.from), b = resolve_node(out, m.to);
     const Vec3 xa = mesh.x(a), xb = mesh.x(b);
-    const Vec3 up = member_up(m, xa, xb);
+    const Vec3 up = m.up_given ? m.up : default_member_up(xb - xa);
     const std::string label = member_label(m, i);
     const Index first = static_cast<Index>(model.beams.size());
     Index prev = a;

@@ -25,6 +25,13 @@ struct PendingChecks;
 /// |sin| of the angle below which an up direction counts as parallel to a line.
 inline constexpr double kParallelSine = 1e-6;
 
+/// The section z direction of a member along `axis` without a given up: global Z, or global X
+/// for a member along Z.
+inline Vec3 default_member_up(const Vec3& axis) {
+  return Vec3::UnitZ().cross(axis.normalized()).norm() < kParallelSine ? Vec3::UnitX()
+                                                                        : Vec3::UnitZ();
+}
+
 struct MaterialDef {
   SourceLocation where;
   double E = 0, nu = 0, rho = 0;
@@ -80,8 +87,9 @@ struct MemberDef {
   PointRef from, to;
   std::string section, material;
   int elements = 1;                    ///< subdivision, ≥ 1
-  /// Section z (height) direction when up_given (not parallel to the member); otherwise
-  /// build_model takes global Z, or global X for a member along Z.
+  /// Section z (height) direction: as given (up_given; not parallel to the member), else
+  /// default_member_up, which read_case fills in when both ends' positions are known and
+  /// build_model applies to the positions it builds (ends inside platforms and meshes).
   Vec3 up = Vec3(0, 0, 1);
   bool up_given = false;
   std::optional<RayleighDef> rayleigh;  ///< per-member Rayleigh damping (adds to the global one)

@@ -58,21 +58,17 @@ void check_group(const MeshGroupCheck& check, const MeshDef& d, const mesh::Gmsh
   }
 }
 
-/// The names a meshed platform defines: a node per requested point (at its deck node), a
-/// node set per other set of the generated mesh.
-std::vector<std::pair<std::string, NameInfo>> platform_names(const std::string& name,
-                                                             const PlatformDef& d,
-                                                             const mesh::Platform& p) {
-  std::set<std::string> points;
-  for (const auto& pt : d.params.points) points.insert(pt.name);
-  std::vector<std::pair<std::string, NameInfo>> out;
-  for (const auto& [set, nodes] : p.mesh.sets()) {
-    const bool point = points.count(set) > 0;
-    const Vec3 x = point ? Vec3(d.origin + p.mesh.x(nodes.front())) : d.origin;
-    out.push_back({name + "." + set, {point ? NameKind::node : NameKind::node_set, x, "", d.where,
-                                      "platforms." + name + "." + set}});
+/// The positions of a meshed platform's points (their deck nodes); its names were known to
+/// read_case from the parameters.
+void place_points(const std::string& name, const PlatformDef& d, const mesh::Platform& p,
+                  NameTable& names) {
+  const std::set<std::string> predicted = detail::platform_set_names(d.params);
+  TMDFE_ASSERT(predicted.size() == p.mesh.sets().size() &&
+               std::equal(predicted.begin(), predicted.end(), p.mesh.sets().begin(),
+                          [](const std::string& a, const auto& b) { return a == b.first; }));
+  for (const mesh::PlatformPoint& pt : d.params.points) {
+    names.place(name + "." + pt.name, d.origin + p.mesh.x(p.mesh.find_set(pt.name)->front()));
   }
-  return out;
 }
 
 /// The names a Gmsh mesh defines: a node per named node, a node set per other physical group.
@@ -91,9 +87,11 @@ std::vector<std::pair<std::string, NameInfo>> mesh_names(const std::string& name
 
 /// The length and up direction of a member that ends inside a platform or mesh.
 void check_member(const MemberCheck& check, const MemberDef& d, const NameTable& names) {
+  // An end in a platform or mesh the case no longer has stays unplaced.
+  if (!names.placed(d.from.name) || !names.placed(d.to.name)) return;
   const NameInfo* a = names.find(d.from.name);
   const NameInfo* b = names.find(d.to.name);
-  if (!a || !b) return;  // an end in a platform or mesh the case no longer has
+  if (!a || !b) return;
   detail::check_member_length(d, *a, *b, check.to_where, check.to_path);
   if (d.up_given) detail::check_member_up(d, *a, *b, check.up_where, check.up_path);
 }
@@ -106,7 +104,7 @@ void check_mesh_references(const Case& c, const CaseMeshes& meshes) {
   NameTable names = pending.names;
   for (const auto& [name, d] : c.platforms) {
     if (const auto it = meshes.platforms.find(name); it != meshes.platforms.end()) {
-      names.add_region_names(name, platform_names(name, d, *it->second));
+      place_points(name, d, *it->second, names);
     }
   }
   for (const MeshGroupCheck& check : pending.groups) {

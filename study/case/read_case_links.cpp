@@ -146,7 +146,7 @@ void read_members(const Field& f, CaseReader& r) {
       to.fail("'" + d.to.name + "' is also the member's 'from'; expected two different ends");
     }
     // An end inside a platform or mesh has no position before it is meshed.
-    const bool placed = a->kind != NameKind::unmeshed && b->kind != NameKind::unmeshed;
+    const bool placed = r.names.placed(d.from.name) && r.names.placed(d.to.name);
     MemberCheck check;
     check.member = r.c.members.size();
     check.after_refs = r.names.deferred().size();
@@ -166,6 +166,7 @@ void read_members(const Field& f, CaseReader& r) {
       check.up_path = uf->path();
       if (placed) check_member_up(d, *a, *b, check.up_where, check.up_path);
     }
+    if (!d.up_given && placed) d.up = default_member_up(b->x - a->x);
     if (auto rf = m.find("rayleigh")) d.rayleigh = read_rayleigh(*rf);
     if (!placed) r.member_checks.push_back(check);
     r.c.members.push_back(d);

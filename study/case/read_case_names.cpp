@@ -71,6 +71,22 @@ void NameTable::add_body_point(const std::string& body, const std::string& point
   order_.push_back(name);
 }
 
+void NameTable::add_unplaced(const std::string& name, const NameInfo& info) {
+  add(name, info);
+  unplaced_.insert(name);
+}
+
+void NameTable::place(const std::string& name, const Vec3& x) {
+  TMDFE_ASSERT(unplaced_.erase(name) == 1);
+  table_.at(name).x = x;
+}
+
+bool NameTable::placed(const std::string& name) const {
+  const std::size_t dot = name.find('.');
+  return !unplaced_.count(name) &&
+         !(dot != std::string::npos && unmeshed_.count(name.substr(0, dot)));
+}
+
 void NameTable::add_unmeshed_region(const std::string& name, const NameInfo& info) {
   add(name, info);
   unmeshed_.insert(name);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file The names a case defines (nodes, bodies, body points, node sets) and the checked
 /// resolution of a point reference ("A", "pump", "pump.m1", a set name, "ground").
-/// The names inside platforms and meshes ("deck.m1", "plate.root") exist only once they are
-/// meshed (study/build): references into them are kept and resolved then.
+/// A platform's names ("deck.m1", "deck.root") follow from its parameters, but its points'
+/// positions only from its mesh; a Gmsh mesh's names ("plate.root") exist only once its file
+/// is read. Both are completed when the model is built (check_mesh_references).
 #include <map>
 #include <set>
 #include <string>
@@ -15,7 +16,7 @@
 namespace tmdfe::study::detail {
 
 /// region: a platform or a Gmsh mesh (a group of shells, for pressure loads); unmeshed: a
-/// name inside a region not meshed yet (node or node set, position unknown).
+/// name inside a mesh not read yet (node or node set, position unknown).
 enum class NameKind { node, body, body_point, node_set, region, unmeshed };
 
 struct NameInfo {
@@ -45,7 +46,13 @@ class NameTable {
   /// Registers "body.point" (unique by construction: a point name has no '.').
   void add_body_point(const std::string& body, const std::string& point, const Vec3& x,
                       const SourceLocation& where, const std::string& path);
-  /// Registers a platform or mesh whose own names are not known until it is meshed.
+  /// Registers a name whose position is known only once its platform is meshed.
+  void add_unplaced(const std::string& name, const NameInfo& info);
+  /// The position of a name registered by add_unplaced.
+  void place(const std::string& name, const Vec3& x);
+  /// Whether the position of a resolved name is known.
+  bool placed(const std::string& name) const;
+  /// Registers a mesh whose own names are not known until its file is read.
   void add_unmeshed_region(const std::string& name, const NameInfo& info);
   /// The names of a region once meshed, listed right after the region (definition order).
   void add_region_names(const std::string& region,
@@ -72,6 +79,7 @@ class NameTable {
                                 RefUse use) const;
   std::map<std::string, NameInfo> table_;
   std::vector<std::string> order_;  ///< definition order, for messages
+  std::set<std::string> unplaced_;  ///< names whose position is not known yet
   std::set<std::string> unmeshed_;  ///< regions whose names are not known yet
   /// Filled by the (logically const) resolve: a note for later, not part of the names.
   mutable std::vector<RegionReference> deferred_;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,10 @@ void read_sensitivity(const MapField& m, SensitivityAnalysisDef& d, const CaseRe
 /// `type: update` (read_case_update.cpp) {modes, parameters (bounds required), targets,
 /// tolerance_percent, max_iterations, min_mac}.
 void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r);
+
+/// The node sets mesh::make_platform makes (mesh/platform.h: root, deck, one per beam, brace
+/// and point, brace_feet with braces), ordered as mesh::Mesh::sets().
+std::set<std::string> platform_set_names(const mesh::PlatformParams& p);
 
 /// {alpha: 1/s, beta: s}, both >= 0 and optional (default 0).
 RayleighDef read_rayleigh(const Field& f);
