@@ -2,8 +2,8 @@
 
 namespace tmdfe::fem {
 
-MassProperties mass_properties(const Model& model, const GlobalMatrices& g,
-                               const Constraints& con, const SparseMatrix& M_r) {
+MassProperties mass_properties(const Model& model, const GlobalMatrices& g, const Constraints& con,
+                               const SparseMatrix& M_r) {
   MassProperties p;
   const Matrix R0 = rigid_body_modes(model.mesh, Vec3::Zero());
   const Mat6 m0 = R0.transpose() * (g.M * R0);

@@ -27,8 +27,8 @@ struct System {
 };
 
 /// Mass properties from the full matrices and the reduced mass matrix M_r.
-MassProperties mass_properties(const Model& model, const GlobalMatrices& g,
-                               const Constraints& con, const SparseMatrix& M_r);
+MassProperties mass_properties(const Model& model, const GlobalMatrices& g, const Constraints& con,
+                               const SparseMatrix& M_r);
 
 /// Assembles `model` and reduces it under `constraints`, with global Rayleigh damping
 /// C += α M + β K on the reduced matrices (α in 1/s, β in s; both 0: none).

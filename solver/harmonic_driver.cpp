@@ -56,7 +56,8 @@ HarmonicStatus HarmonicDriver::choose_method(const Matrix& load_shapes,
   if (modal_wanted_) {
     ModalHarmonicOptions opt;
     if (options_.modal_damping > 0) {
-      opt.modal_damping_ratios = Vector::Constant(modes_.eigenvalues.size(), options_.modal_damping);
+      opt.modal_damping_ratios =
+          Vector::Constant(modes_.eigenvalues.size(), options_.modal_damping);
     }
     opt.load_shapes = load_shapes;
     modal_ = std::make_unique<ModalHarmonicSolver>(sys_, modes_.modes, modes_.eigenvalues, opt);
@@ -105,10 +106,9 @@ HarmonicStatus HarmonicDriver::choose_method(const Matrix& load_shapes,
   return HarmonicStatus::success;
 }
 
-HarmonicStatus HarmonicDriver::sweep(const std::vector<double>& frequencies_hz,
-                                     const SparseMatrix& S, const HarmonicLoadFunction& F,
-                                     ComplexMatrix& Y,
-                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+HarmonicStatus HarmonicDriver::sweep(
+    const std::vector<double>& frequencies_hz, const SparseMatrix& S, const HarmonicLoadFunction& F,
+    ComplexMatrix& Y, const std::function<void(std::size_t, std::size_t)>& progress) {
   const bool modal = method_ == "modal";
   const std::size_t nf = frequencies_hz.size();
   Y.resize(S.rows(), static_cast<Index>(nf));

@@ -38,8 +38,9 @@ void check_identify(const IdentifyAnalysisDef& d, const std::string& key,
   const std::string at = d.band_where.str() + ": " + key + ".band_hz: ";
   const double df = rec.sample_rate / static_cast<double>(rec.samples.rows());
   if (!(d.f_max_hz < rec.sample_rate / 2)) {
-    throw InputError(at + "top " + fmt(d.f_max_hz) + " Hz; expected below half the sample rate of '" +
-                     d.measurement + "', " + fmt(rec.sample_rate / 2) + " Hz");
+    throw InputError(at + "top " + fmt(d.f_max_hz) +
+                     " Hz; expected below half the sample rate of '" + d.measurement + "', " +
+                     fmt(rec.sample_rate / 2) + " Hz");
   }
   if (std::floor(d.f_max_hz / df) < std::ceil(d.f_min_hz / df) || d.f_max_hz < df) {
     throw InputError(at + "[" + fmt(d.f_min_hz) + ", " + fmt(d.f_max_hz) +
@@ -86,7 +87,8 @@ MeasurementRecords load_measurements(const Case& c) {
     }
   }
   MeasurementRecords out;
-  for (const std::string& name : needed) out.emplace(name, read_record(name, c.measurements.at(name)));
+  for (const std::string& name : needed)
+    out.emplace(name, read_record(name, c.measurements.at(name)));
   for (std::size_t i = 0; i < c.analyses.size(); ++i) {
     const AnalysisDef& a = c.analyses[i];
     const std::string key = "analyses[" + std::to_string(i) + "]";

@@ -59,8 +59,7 @@ double band_rms(const std::vector<double>& f, const std::vector<Complex>& x, dou
 /// Load shapes for modal truncation augmentation (Dickens et al. 1997): unit loads on every
 /// DOF of the loaded points and of the discrete dashpots' nodes, in reduced coordinates, so
 /// the static response to the loads and to the dashpot forces lies in the modal basis.
-Matrix augmentation_shapes(const fem::HarmonicLoads& loads, const BuiltModel& m,
-                           const System& s) {
+Matrix augmentation_shapes(const fem::HarmonicLoads& loads, const BuiltModel& m, const System& s) {
   std::vector<Index> nodes = loads.point_nodes();
   for (const fem::Spring& sp : m.model.springs) {
     if (sp.c.isZero() && sp.loss_factor == 0) continue;
@@ -177,7 +176,8 @@ void summarise(HarmonicRun& run, const solver::ComplexMatrix& Y, const HarmonicA
       }
     }
     if (h.rms_band_hz) {
-      ch.rms_band = band_rms(run.frequencies_hz, ch.values, (*h.rms_band_hz)[0], (*h.rms_band_hz)[1]);
+      ch.rms_band =
+          band_rms(run.frequencies_hz, ch.values, (*h.rms_band_hz)[0], (*h.rms_band_hz)[1]);
     }
   }
 }

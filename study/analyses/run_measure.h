@@ -71,8 +71,8 @@ using MeasurementRecords = std::map<std::string, signal::TimeHistory>;
 /// half the sample rate, segment length within the record, ...). Throws InputError at the
 /// CSV's file:line:col or the case position. Here, not in study/case (reading keeps to what
 /// the case file says) nor study/build (no model depends on a measurement): the records are
-/// inputs of these analyses only. Called right after read_case (`tmdfe check` and `run`), so
-/// a bad record stops the run before any model is built or solved.
+/// inputs of these analyses only. `tmdfe check` and `run` call it once the model is built,
+/// before it is assembled, so a bad record stops the run before any solve.
 MeasurementRecords load_measurements(const Case& c);
 
 /// The record of measurement `name` (InternalError if it was not loaded).

@@ -83,8 +83,8 @@ BuiltModel build_model(const Case& c, const std::vector<std::string>& skip) {
         next = add_node(xa + s * (xb - xa), label + "/" + std::to_string(k), m.where,
                         "members[" + std::to_string(i) + "]");
       }
-      model.beams.push_back({prev, next, up, sec, mat, static_cast<Index>(i),
-                             mdef.loss_factor, ray.alpha, ray.beta});
+      model.beams.push_back(
+          {prev, next, up, sec, mat, static_cast<Index>(i), mdef.loss_factor, ray.alpha, ray.beta});
       prev = next;
     }
     out.member_elements.emplace_back(first, static_cast<Index>(model.beams.size()));

@@ -82,7 +82,8 @@ fem::HarmonicLoads resolve_loads(const Case& c, const std::vector<std::string>& 
                                  const BuiltModel& m);
 
 namespace detail {
-/// Fills the model from `platforms` and `meshes` as meshed in out.meshes (build_model_shells.cpp).
+/// Fills the model from `platforms` and `meshes`, as meshed in out.meshes
+/// (build_model_shells.cpp).
 void add_platforms_and_meshes(const Case& c, BuiltModel& out);
 /// Names the nodes of `nodes: NAME: {nearest: ...}` (aliases of existing nodes).
 void add_nearest_nodes(const Case& c, BuiltModel& out);

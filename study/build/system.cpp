@@ -20,8 +20,8 @@ namespace tmdfe::study {
 
 System build_system(const Case& c, const BuiltModel& m) {
   const auto t0 = std::chrono::steady_clock::now();
-  System s = fem::reduced_system(m.model, fem::Constraints(m.model), c.rayleigh.alpha,
-                                 c.rayleigh.beta);
+  System s =
+      fem::reduced_system(m.model, fem::Constraints(m.model), c.rayleigh.alpha, c.rayleigh.beta);
   if (s.K.rows() == 0) {
     throw InputError(SourceLocation{c.file}, "model", "no free degrees of freedom are left");
   }

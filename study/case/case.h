@@ -29,7 +29,7 @@ inline constexpr double kParallelSine = 1e-6;
 /// for a member along Z.
 inline Vec3 default_member_up(const Vec3& axis) {
   return Vec3::UnitZ().cross(axis.normalized()).norm() < kParallelSine ? Vec3::UnitX()
-                                                                        : Vec3::UnitZ();
+                                                                       : Vec3::UnitZ();
 }
 
 struct MaterialDef {
@@ -88,8 +88,8 @@ struct MemberDef {
   std::string section, material;
   int elements = 1;                    ///< subdivision, ≥ 1
   /// Section z (height) direction: as given (up_given; not parallel to the member), else
-  /// default_member_up, which read_case fills in when both ends' positions are known and
-  /// build_model applies to the positions it builds (ends inside platforms and meshes).
+  /// default_member_up of the member's axis, which build_model applies and read_case fills in
+  /// here when it knows both ends' positions (not for platform points and mesh nodes).
   Vec3 up = Vec3(0, 0, 1);
   bool up_given = false;
   std::optional<RayleighDef> rayleigh;  ///< per-member Rayleigh damping (adds to the global one)
@@ -136,7 +136,7 @@ struct PlatformDef {
 struct MeshDef {
   SourceLocation where;
   std::string file;  ///< path as resolved (relative to the case file's folder)
-  std::string file_as_given;
+  std::string file_as_given;  ///< as written in the case (for messages)
   struct Shells {
     SourceLocation where;
     std::string group, section;  ///< physical surface group, shell section

@@ -72,15 +72,15 @@ void place_points(const std::string& name, const PlatformDef& d, const mesh::Pla
 }
 
 /// The names a Gmsh mesh defines: a node per named node, a node set per other physical group.
-std::vector<std::pair<std::string, NameInfo>> mesh_names(const std::string& name,
-                                                         const MeshDef& d,
+std::vector<std::pair<std::string, NameInfo>> mesh_names(const std::string& name, const MeshDef& d,
                                                          const mesh::GmshMesh& g) {
   std::vector<std::pair<std::string, NameInfo>> out;
   for (const auto& [set, nodes] : g.mesh.sets()) {
     const auto named = g.mesh.find(set);
     const Vec3 x = named ? g.mesh.x(*named) : Vec3::Zero();
-    out.push_back({name + "." + set, {named ? NameKind::node : NameKind::node_set, x, "",
-                                      d.where, "meshes." + name + "." + set}});
+    out.push_back({name + "." + set,
+                   {named ? NameKind::node : NameKind::node_set, x, "", d.where,
+                    "meshes." + name + "." + set}});
   }
   return out;
 }

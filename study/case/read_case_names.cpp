@@ -120,8 +120,9 @@ const NameInfo* NameTable::resolve_point(const std::string& name, std::size_t do
                                          RefUse use) const {
   const std::string body = name.substr(0, dot), point = name.substr(dot + 1);
   if (point.find('.') != std::string::npos || body.empty() || point.empty()) {
-    fail_at(where, path, "'" + name + "'; expected a " + expected_kinds(use) +
-            " name (a body point is written body.point)");
+    fail_at(where, path,
+            "'" + name + "'; expected a " + expected_kinds(use) +
+                " name (a body point is written body.point)");
   }
   const NameInfo* b = find(body);
   if (b && b->kind == NameKind::region) {
@@ -131,23 +132,26 @@ const NameInfo* NameTable::resolve_point(const std::string& name, std::size_t do
         names.push_back(n);
       }
     }
-    fail_at(where, path, "'" + name + "': " + kind_name(b->kind) + " '" + body + "' defines no node or set '" +
-            point + "'" + known_list(name, names, "its names", "it defines none"));
+    fail_at(where, path,
+            "'" + name + "': " + kind_name(b->kind) + " '" + body + "' defines no node or set '" +
+                point + "'" + known_list(name, names, "its names", "it defines none"));
   }
   if (!b || b->kind != NameKind::body) {
     const std::string what =
         b ? " is a " + kind_name(b->kind) + ", not a body" : " is not a known body";
-    fail_at(where, path, "'" + name + "': '" + body + "'" + what +
-            known_list(body, names_of({NameKind::body}), "known bodies",
-            "the case defines no bodies"));
+    fail_at(where, path,
+            "'" + name + "': '" + body + "'" + what +
+                known_list(body, names_of({NameKind::body}), "known bodies",
+                           "the case defines no bodies"));
   }
   if (const NameInfo* p = find(name)) return p;
   std::vector<std::string> points;
   for (const std::string& n : names_of({NameKind::body_point})) {
     if (table_.at(n).body == body) points.push_back(n.substr(dot + 1));
   }
-  fail_at(where, path, "'" + name + "': body '" + body + "' has no point '" + point + "'" +
-          known_list(point, points, "its points", "it defines no points"));
+  fail_at(where, path,
+          "'" + name + "': body '" + body + "' has no point '" + point + "'" +
+              known_list(point, points, "its points", "it defines no points"));
 }
 
 const NameInfo* NameTable::resolve(const Field& f, RefUse use, PointRef& ref, bool* ground) const {
@@ -166,8 +170,9 @@ const NameInfo* NameTable::resolve(const std::string& name, const SourceLocation
       *ground = true;
       return nullptr;
     }
-    fail_at(where, path, "'ground' is only allowed in mounts.between (a mount to ground); expected a " +
-            expected_kinds(use));
+    fail_at(where, path,
+            "'ground' is only allowed in mounts.between (a mount to ground); expected a " +
+                expected_kinds(use));
   }
   if (const std::size_t dot = name.find('.');
       dot != std::string::npos && unmeshed_.count(name.substr(0, dot))) {
@@ -183,13 +188,15 @@ const NameInfo* NameTable::resolve(const std::string& name, const SourceLocation
     if (whole && (whole->kind == NameKind::region || whole->kind == NameKind::node_set)) {
       return whole;
     }
-    fail_at(where, path, "'" + name + "' is not a known " + expected_kinds(use) +
-            known_list(name, names_of({NameKind::region, NameKind::node_set}), "known",
-            "the case defines none"));
+    fail_at(where, path,
+            "'" + name + "' is not a known " + expected_kinds(use) +
+                known_list(name, names_of({NameKind::region, NameKind::node_set}), "known",
+                           "the case defines none"));
   }
   if (whole && whole->kind == NameKind::region) {
-    fail_at(where, path, "'" + name + "' is a platform or mesh; expected a " + expected_kinds(use) +
-            " (a platform's or mesh's points are written NAME.POINT)");
+    fail_at(where, path,
+            "'" + name + "' is a platform or mesh; expected a " + expected_kinds(use) +
+                " (a platform's or mesh's points are written NAME.POINT)");
   }
   const std::size_t dot = name.find('.');
   if (dot != std::string::npos && !(whole && whole->kind != NameKind::body_point)) {
@@ -198,17 +205,19 @@ const NameInfo* NameTable::resolve(const std::string& name, const SourceLocation
 
   const NameInfo* info = find(name);
   if (info && info->kind == NameKind::node_set && use != RefUse::support) {
-    fail_at(where, path, "'" + name + "' is a node set; expected a single " + expected_kinds(use) +
-            " here (node sets are allowed in supports[].nodes only)");
+    fail_at(where, path,
+            "'" + name + "' is a node set; expected a single " + expected_kinds(use) +
+                " here (node sets are allowed in supports[].nodes only)");
   }
   if (!info) {
     std::vector<std::string> candidates =
         use == RefUse::support
             ? names_of({NameKind::node, NameKind::body, NameKind::body_point, NameKind::node_set})
             : names_of({NameKind::node, NameKind::body, NameKind::body_point});
-    fail_at(where, path, "'" + name + "' is not a known " +
-            (use == RefUse::support ? expected_kinds(use) : "node, body or body point") +
-            known_list(name, candidates, "known", "the case defines none"));
+    fail_at(where, path,
+            "'" + name + "' is not a known " +
+                (use == RefUse::support ? expected_kinds(use) : "node, body or body point") +
+                known_list(name, candidates, "known", "the case defines none"));
   }
   return info;
 }

@@ -14,8 +14,8 @@ namespace tmdfe::study::detail {
 /// A member with an end inside a platform or mesh: its length and up direction are checked
 /// once the end's position is known.
 struct MemberCheck {
-  std::size_t member = 0;      ///< index in Case::members
-  std::size_t after_refs = 0;  ///< checked after this many NameTable::deferred() references
+  std::size_t member = 0;             ///< index in Case::members
+  std::size_t after_refs = 0;         ///< checked after this many NameTable::deferred() references
   SourceLocation to_where, up_where;  ///< of the `to` and (when given) `up` values
   std::string to_path, up_path;
 };

@@ -320,8 +320,7 @@ void read_platforms(const Field& f, CaseReader& r) {
     for (const std::string& set : platform_set_names(d.params)) {
       const std::string path = all.path_of(e.key) + "." + set;
       if (points.count(set)) {
-        r.names.add_unplaced(e.key + "." + set,
-                             {NameKind::node, d.origin, "", e.key_where, path});
+        r.names.add_unplaced(e.key + "." + set, {NameKind::node, d.origin, "", e.key_where, path});
       } else {
         r.names.add(e.key + "." + set, {NameKind::node_set, d.origin, "", e.key_where, path});
       }

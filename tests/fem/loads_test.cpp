@@ -1,10 +1,10 @@
 // fem::HarmonicLoads: each kind of load against its closed form at a few frequencies.
+#include "fem/loads.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "fem/loads.h"
 
 namespace tmdfe::fem {
 namespace {

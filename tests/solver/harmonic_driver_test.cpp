@@ -1,12 +1,13 @@
 /// solver::HarmonicDriver: the method choice (work estimate, modal-vs-direct check) and the
 /// sweep by the chosen method, against the direct solver on the two-plane beam.
+#include "solver/harmonic_driver.h"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <vector>
 
 #include "harmonic_test_models.h"
-#include "solver/harmonic_driver.h"
 
 namespace tmdfe::solver {
 namespace {
@@ -59,7 +60,8 @@ TEST(HarmonicDriver, AutomaticChoiceSolvesASmallModelDirectly) {
   const SparseMatrix S = outputs(model);
   ASSERT_EQ(driver.choose_method(Matrix(), f, S, loads(model)), HarmonicStatus::success);
   EXPECT_EQ(driver.method(), "direct");
-  EXPECT_EQ(driver.method_reason(), "automatic: direct (exact for any damping; model small enough)");
+  EXPECT_EQ(driver.method_reason(),
+            "automatic: direct (exact for any damping; model small enough)");
   EXPECT_EQ(driver.modal_check_error(), -1);
   ComplexMatrix Y;
   ASSERT_EQ(driver.sweep(f, S, loads(model), Y), HarmonicStatus::success);
