@@ -47,8 +47,10 @@ def run(binary, outdir):
     for case in shipped_cases():
         name = str(case.relative_to(ROOT / "cases")).replace("/", "__")[:-5]
         dest = outdir / name
-        r = subprocess.run([binary, "run", str(case), "-o", str(dest), "-q"],
-                           capture_output=True, text=True)
+        # the case path relative to the checkout (results.json records it as given)
+        r = subprocess.run([str(pathlib.Path(binary).resolve()), "run",
+                            str(case.relative_to(ROOT)), "-o", str(dest.resolve()), "-q"],
+                           capture_output=True, text=True, cwd=ROOT)
         (outdir / (name + ".stdout")).write_text(r.stdout)
         print(f"{name}: exit {r.returncode}")
         if r.returncode != 0:
