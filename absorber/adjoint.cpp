@@ -1,11 +1,21 @@
 #include "absorber/adjoint.h"
 
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <memory>
+#include <vector>
 #include <numbers>
 
 #include "common/error.h"
+
+// LAPACK (Fortran interface; no LAPACKE on this platform).
+extern "C" {
+void zgetrf_(const int* m, const int* n, std::complex<double>* a, const int* lda, int* ipiv,
+             int* info);
+void zgetrs_(const char* trans, const int* n, const int* nrhs, const std::complex<double>* a,
+             const int* lda, const int* ipiv, std::complex<double>* b, const int* ldb, int* info);
+}
 
 namespace tmdfe::absorber {
 
@@ -51,39 +61,80 @@ solver::DynamicSystem transposed(const solver::DynamicSystem& s) {
                        "the grid point");
 }
 
-/// Factorisation of D(ω) and solves with D and Dᵀ: dense LU or UMFPACK.
-class PointSolver {
+/// Dense LU of D(ω) by LAPACK (zgetrf/zgetrs of the system's BLAS, OpenBLAS on Debian):
+/// several times Eigen's own complex LU at the few hundred DOF of a reduced design model.
+class DenseLu {
  public:
-  PointSolver(const solver::DynamicSystem& sys, bool dense) : sys_(sys), dense_(dense) {
-    if (!dense_) {
-      sparse_ = std::make_unique<solver::DirectHarmonicSolver>(sys);
-      // Dᵀ = D unless G is present (skew: Gᵀ = −G); then a second factorisation of Dᵀ.
-      if (present(sys.G))
-        sparse_t_ = std::make_unique<solver::DirectHarmonicSolver>(transposed(sys));
-    }
+  explicit DenseLu(const solver::DynamicSystem& sys) : n_(static_cast<int>(sys.n_dofs())) {
+    const auto dense = [](const SparseMatrix& a) { return present(a) ? Matrix(a) : Matrix(); };
+    K_ = Matrix(sys.K);
+    M_ = Matrix(sys.M);
+    C_ = dense(sys.C);
+    Kh_ = dense(sys.Kh);
+    G_ = dense(sys.G);
+    piv_.resize(static_cast<std::size_t>(n_));
+  }
+  /// Factorises D = K + iK_h − ω²M + iω(C + ΩG); false when (numerically) singular.
+  bool factorise(double omega, double spin) {
+    lu_.resize(n_, n_);
+    Matrix im = Matrix::Zero(n_, n_);
+    if (Kh_.size()) im += Kh_;
+    if (C_.size()) im += omega * C_;
+    if (G_.size()) im += (omega * spin) * G_;
+    lu_.real() = K_ - (omega * omega) * M_;
+    lu_.imag() = im;
+    int info = 0;
+    zgetrf_(&n_, &n_, lu_.data(), &n_, piv_.data(), &info);
+    if (info != 0) return false;
+    // Pivot growth check in place of a condition estimate: the smallest |u_ii| against the
+    // largest (a singular D leaves a pivot at rounding level).
+    const Eigen::ArrayXd d = lu_.diagonal().cwiseAbs().array();
+    return d.minCoeff() > 1e2 * std::numeric_limits<double>::epsilon() * d.maxCoeff();
+  }
+  /// X = D⁻¹B ('N') or D⁻ᵀB ('T') for the last factorisation.
+  ComplexMatrix solve(const ComplexMatrix& b, char trans) {
+    ComplexMatrix x = b;
+    int nrhs = static_cast<int>(x.cols()), info = 0;
+    zgetrs_(&trans, &n_, &nrhs, lu_.data(), &n_, piv_.data(), x.data(), &n_, &info);
+    TMDFE_ASSERT(info == 0);
+    return x;
   }
 
+ private:
+  int n_;
+  Matrix K_, M_, C_, Kh_, G_;
+  ComplexMatrix lu_;
+  std::vector<int> piv_;
+};
+
+/// Factorisation of D(ω) and solves with D and Dᵀ: dense LU (LAPACK) or UMFPACK.
+class PointSolver {
+ public:
+  PointSolver(const solver::DynamicSystem& sys, bool dense) {
+    if (dense) {
+      dense_ = std::make_unique<DenseLu>(sys);
+      return;
+    }
+    sparse_ = std::make_unique<solver::DirectHarmonicSolver>(sys);
+    // Dᵀ = D unless G is present (skew: Gᵀ = −G); then a second factorisation of Dᵀ.
+    if (present(sys.G)) sparse_t_ = std::make_unique<solver::DirectHarmonicSolver>(transposed(sys));
+  }
   ComplexVector solve(double omega, double spin, const ComplexVector& f) {
+    omega_ = omega;
+    spin_ = spin;
     if (dense_) {
-      const ComplexMatrix d = solver::dynamic_stiffness(sys_, omega, spin).toDense();
-      lu_.compute(d);
-      if (!(lu_.rcond() > 1e2 * std::numeric_limits<double>::epsilon())) {
-        singular_at(omega, "dense LU");
-      }
-      return lu_.solve(f);
+      if (!dense_->factorise(omega, spin)) singular_at(omega, "dense LU");
+      return dense_->solve(f, 'N').col(0);
     }
     ComplexMatrix q;
     if (sparse_->solve(omega, spin, f, q) != solver::HarmonicStatus::success) {
       singular_at(omega, "UMFPACK");
     }
-    omega_ = omega;
-    spin_ = spin;
     return q.col(0);
   }
-
   /// Λ = D⁻ᵀ L for the D of the last solve().
   ComplexMatrix solve_transposed(const ComplexMatrix& l) {
-    if (dense_) return lu_.transpose().solve(l);
+    if (dense_) return dense_->solve(l, 'T');
     if (!sparse_t_) return sparse_->lu().solve(l);
     ComplexMatrix x;
     if (sparse_t_->solve(omega_, spin_, l, x) != solver::HarmonicStatus::success) {
@@ -93,9 +144,7 @@ class PointSolver {
   }
 
  private:
-  const solver::DynamicSystem& sys_;
-  bool dense_;
-  Eigen::PartialPivLU<ComplexMatrix> lu_;
+  std::unique_ptr<DenseLu> dense_;
   std::unique_ptr<solver::DirectHarmonicSolver> sparse_, sparse_t_;
   double omega_ = 0, spin_ = 0;
 };

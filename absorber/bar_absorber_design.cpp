@@ -150,6 +150,20 @@ void BarAbsorberDesign::scatter_bar(Index bar, const Values& v,
   add_block<12>({nd.tip, nd.root}, v.b.C_damper, t[kC]);
 }
 
+bool BarAbsorberDesign::assemble_varying(const Vector& p, solver::DynamicSystem& sys) const {
+  std::array<std::vector<Triplet>, 4> t;
+  for (Index j = 0; j < n_bars(); ++j) scatter_bar(j, values(spec_at(p, j)), t);
+  const Index n = model_.n_dofs();
+  SparseMatrix* out[4] = {&sys.K, &sys.M, &sys.C, &sys.Kh};
+  for (int w = 0; w < 4; ++w) {
+    SparseMatrix A(n, n);
+    A.setFromTriplets(t[w].begin(), t[w].end());
+    *out[w] = con_.reduce(A);
+  }
+  sys.G = SparseMatrix();
+  return true;
+}
+
 void BarAbsorberDesign::assemble(const Vector& p, solver::DynamicSystem& sys) const {
   // Tᵀ(A_base + A_bars)T = Tᵀ A_base T (once) + Tᵀ A_bars T; the sum keeps the union of both
   // structural patterns (explicit zeros included), so the pattern is the same for every p.

@@ -50,6 +50,8 @@ class BarAbsorberDesign : public DesignModel {
   Vector initial_parameters() const;
 
   void assemble(const Vector& p, solver::DynamicSystem& sys) const override;
+  /// The bars' reduced matrices alone (G empty): assemble() minus the base's.
+  bool assemble_varying(const Vector& p, solver::DynamicSystem& sys) const override;
   void derivative(const Vector& p, Index i, solver::DynamicSystem& d) const override;
 
   std::vector<ExplicitConstraint> explicit_constraints() const override;

@@ -48,6 +48,13 @@ class DesignModel {
 
   /// K, M, C, K_h at p (every call on the same sparsity pattern; C or K_h may be 0×0 = zero).
   virtual void assemble(const Vector& p, solver::DynamicSystem& sys) const = 0;
+  /// The part of the matrices that depends on p, A(p) − A_fixed with A_fixed the same for
+  /// every p (e.g. the bars alone, without the machine and platform they sit on), on the same
+  /// DOFs; false (sys untouched) when the model does not split its matrices. Lets a reduction
+  /// update only what changes.
+  virtual bool assemble_varying(const Vector& /*p*/, solver::DynamicSystem& /*sys*/) const {
+    return false;
+  }
   /// ∂K/∂pᵢ, ∂M/∂pᵢ, ∂C/∂pᵢ, ∂K_h/∂pᵢ at p, each n_dofs × n_dofs or 0×0 (= zero).
   virtual void derivative(const Vector& p, Index i, solver::DynamicSystem& d) const = 0;
 

@@ -101,21 +101,74 @@ Vector squared_amplitudes(const DesignModel& model, const Vector& p, const Respo
 DesignProblem::DesignProblem(const DesignModel& model, Objective objective,
                              std::vector<AmplitudeConstraint> constraints, const Vector& start,
                              LinearAlgebra algebra)
-    : model_(model),
-      objective_(std::move(objective)),
-      constraints_(std::move(constraints)),
-      algebra_(algebra) {
-  TMDFE_ASSERT(start.size() == model_.n_parameters());
-  if (objective_.kind != ObjectiveKind::h2) check_set(objective_.response, "objective.response");
+    : DesignProblem(std::vector<DesignScenario>{{"", &model, std::move(objective),
+                                                 std::move(constraints)}},
+                    start, algebra) {}
+
+DesignProblem::DesignProblem(std::vector<DesignScenario> scenarios, const Vector& start,
+                             LinearAlgebra algebra)
+    : scenarios_(std::move(scenarios)), algebra_(algebra) {
+  TMDFE_ASSERT(!scenarios_.empty() && scenarios_.front().model);
+  TMDFE_ASSERT(start.size() == model().n_parameters());
+  check_scenarios();
+  epigraph_ = kind() == ObjectiveKind::peak ||
+              (kind() == ObjectiveKind::rms && scenarios_.size() > 1);
   set_variables(start);
   set_constraint_layout();
   set_typical_magnitudes();
 }
 
+namespace {
+
+bool same_points(const std::vector<ResponsePoint>& a, const std::vector<ResponsePoint>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    if (a[j].omega != b[j].omega || a[j].spin != b[j].spin || a[j].force != b[j].force)
+      return false;
+  }
+  return true;
+}
+
+std::string scenario_prefix(const DesignScenario& s) { return s.name.empty() ? "" : s.name + ":"; }
+
+}  // namespace
+
+/// Every scenario poses the same objective kind on a model with the same parameters; the
+/// amplitude limits are positive.
+void DesignProblem::check_scenarios() {
+  for (const DesignScenario& sc : scenarios_) {
+    TMDFE_ASSERT(sc.model && sc.model->n_parameters() == model().n_parameters());
+    if (sc.objective.kind != kind())
+      throw InputError(SourceLocation{}, "scenarios", "scenarios with different objectives");
+    if (kind() != ObjectiveKind::h2) check_set(sc.objective.response, "objective.response");
+    std::vector<char> shares;
+    for (const AmplitudeConstraint& c : sc.constraints) {
+      check_set(c.set, "constraints." + c.name);
+      const std::size_t rows = c.set.points.size() * c.set.outputs.size();
+      if (c.limits.empty() ? !(c.limit > 0)
+                           : c.limits.size() != rows ||
+                                 std::any_of(c.limits.begin(), c.limits.end(),
+                                             [](double l) { return !(l > 0); })) {
+        throw InputError(SourceLocation{}, "constraints." + c.name + ".limit",
+                         std::to_string(c.limit) + "; expected a positive amplitude limit" +
+                             (c.limits.empty() ? "" : " per point and output"));
+      }
+      shares.push_back(kind() != ObjectiveKind::h2 &&
+                       same_points(c.set.points, sc.objective.response.points));
+    }
+    shares_points_.push_back(shares);
+  }
+  if (kind() == ObjectiveKind::h2 && scenarios_.size() > 1) {
+    throw InputError(SourceLocation{}, "scenarios",
+                     std::to_string(scenarios_.size()) +
+                         " scenarios with the h2 objective; expected rms or peak");
+  }
+}
+
 /// Bounds, typical magnitudes, names and the start of p from the model's parameters (the
 /// epigraph variable's slot is filled by set_typical_magnitudes).
 void DesignProblem::set_variables(const Vector& start) {
-  const auto& params = model_.parameters();
+  const auto& params = model().parameters();
   const Index nx = n_variables();
   x_lower_.resize(nx);
   x_upper_.resize(nx);
@@ -133,29 +186,33 @@ void DesignProblem::set_variables(const Vector& start) {
 
 /// Constraint rows in order (epigraph, amplitude, explicit), their names and bounds.
 void DesignProblem::set_constraint_layout() {
-  if (epigraph()) {
-    n_epigraph_ =
-        static_cast<Index>(objective_.response.points.size() * objective_.response.outputs.size());
-    for (const ResponsePoint& pt : objective_.response.points) {
-      for (const Output& o : objective_.response.outputs) {
-        g_names_.push_back("peak[" + o.name + "@" + hz_label(pt.omega) + " Hz]");
+  for (const DesignScenario& sc : scenarios_) {
+    if (!epigraph_) break;
+    const std::string pre = scenario_prefix(sc);
+    if (kind() == ObjectiveKind::rms) {
+      g_names_.push_back("rms[" + (sc.name.empty() ? std::string("all") : sc.name) + "]");
+      ++n_epigraph_;
+      continue;
+    }
+    for (const ResponsePoint& pt : sc.objective.response.points) {
+      for (const Output& o : sc.objective.response.outputs) {
+        g_names_.push_back("peak[" + pre + o.name + "@" + hz_label(pt.omega) + " Hz]");
+        ++n_epigraph_;
       }
     }
   }
-  for (const AmplitudeConstraint& c : constraints_) {
-    check_set(c.set, "constraints." + c.name);
-    if (!(c.limit > 0)) {
-      throw InputError(SourceLocation{}, "constraints." + c.name + ".limit",
-                       std::to_string(c.limit) + "; expected a positive amplitude limit");
-    }
-    for (const ResponsePoint& pt : c.set.points) {
-      for (const Output& o : c.set.outputs) {
-        g_names_.push_back(c.name + "[" + o.name + "@" + hz_label(pt.omega) + " Hz]");
-        ++n_amplitude_;
+  for (const DesignScenario& sc : scenarios_) {
+    const std::string pre = scenario_prefix(sc);
+    for (const AmplitudeConstraint& c : sc.constraints) {
+      for (const ResponsePoint& pt : c.set.points) {
+        for (const Output& o : c.set.outputs) {
+          g_names_.push_back(c.name + "[" + pre + o.name + "@" + hz_label(pt.omega) + " Hz]");
+          ++n_amplitude_;
+        }
       }
     }
   }
-  const std::vector<ExplicitConstraint> ex = model_.explicit_constraints();
+  const std::vector<ExplicitConstraint> ex = model().explicit_constraints();
   n_explicit_ = static_cast<Index>(ex.size());
   for (const ExplicitConstraint& e : ex) g_names_.push_back(e.name);
 
@@ -172,27 +229,27 @@ void DesignProblem::set_constraint_layout() {
   }
 }
 
-/// Typical magnitudes at the start (see x_typical()); the epigraph t starts at the start peak
-/// (feasible).
+/// Typical magnitudes at the start (see x_typical()); the epigraph t starts at the largest
+/// row (feasible).
 void DesignProblem::set_typical_magnitudes() {
   const Index np = n_parameters();
-  if (epigraph()) {
+  if (epigraph_) {
     start_[np] = 0.0;
     evaluate(start_, false);
-    const double peak = g_.head(n_epigraph_).maxCoeff();
-    start_[np] = peak;
+    const double top = epigraph_value();
+    start_[np] = top;
     x_lower_[np] = 0.0;
     x_upper_[np] = 1e300;
-    x_typical_[np] = peak > 0 ? peak : 1.0;
-    x_names_.push_back("peak_squared");
+    x_typical_[np] = top > 0 ? top : 1.0;
+    x_names_.push_back(kind() == ObjectiveKind::peak ? "peak_squared" : "worst_mean_square");
     have_values_ = false;
   }
-  // f_typ: for the epigraph form the start peak; otherwise the change of f when every
+  // f_typ: for the epigraph form t's start value; otherwise the change of f when every
   // variable moves by its typical magnitude, ‖∇f(x₀) ∘ x_typ‖∞ (gradient-based: a flat
   // objective, e.g. a band RMS the absorbers change by 1 %, otherwise leaves L-BFGS creeping
   // with tiny steps), falling back to |f(x₀)|.
-  evaluate(start_, !epigraph());
-  if (epigraph()) {
+  evaluate(start_, !epigraph_);
+  if (epigraph_) {
     f_typical_ = x_typical_[np];
   } else {
     const double slope = dj_.cwiseProduct(x_typical_.head(np)).lpNorm<Eigen::Infinity>();
@@ -213,55 +270,147 @@ void DesignProblem::set_typical_magnitudes() {
   }
 }
 
+double DesignProblem::epigraph_value() const {
+  // rows are r − t; the caller evaluated them at t = x[np]
+  return n_epigraph_ > 0 ? g_.head(n_epigraph_).maxCoeff() + cached_x_[n_parameters()] : j_;
+}
+
+namespace {
+
+/// |y_kj|² of outputs [first, first + n) of h, output fastest, and their Jacobian.
+Vector squares(const HarmonicOutputs& h, Index first, Index n, Matrix* jac, Index np) {
+  const Index npts = h.y.cols();
+  Vector a(n * npts);
+  if (jac) jac->resize(n * npts, np);
+  for (Index j = 0; j < npts; ++j) {
+    for (Index k = 0; k < n; ++k) {
+      const Complex y = h.y(first + k, j);
+      a[j * n + k] = std::norm(y);
+      if (jac)
+        jac->row(j * n + k) =
+            2.0 * (std::conj(y) * h.dy[static_cast<size_t>(j)].row(first + k)).real();
+    }
+  }
+  return a;
+}
+
+/// The weighted mean square Σ_j v_j Σ_k w_k |y_kj|² of the first outputs of h, and its
+/// gradient.
+double mean_square(const HarmonicOutputs& h, const ResponseSet& set, Vector* grad, Index np) {
+  double ms = 0;
+  if (grad) *grad = Vector::Zero(np);
+  for (size_t j = 0; j < set.points.size(); ++j) {
+    for (size_t k = 0; k < set.outputs.size(); ++k) {
+      const double w = set.points[j].weight * set.outputs[k].weight;
+      const Complex y = h.y(static_cast<Index>(k), static_cast<Index>(j));
+      ms += w * std::norm(y);
+      if (grad)
+        *grad += 2.0 * w * (std::conj(y) * h.dy[j].row(static_cast<Index>(k))).real().transpose();
+    }
+  }
+  return ms;
+}
+
+}  // namespace
+
+/// One scenario's rows: its epigraph rows (at epi_row) and amplitude constraints (at
+/// amp_row), both advanced; single-scenario rms and h2 set j_, dj_.
+void DesignProblem::evaluate_scenario(std::size_t s, const Vector& x, bool gradient,
+                                      Index& epi_row, Index& amp_row) {
+  const DesignScenario& sc = scenarios_[s];
+  const DesignModel& model = *sc.model;
+  const Index np = n_parameters();
+  const Vector p = x.head(np);
+  // The objective's outputs and every constraint on the same points, in one pass.
+  std::vector<Output> outs;
+  std::vector<Index> first(sc.constraints.size(), -1);
+  const bool response = kind() != ObjectiveKind::h2;
+  if (response) outs = sc.objective.response.outputs;
+  for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
+    if (!shares_points_[s][c]) continue;
+    first[c] = static_cast<Index>(outs.size());
+    outs.insert(outs.end(), sc.constraints[c].set.outputs.begin(),
+                sc.constraints[c].set.outputs.end());
+  }
+  HarmonicOutputs h;
+  if (response)
+    h = harmonic_outputs(model, p, sc.objective.response.points, outs, gradient, algebra_);
+  const Index n_obj = response ? static_cast<Index>(sc.objective.response.outputs.size()) : 0;
+
+  if (kind() == ObjectiveKind::h2) {
+    j_ = h2_response(model, p, sc.objective.noise, sc.objective.h2_outputs,
+                     gradient ? &dj_ : nullptr);
+  } else if (kind() == ObjectiveKind::rms) {
+    Vector dms;
+    const double ms = mean_square(h, sc.objective.response, gradient ? &dms : nullptr, np);
+    if (!epigraph_) {
+      j_ = std::sqrt(ms);
+      if (gradient) dj_ = j_ > 0 ? Vector(dms / (2.0 * j_)) : Vector(Vector::Zero(np));
+    } else {
+      g_[epi_row] = ms - x[np];
+      if (gradient) {
+        dg_.row(epi_row).head(np) = dms.transpose();
+        dg_(epi_row, np) = -1.0;
+      }
+      ++epi_row;
+    }
+  } else {
+    Matrix jac;
+    const Vector a = squares(h, 0, n_obj, gradient ? &jac : nullptr, np);
+    g_.segment(epi_row, a.size()) = a.array() - x[np];
+    if (gradient) {
+      dg_.block(epi_row, 0, a.size(), np) = jac;
+      dg_.col(np).segment(epi_row, a.size()).setConstant(-1.0);
+    }
+    epi_row += a.size();
+  }
+  // Amplitude constraints |y|²/limit².
+  for (std::size_t c = 0; c < sc.constraints.size(); ++c) {
+    const AmplitudeConstraint& ac = sc.constraints[c];
+    const Index n = static_cast<Index>(ac.set.outputs.size());
+    Matrix jac;
+    Vector a;
+    if (first[c] >= 0) {
+      a = squares(h, first[c], n, gradient ? &jac : nullptr, np);
+    } else {
+      const HarmonicOutputs hc =
+          harmonic_outputs(model, p, ac.set.points, ac.set.outputs, gradient, algebra_);
+      a = squares(hc, 0, n, gradient ? &jac : nullptr, np);
+    }
+    for (Index r = 0; r < a.size(); ++r) {
+      const double l = ac.limits.empty() ? ac.limit : ac.limits[static_cast<size_t>(r)];
+      a[r] /= l * l;
+      if (gradient) jac.row(r) /= l * l;
+    }
+    g_.segment(amp_row, a.size()) = a;
+    if (gradient) dg_.block(amp_row, 0, a.size(), np) = jac;
+    amp_row += a.size();
+  }
+}
+
 void DesignProblem::evaluate(const Vector& x, bool gradient) {
   if (gradient ? (have_gradients_ && cached_grad_x_ == x) : (have_values_ && cached_x_ == x)) {
     return;
   }
   const Index np = n_parameters();
-  const Vector p = x.head(np);
-  const Index nx = n_variables();
   g_.resize(n_constraints());
-  if (gradient) dg_ = Matrix::Zero(n_constraints(), nx);
-
-  // Objective part.
-  if (objective_.kind == ObjectiveKind::rms) {
-    j_ = rms_response(model_, p, objective_.response, gradient ? &dj_ : nullptr, algebra_);
-  } else if (objective_.kind == ObjectiveKind::h2) {
-    j_ = h2_response(model_, p, objective_.noise, objective_.h2_outputs, gradient ? &dj_ : nullptr);
-  } else {
-    // Epigraph rows |y_kj|² − t.
-    Matrix jac;
-    const Vector a =
-        squared_amplitudes(model_, p, objective_.response, gradient ? &jac : nullptr, algebra_);
-    j_ = a.maxCoeff();
-    g_.head(n_epigraph_) = a.array() - x[np];
-    if (gradient) {
-      dg_.block(0, 0, n_epigraph_, np) = jac;
-      dg_.col(np).head(n_epigraph_).setConstant(-1.0);
-      dj_ = Vector::Zero(np);
-    }
-  }
-  // Amplitude constraints |y|²/limit².
-  Index row = n_epigraph_;
-  for (const AmplitudeConstraint& c : constraints_) {
-    Matrix jac;
-    const Vector a = squared_amplitudes(model_, p, c.set, gradient ? &jac : nullptr, algebra_);
-    const double s = 1.0 / (c.limit * c.limit);
-    g_.segment(row, a.size()) = s * a;
-    if (gradient) dg_.block(row, 0, a.size(), np) = s * jac;
-    row += static_cast<Index>(a.size());
-  }
-  // Explicit constraints.
+  if (gradient) dg_ = Matrix::Zero(n_constraints(), n_variables());
+  if (epigraph_) dj_ = Vector::Zero(np);
+  Index epi_row = 0, amp_row = n_epigraph_;
+  for (std::size_t s = 0; s < scenarios_.size(); ++s)
+    evaluate_scenario(s, x, gradient, epi_row, amp_row);
+  TMDFE_ASSERT(epi_row == n_epigraph_ && amp_row == n_epigraph_ + n_amplitude_);
   if (n_explicit_ > 0) {
     Vector ge;
     Matrix je;
-    model_.explicit_constraint_values(p, ge, je);
+    model().explicit_constraint_values(x.head(np), ge, je);
     TMDFE_ASSERT(ge.size() == n_explicit_ && je.rows() == n_explicit_ && je.cols() == np);
-    g_.segment(row, n_explicit_) = ge;
-    if (gradient) dg_.block(row, 0, n_explicit_, np) = je;
+    g_.segment(amp_row, n_explicit_) = ge;
+    if (gradient) dg_.block(amp_row, 0, n_explicit_, np) = je;
   }
   cached_x_ = x;
   have_values_ = true;
+  if (epigraph_) j_ = epigraph_value();
   if (!gradient) ++n_values_;
   if (gradient) {
     cached_grad_x_ = x;
@@ -271,14 +420,14 @@ void DesignProblem::evaluate(const Vector& x, bool gradient) {
 }
 
 double DesignProblem::f(const Vector& x) {
-  if (epigraph()) return x[n_parameters()];
+  if (epigraph_) return x[n_parameters()];
   evaluate(x, false);
   return j_;
 }
 
 Vector DesignProblem::grad_f(const Vector& x) {
   Vector gr = Vector::Zero(n_variables());
-  if (epigraph()) {
+  if (epigraph_) {
     gr[n_parameters()] = 1.0;
     return gr;
   }
@@ -300,7 +449,10 @@ Matrix DesignProblem::jac_g(const Vector& x) {
 Vector DesignProblem::complete(const Vector& p) {
   Vector x = Vector::Zero(n_variables());
   x.head(n_parameters()) = p;
-  if (epigraph()) x[n_parameters()] = objective_at(p);
+  if (epigraph_) {
+    evaluate(x, false);
+    x[n_parameters()] = j_;
+  }
   return x;
 }
 
@@ -308,7 +460,8 @@ double DesignProblem::objective_at(const Vector& p) {
   Vector x = Vector::Zero(n_variables());
   x.head(n_parameters()) = p;
   evaluate(x, false);
-  return j_;
+  // rms over several scenarios: t is the worst mean square; report its root
+  return epigraph_ && kind() == ObjectiveKind::rms ? std::sqrt(std::max(j_, 0.0)) : j_;
 }
 
 double DesignProblem::penalised(const Vector& p, double rho) {

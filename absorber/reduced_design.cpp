@@ -106,6 +106,10 @@ ReducedDesign::ReducedDesign(const DesignModel& full, const Vector& p0,
   T_ = cb.T;
   n_reduced_ = static_cast<Index>(T_.cols());
   block0_ = boundary_blocks(s0);
+  {
+    solver::DynamicSystem v0;
+    if (full_.assemble_varying(p0_, v0)) varying0_ = boundary_blocks(v0);
+  }
   for (int w = 0; w < 5; ++w) {
     const SparseMatrix& a = part(s0, w);
     const bool has = present(a) && a.nonZeros() > 0;
@@ -143,8 +147,17 @@ std::array<Matrix, 5> ReducedDesign::boundary_blocks(const solver::DynamicSystem
 
 void ReducedDesign::assemble(const Vector& p, solver::DynamicSystem& sys) const {
   solver::DynamicSystem s;
-  full_.assemble(p, s);
-  const std::array<Matrix, 5> blocks = boundary_blocks(s);
+  // Only the varying part when the model splits it: A(p)_bb − A(p₀)_bb = V(p)_bb − V(p₀)_bb.
+  const bool split = full_.assemble_varying(p, s);
+  if (!split) full_.assemble(p, s);
+  std::array<Matrix, 5> blocks = boundary_blocks(s);
+  if (split) {
+    for (std::size_t k = 0; k < 5; ++k) {
+      if (blocks[k].size() == 0) blocks[k] = Matrix::Zero(n_boundary(), n_boundary());
+      if (varying0_[k].size() > 0) blocks[k] -= varying0_[k];
+      if (block0_[k].size() > 0) blocks[k] += block0_[k];
+    }
+  }
   const Index nb = n_boundary();
   for (int w = 0; w < 5; ++w) {
     const auto k = static_cast<std::size_t>(w);

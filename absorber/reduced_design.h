@@ -87,6 +87,7 @@ class ReducedDesign : public DesignModel {
   Matrix T_;
   std::array<Matrix, 5> reduced0_;   ///< Tᵀ A(p₀) T (dense), 0×0 when absent
   std::array<Matrix, 5> block0_;     ///< A(p₀)_bb
+  std::array<Matrix, 5> varying0_;   ///< V(p₀)_bb of DesignModel::assemble_varying (if split)
   std::array<bool, 5> present_{};    ///< matrix present in the reduced model
   SparseMatrix dense_pattern_;       ///< n_reduced² pattern (values overwritten)
   SparseMatrix block_pattern_;       ///< n_reduced × n_reduced, pattern of the bb block

@@ -131,6 +131,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     length: 0.08055
     material: steel
+    elements: 2
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
   bar_y:
     type: bar
@@ -140,6 +141,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     length: 0.08055
     material: steel
+    elements: 2
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
   bar_z:
     type: bar
@@ -149,6 +151,7 @@ absorbers:
     section: {b: 0.006, d: 0.006}
     length: 0.08055
     material: steel
+    elements: 2
     tip: {cylinder: {diameter: 0.047, length: 0.0477}}
 
 loads:
@@ -179,20 +182,28 @@ analyses:
     outputs:
       - {at: pump, directions: [x, y, z]}
       - {at: platform.tip, directions: [z]}
-  # The bars re-sized on the flexible rig for the 47 Hz tones, as the study did: free length,
-  # tip-cylinder length (its mass) and a tip dashpot per bar under the space, root-stress and
-  # added-mass limits; each bar's mounting point chosen among three heights by the baseline
-  # response; on a Craig-Bampton model of the platform (checked on the full model); and the
-  # same design done on a rigid frame (the study's assumption) for comparison. A single tone
-  # wants no damping. (The design is narrow-band: RMS over 46/47/48 Hz drops the reductions
-  # to about 10/16/33 %; a larger tip mass widens the band.)
+  # The bars re-sized on the flexible rig for the pump's real operating range: its speed
+  # moves with load, supply frequency and motor slip, so the design is the worst case over
+  # 47 Hz +/- 4 % (45.1-48.9 Hz; the unbalance force grows as speed^2 from the identified
+  # 47 Hz amplitudes; the rotor spins at the speed), and over rubber mounts 15 % softer or
+  # stiffer than nominal (temperature, age, batch). The design must never amplify the
+  # untreated response anywhere in that range (no_amplification). Plain steel bars: their
+  # only damping is the steel's loss factor (0.002, materials.steel), so there is no damper
+  # variable. Variables: free length and tip-cylinder length (its mass) per bar, under the
+  # space, root-stress and added-mass limits; each bar's mounting point chosen among three
+  # heights by the objective at the classical tuning; Ipopt from the case's values, the
+  # classical (Den Hartog) tuning and three space-filling starts, the best kept; on a
+  # Craig-Bampton model of the platform (checked on the full model); and the same design
+  # done on a rigid frame (the study's assumption) for comparison.
   - type: optimise
     name: design
     loads: [unbalance_47hz]
-    frequency_hz: {tones: [47]}
+    speed_hz: {nominal: 47, range_percent: 4, points: 9}
+    scenarios: {mount_stiffness_percent: 15}
+    no_amplification: true
     outputs:
       - {at: pump, directions: [x, y, z]}
-    objective: rms
+    objective: peak
     variables:
       - {absorber: bar_x, parameter: length, lower: 0.06, upper: 0.10}
       - {absorber: bar_y, parameter: length, lower: 0.06, upper: 0.10}
@@ -200,9 +211,6 @@ analyses:
       - {absorber: bar_x, parameter: tip_length, lower: 0.03, upper: 0.06}
       - {absorber: bar_y, parameter: tip_length, lower: 0.03, upper: 0.06}
       - {absorber: bar_z, parameter: tip_length, lower: 0.03, upper: 0.06}
-      - {absorber: bar_x, parameter: damper, lower: 0.0, upper: 20}
-      - {absorber: bar_y, parameter: damper, lower: 0.0, upper: 20}
-      - {absorber: bar_z, parameter: damper, lower: 0.0, upper: 20}
     constraints:
       space: {bar_x: 0.10, bar_y: 0.10, bar_z: 0.10}
       allowable_stress: 250.0e6
@@ -214,5 +222,5 @@ analyses:
       bar_x: [pump.y_high, pump.y_mid, pump.y_low]
       bar_y: [pump.x_high, pump.x_mid, pump.x_low]
       bar_z: [pump.back_high, pump.back_mid, pump.back_low]
-    placement_rule: rank
+    placement_rule: objective
     compare_rigid: true

@@ -105,6 +105,7 @@ Eigen::VectorXcd HarmonicLoads::at(double omega) const {
   // Each term is evaluated as it was per load definition before (same expressions), so F(ω)
   // is the same to the last bit wherever a DOF carries one kind of load.
   Eigen::VectorXcd f = fixed_;
+  if (reference_omega_ > 0) f *= (omega / reference_omega_) * (omega / reference_omega_);
   for (const Unbalance& u : unbalances_) {
     // F = Re{m e Ω² e^{iφ}(u1 − i u2) e^{iΩt}}
     const Complex a = phasor(u.mass_eccentricity * omega * omega, u.phase_deg);

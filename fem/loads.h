@@ -45,6 +45,11 @@ class HarmonicLoads {
   void add_spectrum(Index node, std::vector<double> table_hz,
                     std::vector<std::array<Complex, 6>> values);
 
+  /// The fixed part (forces, moments, pressures) as amplitudes at the running speed
+  /// `omega_ref` of a machine whose excitation is synchronous unbalance: at(ω) scales it by
+  /// (ω/omega_ref)². 0 (the default): the fixed part does not depend on ω.
+  void scale_fixed_with_speed(double omega_ref) { reference_omega_ = omega_ref; }
+
   /// F(ω), full size (N, N·m); omega in rad/s.
   Eigen::VectorXcd at(double omega) const;
   /// Nodes of the point, unbalance and spectrum loads, in the order added (with repeats).
@@ -62,6 +67,7 @@ class HarmonicLoads {
     std::vector<std::array<Complex, 6>> values;
   };
   Eigen::VectorXcd fixed_;
+  double reference_omega_ = 0;
   std::vector<Unbalance> unbalances_;
   std::vector<Spectrum> spectra_;
   std::vector<Index> point_nodes_;

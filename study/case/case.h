@@ -357,6 +357,9 @@ struct AbsorberDef {
   Mat3 tip_inertia = Mat3::Zero();    ///< lumped tip: about its CG, bar frame (kg·m²)
   double loss_factor = -1;            ///< bar η; < 0: the material's
   double damper = 0;                  ///< tip–base dashpot (N·s/m)
+  /// The case declares a damping element at the tip (`damper:`): only then is `damper` a
+  /// design variable. "dashpot" (a number or {type: dashpot, c}) or "elastomer_pad".
+  std::string damper_kind;
   double operating_amplitude = 0;     ///< tip amplitude (m) for the root-stress report; 0: none
 };
 
@@ -374,7 +377,34 @@ struct DesignVariableDef {
 /// `type: optimise`: absorber parameters minimising a response functional.
 struct OptimiseAnalysisDef {
   std::vector<std::string> loads;      ///< load sets (force, unbalance ∝ Ω², spectrum)
-  std::vector<double> frequencies_hz;  ///< tones or a band grid
+  std::vector<double> frequencies_hz;  ///< tones or a band grid (speed_hz: the speed grid)
+  /// `speed_hz`: the machine's running-speed range. The excitation is synchronous (its
+  /// frequency is the speed), force loads are amplitudes at the nominal speed growing as
+  /// (Ω/Ω_nom)² (an unbalance m·e·Ω²; unbalance loads already are), and a rotor spins at Ω.
+  struct SpeedRange {
+    double nominal_hz = 0, from_hz = 0, to_hz = 0;
+    int points = 0;
+  };
+  std::optional<SpeedRange> speed;
+  /// `no_amplification`: |y_after| ≤ |y_before| at every output, grid point and scenario
+  /// (as constraints; the check after the design is on a fine grid).
+  bool no_amplification = false;
+  /// `scenarios`: the design holds over these parameter spreads (worst case): the mounts'
+  /// translational rates scaled by 1 ± mount_stiffness_percent/100 (rubber with temperature,
+  /// age and batch).
+  double mount_stiffness_percent = 0;
+  /// `starts`: Ipopt runs from the case's values, the classical tuning (each bar tuned by FE
+  /// to f_nom/(1 + μ), Den Hartog) and `space_filling` points of the box; the best is kept.
+  struct Starts {
+    bool case_values = true;
+    bool tuned = true;
+    int space_filling = 3;
+    unsigned seed = 1;
+  };
+  Starts starts;
+  /// Rounds of grid refinement of a peak (worst-case) objective: after a design, the
+  /// response is checked on a fine grid and its local maxima between grid points are added.
+  int refine_rounds = 2;
   std::vector<OutputDef> outputs;      ///< displacement outputs
   std::vector<double> output_weights;  ///< per output entry (weight of each of its directions)
   enum class Objective { rms, peak, h2 } objective = Objective::rms;
@@ -415,9 +445,12 @@ struct OptimiseAnalysisDef {
     std::vector<PointRef> candidates;
   };
   std::vector<Placement> placement;
-  /// rank: each bar at its candidate with the largest baseline response along the bar's
-  /// working direction; enumerate: every combination designed, the best objective kept.
-  enum class PlacementRule { rank, enumerate } placement_rule = PlacementRule::rank;
+  /// objective: each bar in turn at the candidate whose objective, at the classical tuning
+  /// with the other bars where already chosen, is lowest (no two bars at one point);
+  /// enumerate: every combination designed, the best objective kept; rank: the candidate
+  /// with the largest untreated motion along the bar's working direction (fast, but not a
+  /// measure of what the bar achieves there: kept for comparison).
+  enum class PlacementRule { rank, enumerate, objective } placement_rule = PlacementRule::objective;
   /// Also design on the rigid-frame model (every structure DOF held) and compare.
   bool compare_rigid = false;
 };

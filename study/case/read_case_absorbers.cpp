@@ -99,6 +99,22 @@ void read_tip(const Field& f, AbsorberDef& d) {
   if (auto inf = m.find("inertia")) d.tip_inertia = read_inertia(*inf);
 }
 
+/// A damping element the designer fits at the tip: `damper: c` (a dashpot, N·s/m) or
+/// `damper: {type: dashpot | elastomer_pad, c: N·s/m}`. Without it the bar's only damping is
+/// its loss factor, and `damper` is not a design variable.
+void read_damper(const Field& f, AbsorberDef& d) {
+  if (!f.is_map()) {
+    d.damper = non_negative(f, "damper", "N s/m");
+    d.damper_kind = "dashpot";
+    return;
+  }
+  const MapField m(f, "a damper {type: dashpot | elastomer_pad, c: N s/m}");
+  m.allow_only({"type", "c"});
+  static const std::vector<std::string> kinds = {"dashpot", "elastomer_pad"};
+  d.damper_kind = kinds[choice(m.require("type"), kinds, "a damper type")];
+  d.damper = non_negative(m.require("c"), "c", "N s/m");
+}
+
 void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
   m.allow_only({"type", "at", "root", "axis", "y_reference", "section", "length", "tune",
                 "material", "elements", "tip", "loss_factor", "damper", "operating_amplitude"});
@@ -131,7 +147,7 @@ void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
   }
   read_tip(m.require("tip"), d);
   if (auto ef = m.find("loss_factor")) d.loss_factor = non_negative(*ef, "loss_factor", "");
-  if (auto cf = m.find("damper")) d.damper = non_negative(*cf, "damper", "N s/m");
+  if (auto cf = m.find("damper")) read_damper(*cf, d);
   if (auto af = m.find("operating_amplitude")) {
     d.operating_amplitude = positive(*af, "operating_amplitude", "m");
   }

@@ -65,6 +65,12 @@ DesignVariableDef read_variable(const Field& item, const Case& c) {
     v.parameter = bar_parameters()[choice(pf, bar_parameters(), "a bar-absorber parameter")];
     const bool section_ok =
         a.round ? v.parameter != "width" && v.parameter != "depth" : v.parameter != "diameter";
+    if (v.parameter == "damper" && a.damper_kind.empty()) {
+      pf.fail("'damper' of absorber '" + a.name + "', which declares no damping element " +
+              "(absorbers." + a.name + ".damper); a plain bar's damping is its loss factor. " +
+              "Declare the dashpot or elastomer pad that can be fitted, e.g. damper: {type: " +
+              "elastomer_pad, c: 5}");
+    }
     const bool tip_ok = a.tip_cylinder ? v.parameter != "tip_mass" : v.parameter != "tip_length";
     if (!section_ok || !tip_ok) {
       pf.fail("'" + v.parameter + "' does not apply to absorber '" + a.name + "' (" +
@@ -112,6 +118,70 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
   }
   if (auto tf = m.find("tip_clearance")) d.tip_clearance = positive(*tf, "tip_clearance", "m");
   if (auto bf = m.find("mass_budget")) d.mass_budget = positive(*bf, "mass_budget", "kg");
+}
+
+/// `speed_hz: {nominal, range_percent, points}` or `{nominal, from, to, points}` (nominal
+/// defaults to the middle of from–to); points default 9 (odd counts hold the nominal).
+OptimiseAnalysisDef::SpeedRange read_speed(const Field& f) {
+  const MapField m(f, "a speed range {nominal: Hz, range_percent: %, points} or {from: Hz, to: "
+                      "Hz, nominal, points}");
+  m.allow_only({"nominal", "range_percent", "from", "to", "points"});
+  OptimiseAnalysisDef::SpeedRange s;
+  const auto nf = m.find("nominal"), rf = m.find("range_percent");
+  const auto ff = m.find("from"), tf = m.find("to");
+  if (rf && (ff || tf)) rf->fail("given together with from/to; expected range_percent or from/to");
+  if (rf) {
+    if (!nf) m.field().fail("range_percent without nominal; expected both");
+    s.nominal_hz = positive(*nf, "nominal", "Hz");
+    const double pct = positive(*rf, "range_percent", "%");
+    if (!(pct < 50)) rf->fail_expected("a half-range below 50 %");
+    s.from_hz = s.nominal_hz * (1 - pct / 100);
+    s.to_hz = s.nominal_hz * (1 + pct / 100);
+  } else {
+    if (!ff || !tf) m.field().fail("no range_percent or from/to; expected one of them");
+    s.from_hz = positive(*ff, "from", "Hz");
+    s.to_hz = number(*tf, "Hz");
+    if (!(s.to_hz > s.from_hz)) tf->fail_expected("to > from = " + fmt(s.from_hz) + " (Hz)");
+    s.nominal_hz = nf ? positive(*nf, "nominal", "Hz") : 0.5 * (s.from_hz + s.to_hz);
+    if (nf && !(s.nominal_hz >= s.from_hz && s.nominal_hz <= s.to_hz))
+      nf->fail_expected("a nominal speed within [from, to] = [" + fmt(s.from_hz) + ", " +
+                        fmt(s.to_hz) + "] Hz");
+  }
+  s.points = 9;
+  if (auto pf = m.find("points")) {
+    s.points = integer(*pf);
+    if (s.points < 2 || s.points > 400) pf->fail_expected("an integer in [2, 400]");
+  }
+  return s;
+}
+
+OptimiseAnalysisDef::Starts read_starts(const Field& f) {
+  const MapField m(f, "starts {case: bool, tuned: bool, space_filling: N, seed: N}");
+  m.allow_only({"case", "tuned", "space_filling", "seed"});
+  OptimiseAnalysisDef::Starts s;
+  if (auto cf = m.find("case")) s.case_values = boolean(*cf);
+  if (auto tf = m.find("tuned")) s.tuned = boolean(*tf);
+  if (auto nf = m.find("space_filling")) {
+    s.space_filling = integer(*nf);
+    if (s.space_filling < 0 || s.space_filling > 64) nf->fail_expected("an integer in [0, 64]");
+  }
+  if (auto sf = m.find("seed")) {
+    const int seed = integer(*sf);
+    if (seed < 0) sf->fail_expected("an integer >= 0");
+    s.seed = static_cast<unsigned>(seed);
+  }
+  if (!s.case_values && !s.tuned && s.space_filling == 0)
+    m.field().fail("no start left; expected case, tuned or space_filling > 0");
+  return s;
+}
+
+double read_scenarios(const Field& f) {
+  const MapField m(f, "scenarios {mount_stiffness_percent: %}");
+  m.allow_only({"mount_stiffness_percent"});
+  const Field pf = m.require("mount_stiffness_percent");
+  const double pct = positive(pf, "mount_stiffness_percent", "%");
+  if (!(pct < 90)) pf.fail_expected("a spread below 90 %");
+  return pct;
 }
 
 OptimiseAnalysisDef::Reduction read_reduction(const Field& f) {
@@ -261,7 +331,7 @@ OptimiseAnalysisDef::BarSizing read_size_bars(const Field& bf, const CaseReader&
 OptimiseAnalysisDef::PlacementRule read_placement_rule(const Field& rf,
                                                        const OptimiseAnalysisDef& d) {
   const auto rule = static_cast<OptimiseAnalysisDef::PlacementRule>(
-      choice(rf, {"rank", "enumerate"}, "a placement rule"));
+      choice(rf, {"rank", "enumerate", "objective"}, "a placement rule"));
   std::size_t combinations = 1;
   for (const auto& p : d.placement) combinations *= p.candidates.size();
   constexpr std::size_t kMaxCombinations = 64;
@@ -281,7 +351,24 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
                    const std::function<std::vector<std::string>(const Field&)>& read_loads) {
   const Case& c = r.c;
   d.loads = read_loads(m.require("loads"));
-  d.frequencies_hz = read_frequencies(m.require("frequency_hz"));
+  const auto sf = m.find("speed_hz"), ff = m.find("frequency_hz");
+  if (sf && ff) sf->fail("given together with frequency_hz; expected speed_hz or frequency_hz");
+  if (!sf && !ff) m.field().fail("no frequency_hz or speed_hz; expected one of them");
+  if (ff) d.frequencies_hz = read_frequencies(*ff);
+  if (sf) {
+    d.speed = read_speed(*sf);
+    const auto& s = *d.speed;
+    for (int i = 0; i < s.points; ++i)
+      d.frequencies_hz.push_back(s.from_hz + (s.to_hz - s.from_hz) * i / (s.points - 1));
+    for (const std::string& set : d.loads) {
+      for (const LoadDef& l : c.loads.at(set)) {
+        if (l.kind == LoadDef::Kind::spectrum || l.kind == LoadDef::Kind::pressure)
+          sf->fail("with load set '" + set + "', which holds a " +
+                   (l.kind == LoadDef::Kind::spectrum ? "spectrum" : "pressure") +
+                   " load; expected force or unbalance loads, which follow the speed");
+      }
+    }
+  }
   read_outputs(m.require("outputs"), read_output, d);
   if (auto obf = m.find("objective")) {
     d.objective = static_cast<OptimiseAnalysisDef::Objective>(
@@ -323,6 +410,20 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
     d.placement_rule = read_placement_rule(*rf, d);
   }
   if (auto cf = m.find("compare_rigid")) d.compare_rigid = boolean(*cf);
+  if (auto nf = m.find("no_amplification")) {
+    d.no_amplification = boolean(*nf);
+    if (d.no_amplification && d.objective == OptimiseAnalysisDef::Objective::h2)
+      nf->fail("with the h2 objective; expected rms or peak");
+  }
+  if (auto sf = m.find("scenarios")) {
+    d.mount_stiffness_percent = read_scenarios(*sf);
+    if (r.c.mounts.empty()) sf->fail("mount scenarios in a case without mounts");
+  }
+  if (auto sf = m.find("starts")) d.starts = read_starts(*sf);
+  if (auto rf = m.find("refine_rounds")) {
+    d.refine_rounds = integer(*rf);
+    if (d.refine_rounds < 0 || d.refine_rounds > 10) rf->fail_expected("an integer in [0, 10]");
+  }
 }
 
 }  // namespace tmdfe::study::detail

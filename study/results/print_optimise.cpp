@@ -119,17 +119,53 @@ void print_bars(const std::vector<BarReport>& bars) {
   }
 }
 
+/// Every bound and constraint that binds at the design (the optimiser's report), or the
+/// names when no detail is known.
+void print_binding(const optimise::DesignResult& r) {
+  std::vector<std::string> binding = r.active_constraints;
+  binding.insert(binding.end(), r.active_bounds.begin(), r.active_bounds.end());
+  std::printf("      binding: %s\n", binding.empty() ? "none" : join(binding).c_str());
+}
+
+/// The design between the grid points: worst response and worst after/before ratio.
+void print_robustness(const RobustnessCheck& rc) {
+  std::printf("    check on %zu points over %.4g-%.4g Hz, %zu scenario(s): worst |y| untreated %.4e m, "
+              "designed %.4e m (%s)\n",
+              rc.frequencies_hz.size(), rc.frequencies_hz.front(), rc.frequencies_hz.back(),
+              rc.scenarios.size(), rc.worst_before, rc.worst_after,
+              rc.worst_after < rc.worst_before ? "better" : "NOT better");
+  std::printf("      largest after/before %.4f at %.4g Hz (%s, %s): %s\n", rc.worst_ratio,
+              rc.worst_ratio_hz, rc.worst_ratio_output.c_str(), rc.worst_ratio_scenario.c_str(),
+              rc.never_amplifies ? "the design beats the untreated machine at every point"
+                                 : "the design AMPLIFIES the untreated response there");
+}
+
 void print_optimise(const OptimiseRun& o) {
-  std::printf("  %s: optimise (%s objective) over %zu frequencies\n", o.name.c_str(),
-              o.objective.c_str(), o.frequencies_hz.size());
+  if (o.nominal_speed_hz) {
+    std::printf("  %s: optimise (%s objective) over the speed range %.4g-%.4g Hz (nominal %.4g "
+                "Hz, %zu points%s), force ~ speed^2\n",
+                o.name.c_str(), o.objective.c_str(), o.frequencies_hz.front(),
+                o.frequencies_hz.back(), *o.nominal_speed_hz, o.frequencies_hz.size(),
+                o.refinements > 0 ? (", " + std::to_string(o.refinements) + " added between grid points").c_str() : "");
+  } else {
+    std::printf("  %s: optimise (%s objective) over %zu frequencies\n", o.name.c_str(),
+                o.objective.c_str(), o.frequencies_hz.size());
+  }
+  if (!o.scenario_names.empty())
+    std::printf("    scenarios (worst case): nominal, %s\n", join(o.scenario_names).c_str());
+  if (!o.starts.empty()) {
+    std::printf("    starts (Ipopt)      status      start objective  end objective  iterations\n");
+    for (const OptimiseStart& st : o.starts) {
+      std::printf("      %-18s %-10s %15.6e %14.6e %11d%s\n", st.label.c_str(), st.status.c_str(),
+                  st.start_objective, st.objective, st.iterations, st.chosen ? "  <- design" : "");
+    }
+  }
   for (const auto& r : o.runs) {
     std::printf("    %-12s %s, %d iterations, %d evaluations, objective %.6e (%.2f s)\n",
                 r.method.c_str(), optimise::to_string(r.result.status), r.result.iterations,
                 r.result.n_objective_evaluations + r.result.n_gradient_evaluations,
                 r.result.objective, r.result.wall_seconds);
-    std::vector<std::string> binding = r.result.active_constraints;
-    binding.insert(binding.end(), r.result.active_bounds.begin(), r.result.active_bounds.end());
-    std::printf("      binding: %s\n", binding.empty() ? "none" : join(binding).c_str());
+    print_binding(r.result);
     for (std::size_t i = 0; i < o.variables.size(); ++i) {
       std::printf("      %-28s %14.6g %s\n", o.variables[i].c_str(),
                   r.result.design(static_cast<Index>(i)), o.units[i].c_str());
@@ -159,7 +195,9 @@ void print_optimise(const OptimiseRun& o) {
                 ch.reduction_percent);
   }
   std::printf("    added mass %.4g kg\n", o.added_mass);
+  if (o.robustness) print_robustness(*o.robustness);
   print_optimise_variants(o);
+  for (const std::string& w : o.warnings) std::printf("    WARNING: %s\n", w.c_str());
 }
 
 }  // namespace tmdfe::study::detail

@@ -3,6 +3,7 @@
 #include "study/results/write_optimise.h"
 
 #include <cmath>
+#include <fstream>
 
 namespace tmdfe::study {
 
@@ -170,6 +171,33 @@ json optimise_json(const OptimiseRun& run) {
               {"added_mass", run.added_mass},
               {"seconds", run.seconds}};
   add_optimise_variants_json(run, out);
+  json starts = json::array();
+  for (const OptimiseStart& st : run.starts) {
+    starts.push_back({{"label", st.label},
+                      {"status", st.status},
+                      {"start_objective", st.start_objective},
+                      {"objective", st.objective},
+                      {"iterations", st.iterations},
+                      {"evaluations", st.evaluations},
+                      {"chosen", st.chosen}});
+  }
+  out["starts"] = starts;
+  out["warnings"] = run.warnings;
+  out["scenarios"] = run.scenario_names;
+  out["grid_points_added"] = run.refinements;
+  if (run.nominal_speed_hz) out["nominal_speed_hz"] = *run.nominal_speed_hz;
+  if (run.robustness) {
+    const RobustnessCheck& rc = *run.robustness;
+    out["robustness"] = {{"points", rc.frequencies_hz.size()},
+                         {"band_hz", {rc.frequencies_hz.front(), rc.frequencies_hz.back()}},
+                         {"worst_before", rc.worst_before},
+                         {"worst_after", rc.worst_after},
+                         {"worst_ratio", rc.worst_ratio},
+                         {"worst_ratio_hz", rc.worst_ratio_hz},
+                         {"worst_ratio_output", rc.worst_ratio_output},
+                         {"worst_ratio_scenario", rc.worst_ratio_scenario},
+                         {"never_amplifies", rc.never_amplifies}};
+  }
   return out;
 }
 
@@ -217,6 +245,40 @@ void write_optimise_results(const RunResults& r, json& j, json& list) {
     list.push_back({{"name", run.name}, {"type", "optimise"}});
   }
   if (!r.bars.empty()) j["bar_absorbers"] = bars_json(r.bars);
+}
+
+std::vector<std::string> write_optimise_files(
+    const RunResults& r, const std::function<std::filesystem::path(const std::string&)>& path,
+    json& j) {
+  std::vector<std::string> names;
+  for (const OptimiseRun& run : r.optimise) {
+    if (!run.robustness) continue;
+    const RobustnessCheck& rc = *run.robustness;
+    const std::string csv = run.name + "_robustness.csv";
+    std::ofstream f(path(csv));
+    f << "# before/after |y| (m) over the design band, per scenario and output; ratio = after/before\n";
+    f << "frequency_hz";
+    for (const std::string& sc : rc.scenarios)
+      for (const std::string& o : rc.outputs)
+        f << "," << sc << ":" << o << ":before," << sc << ":" << o << ":after," << sc << ":" << o << ":ratio";
+    f << "\n";
+    f.precision(10);
+    for (std::size_t jj = 0; jj < rc.frequencies_hz.size(); ++jj) {
+      f << rc.frequencies_hz[jj];
+      for (std::size_t s = 0; s < rc.scenarios.size(); ++s) {
+        for (std::size_t k = 0; k < rc.outputs.size(); ++k) {
+          const double b = rc.before[s](static_cast<Index>(k), static_cast<Index>(jj));
+          const double a = rc.after[s](static_cast<Index>(k), static_cast<Index>(jj));
+          f << "," << b << "," << a << "," << a / b;
+        }
+      }
+      f << "\n";
+    }
+    if (!f) throw std::runtime_error("error writing " + path(csv).string());
+    j[run.name]["files"] = {{"robustness_csv", csv}};
+    names.push_back(csv);
+  }
+  return names;
 }
 
 }  // namespace detail

@@ -363,6 +363,9 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
   }
   detail::write_measure_results(r, out, j, list, names);
   detail::write_optimise_results(r, j, list);
+  for (const std::string& n : detail::write_optimise_files(
+           r, [&](const std::string& name) { return out.path(name); }, j))
+    names.push_back(n);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   j["analyses"] = list;

@@ -47,7 +47,12 @@ std::vector<Index> reduction_boundary(const OptimiseInputs& in, const DesignSetu
   auto mixed = [&](Index a, Index b) {
     return b >= 0 && structural[static_cast<std::size_t>(a)] != structural[static_cast<std::size_t>(b)];
   };
+  // Springs a design parameter may touch (lumped absorbers) hold their nodes on the boundary;
+  // a bar design's parameters touch only the bars (ReducedDesign checks it), so the mounts'
+  // structure-side nodes stay interior (their statics are exact through the constraint modes,
+  // and a mount scenario is reduced on its own model).
   for (const fem::Spring& s : model.springs) {
+    if (setup.bar_design) break;
     mark(s.n1);
     mark(s.n2);
   }
@@ -142,7 +147,7 @@ ReductionReport check_reduction(const OptimiseInputs& in, const DesignSetup& ful
   rep.reduction_seconds = rm.seconds();
 
   // Check band: as given, or the design frequencies' span (±20 % around a single tone).
-  const auto [lo, hi] = std::minmax_element(d.frequencies_hz.begin(), d.frequencies_hz.end());
+  const auto [lo, hi] = std::minmax_element(in.frequencies_hz.begin(), in.frequencies_hz.end());
   std::array<double, 2> band = {*lo, *hi};
   if (r.band_hz) {
     band = *r.band_hz;
@@ -152,7 +157,7 @@ ReductionReport check_reduction(const OptimiseInputs& in, const DesignSetup& ful
   constexpr int kPoints = 41;
   std::vector<double> freqs;
   for (int j = 0; j < kPoints; ++j) freqs.push_back(band[0] + (band[1] - band[0]) * j / (kPoints - 1));
-  for (double f : d.frequencies_hz)
+  for (double f : in.frequencies_hz)
     if (f >= band[0] && f <= band[1]) freqs.push_back(f);
   std::sort(freqs.begin(), freqs.end());
   rep.check_band_hz = band;
@@ -183,8 +188,12 @@ ReductionReport check_reduction(const OptimiseInputs& in, const DesignSetup& ful
 
   rep.seconds_per_evaluation_reduced = time_per_evaluation(
       rm, p, red.objective.response.points, red_outs, 0.2, 50);
-  rep.seconds_per_evaluation_full = time_per_evaluation(
-      *full.model, p, full.objective.response.points, full_outs, 0.2, 10);
+  // The full model's time is measured on at most two points and scaled to all of them (its
+  // cost is per point: one sparse factorisation and its solves), so the check stays cheap.
+  const auto& fp = full.objective.response.points;
+  const std::vector<absorber::ResponsePoint> few(fp.begin(), fp.begin() + std::min<std::size_t>(2, fp.size()));
+  rep.seconds_per_evaluation_full = time_per_evaluation(*full.model, p, few, full_outs, 0.2, 10) *
+                                    static_cast<double>(fp.size()) / static_cast<double>(few.size());
   rep.speedup = rep.seconds_per_evaluation_full / rep.seconds_per_evaluation_reduced;
   return rep;
 }

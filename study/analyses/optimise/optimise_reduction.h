@@ -4,8 +4,9 @@
 /// the full model (FRF error in a band, objective, time per evaluation).
 ///
 /// Boundary: every design DOF of a body or absorber node (the machine, the bars: everything
-/// a design parameter touches), and of the structure's nodes where a mount (spring), an
-/// absorber or a body attaches, where a point load acts and where an output is observed.
+/// a design parameter touches), and of the structure's nodes where an absorber or a body
+/// attaches, where a point load acts and where an output is observed, and (lumped designs,
+/// whose parameters are springs) where a spring attaches.
 /// The rest of the structure (platform, mesh and member nodes) is the interior, represented
 /// by its fixed-interface modes.
 #include <memory>

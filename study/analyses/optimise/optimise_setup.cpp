@@ -6,11 +6,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "optimise/ipopt_adapter.h"
+#include "optimise/multistart.h"
 #include "optimise/nelder_mead.h"
 #include "fem/spring_element.h"
 #include "study/analyses/run_harmonic.h"
+#include "common/format.h"
 #include "study/build/parameters.h"
 
 namespace tmdfe::study::detail {
@@ -32,7 +35,8 @@ std::vector<absorber::ResponsePoint> response_points(const OptimiseInputs& in,
     const double omega = kTwoPi * f;
     Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
     F.head(loads_model.model.n_dofs()) = loads.at(omega);
-    pts.push_back({omega, 0.0, Tt * F, 1.0 / static_cast<double>(freqs.size())});
+    pts.push_back({omega, in.spin_follows ? omega : 0.0, Tt * F,
+                   1.0 / static_cast<double>(freqs.size())});
   }
   return pts;
 }
@@ -116,8 +120,7 @@ std::vector<absorber::LinearParameter> spring_parameters(const OptimiseInputs& i
 void pose_lumped(const OptimiseInputs& in, const DesignModels& v, DesignSetup& out) {
   const System& s = *v.with_sys;
   auto lumped = std::make_unique<absorber::LumpedAbsorberDesign>(
-      solver::DynamicSystem{s.K, s.M, s.C, s.Kh, SparseMatrix()},
-      spring_parameters(in, *v.with, s));
+      solver::DynamicSystem{s.K, s.M, s.C, s.Kh, s.G}, spring_parameters(in, *v.with, s));
   out.start = lumped->initial_design();
   out.model = std::move(lumped);
   out.T = s.constraints.T();
@@ -160,18 +163,26 @@ void pose_bars(const OptimiseInputs& in, const DesignModels& v,
 }
 
 /// The objective on the setup's model, and the bars' root stress and tip clearance limits.
-void pose_objective(const OptimiseInputs& in, DesignSetup& out) {
+void pose_objective(const OptimiseInputs& in, const DesignModels& variant, DesignSetup& out) {
   const OptimiseAnalysisDef& d = *in.def;
   absorber::Objective& objective = out.objective;
   objective.kind = d.objective == OptimiseAnalysisDef::Objective::rms ? absorber::ObjectiveKind::rms
                    : d.objective == OptimiseAnalysisDef::Objective::peak
                        ? absorber::ObjectiveKind::peak
                        : absorber::ObjectiveKind::h2;
-  objective.response.points = response_points(in, *out.labels, out.T, d.frequencies_hz);
+  objective.response.points = response_points(in, *out.labels, out.T, in.frequencies_hz);
   objective.response.outputs = outputs_for(d, *out.labels, out.T);
   if (objective.kind == absorber::ObjectiveKind::h2) {
     objective.noise = noise_of(objective.response.points);
     objective.h2_outputs = objective.response.outputs;
+  }
+  if (d.no_amplification) {
+    // |y_after| ≤ |y_before| of this variant's own baseline, at every output and point
+    const Matrix before = baseline_amplitudes(in, variant);
+    absorber::AmplitudeConstraint c{"no_amplification", objective.response, 0, {}};
+    for (Index j = 0; j < before.cols(); ++j)
+      for (Index k = 0; k < before.rows(); ++k) c.limits.push_back(before(k, j));
+    out.constraints.push_back(std::move(c));
   }
   if (!out.bars || !(d.allowable_stress > 0 || d.tip_clearance > 0)) return;
   const auto outs = out.model->outputs(out.start);
@@ -183,6 +194,14 @@ void pose_objective(const OptimiseInputs& in, DesignSetup& out) {
   if (d.allowable_stress > 0)
     out.constraints.push_back({"root_stress", stress, d.allowable_stress / d.safety_factor});
   if (d.tip_clearance > 0) out.constraints.push_back({"tip_clearance", tip, d.tip_clearance});
+}
+
+/// A copy of `m` with the translational rates of the case's mounts (the first springs of the
+/// model, one per mount in file order, as build_model adds them) scaled by `factor`.
+BuiltModel scaled_mounts(const Case& c, const BuiltModel& m, double factor) {
+  BuiltModel out = m;
+  for (std::size_t i = 0; i < c.mounts.size(); ++i) out.model.springs[i].k.head(3) *= factor;
+  return out;
 }
 
 /// A model the caller keeps alive, shared without ownership.
@@ -227,7 +246,17 @@ OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, cons
                                const System& s) {
   OptimiseInputs in;
   in.def = &d;
-  in.loads = [&c, &d](const BuiltModel& model) { return resolve_loads(c, d.loads, model); };
+  in.frequencies_hz = d.frequencies_hz;
+  if (d.speed) {
+    in.nominal_hz = d.speed->nominal_hz;
+    for (const auto& [name, body] : c.bodies) in.spin_follows = in.spin_follows || body.rotor;
+  }
+  const double omega_ref = kTwoPi * in.nominal_hz;
+  in.loads = [&c, &d, omega_ref](const BuiltModel& model) {
+    fem::HarmonicLoads loads = resolve_loads(c, d.loads, model);
+    loads.scale_fixed_with_speed(omega_ref);
+    return loads;
+  };
   for (const std::string& set : d.loads) {
     for (const LoadDef& l : c.loads.at(set)) {
       if (l.kind != LoadDef::Kind::pressure) in.load_nodes.push_back(resolve_node(m, l.at));
@@ -250,6 +279,20 @@ OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, cons
   flex.base_sys = std::make_shared<const System>(build_system(c, *flex.base));
   flex.with = borrowed(m);
   flex.with_sys = borrowed(s);
+  for (const double sign : {-1.0, 1.0}) {
+    if (!(d.mount_stiffness_percent > 0)) break;
+    const double factor = 1.0 + sign * d.mount_stiffness_percent / 100.0;
+    DesignModels v;
+    v.base = std::make_shared<const BuiltModel>(scaled_mounts(c, *flex.base, factor));
+    v.base_sys = std::make_shared<const System>(build_system(c, *v.base));
+    if (!in.bars) {
+      v.with = std::make_shared<const BuiltModel>(scaled_mounts(c, m, factor));
+      v.with_sys = std::make_shared<const System>(build_system(c, *v.with));
+    }
+    in.scenarios.push_back(v);
+    in.scenario_names.push_back(std::string("mounts ") + (sign < 0 ? "-" : "+") +
+                                format_number(d.mount_stiffness_percent) + "%");
+  }
   if (d.compare_rigid) {
     DesignModels& rigid = in.rigid.emplace();
     rigid.rigid = true;
@@ -275,7 +318,28 @@ DesignSetup make_setup(const OptimiseInputs& in, const DesignModels& variant,
   } else {
     pose_lumped(in, variant, out);
   }
-  pose_objective(in, out);
+  pose_objective(in, variant, out);
+  return out;
+}
+
+std::vector<DesignSetup> make_flexible_setups(const OptimiseInputs& in,
+                                              const std::vector<absorber::BarAbsorberSpec>& specs) {
+  std::vector<DesignSetup> out;
+  out.push_back(make_setup(in, in.flexible, specs));
+  for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
+    out.push_back(make_setup(in, in.scenarios[i], specs));
+    out.back().scenario = in.scenario_names[i];
+  }
+  return out;
+}
+
+std::vector<absorber::DesignScenario> scenarios_of(const std::vector<const DesignSetup*>& setups) {
+  std::vector<absorber::DesignScenario> out;
+  for (const DesignSetup* s : setups) {
+    out.push_back({setups.size() > 1 ? (s->scenario.empty() ? std::string("nominal") : s->scenario)
+                                     : std::string(),
+                   s->model.get(), s->objective, s->constraints});
+  }
   return out;
 }
 
@@ -287,12 +351,11 @@ std::vector<absorber::ResponsePoint> setup_points(const OptimiseInputs& in,
 
 std::vector<absorber::ResponsePoint> baseline_points(const OptimiseInputs& in,
                                                      const DesignModels& variant) {
-  return response_points(in, *variant.base, variant.base_sys->constraints.T(),
-                         in.def->frequencies_hz);
+  return response_points(in, *variant.base, variant.base_sys->constraints.T(), in.frequencies_hz);
 }
 
 absorber::LumpedAbsorberDesign fixed_system(const System& s) {
-  return absorber::LumpedAbsorberDesign(solver::DynamicSystem{s.K, s.M, s.C, s.Kh, SparseMatrix()},
+  return absorber::LumpedAbsorberDesign(solver::DynamicSystem{s.K, s.M, s.C, s.Kh, s.G},
                                         std::vector<absorber::LinearParameter>{});
 }
 
@@ -311,6 +374,24 @@ double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
       peak = std::max(peak, amp(k, j) * amp(k, j));
     }
   return kind == OptimiseAnalysisDef::Objective::peak ? peak : std::sqrt(sum);
+}
+
+std::vector<absorber::ResponsePoint> baseline_points_at(const OptimiseInputs& in,
+                                                        const DesignModels& variant,
+                                                        const std::vector<double>& frequencies_hz) {
+  return response_points(in, *variant.base, variant.base_sys->constraints.T(), frequencies_hz);
+}
+
+std::vector<absorber::Output> baseline_outputs(const OptimiseInputs& in, const DesignModels& variant) {
+  return outputs_for(*in.def, *variant.base, variant.base_sys->constraints.T());
+}
+
+Matrix baseline_amplitudes_at(const OptimiseInputs& in, const DesignModels& variant,
+                              const std::vector<double>& frequencies_hz) {
+  const absorber::LumpedAbsorberDesign before_model = fixed_system(*variant.base_sys);
+  const SparseMatrix& T = variant.base_sys->constraints.T();
+  return amplitudes(before_model, Vector(), response_points(in, *variant.base, T, frequencies_hz),
+                    outputs_for(*in.def, *variant.base, T));
 }
 
 Matrix baseline_amplitudes(const OptimiseInputs& in, const DesignModels& variant,
@@ -338,16 +419,44 @@ Matrix baseline_amplitudes(const OptimiseInputs& in, const DesignModels& variant
 std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
                                            const OptimiseAnalysisDef& d,
                                            const std::string& name, const Log& log,
+                                           const std::vector<optimise::StartPoint>& starts,
+                                           std::vector<OptimiseStart>& outcomes,
                                            bool warm_start) {
   std::vector<OptimiseMethodRun> runs;
   using Method = OptimiseAnalysisDef::Method;
   const std::string n = std::to_string(problem.n_parameters());
   if (d.method != Method::nelder_mead) {
-    if (log) log(name + ": Ipopt on " + n + " variables");
+    if (log) {
+      log(name + ": Ipopt on " + n + " variables from " + std::to_string(starts.size()) +
+          " start(s)");
+    }
     optimise::IpoptOptions opt;
     opt.max_iter = d.max_iterations;
     opt.warm_start = warm_start;
-    runs.push_back({"ipopt", optimise::solve_ipopt(problem, opt)});
+    // One start at a time (progress on the console), the best solved result kept: the
+    // lowest objective, ties to the earlier start (as optimise::solve_multistart).
+    std::optional<optimise::DesignResult> best;
+    std::size_t first = outcomes.size(), chosen = 0;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      optimise::MultiStartResult ms = optimise::solve_multistart(problem, {starts[i]}, opt);
+      const optimise::StartOutcome& o = ms.starts.front();
+      outcomes.push_back({o.label, optimise::to_string(o.status), o.start_objective, o.objective,
+                          o.iterations, o.evaluations, false, o.message});
+      if (log) {
+        log(name + ":   start " + std::to_string(i + 1) + "/" + std::to_string(starts.size()) +
+            " (" + o.label + "): " + optimise::to_string(o.status) + ", objective " +
+            format_number(o.objective) + " from " + format_number(o.start_objective) + " in " +
+            std::to_string(o.iterations) + " iterations");
+      }
+      if (ms.best.ok() && (!best || !best->ok() || ms.best.objective < best->objective)) {
+        best = std::move(ms.best);
+        chosen = i;
+      } else if (!best) {
+        best = std::move(ms.best);
+      }
+    }
+    if (best && best->ok()) outcomes[first + chosen].chosen = true;
+    runs.push_back({"ipopt", best ? std::move(*best) : optimise::DesignResult{}});
   }
   if (d.method != Method::ipopt) {
     if (log) log(name + ": Nelder-Mead on " + n + " variables");

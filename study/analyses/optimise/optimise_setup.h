@@ -17,6 +17,7 @@
 #include "absorber/bar_absorber_design.h"
 #include "absorber/lumped_absorber.h"
 #include "absorber/objective.h"
+#include "optimise/multistart.h"
 #include "study/analyses/optimise/run_optimise.h"
 
 namespace tmdfe::study::detail {
@@ -58,6 +59,17 @@ struct OptimiseInputs {
   fem::Material sizing_material;                 ///< size_bars' material (lumped designs)
   DesignModels flexible;
   std::optional<DesignModels> rigid;  ///< when compare_rigid
+  /// The design grid (Hz): the analysis' frequencies or speeds, refined for a peak objective
+  /// (the worst case between grid points, run_optimise.cpp).
+  std::vector<double> frequencies_hz;
+  /// speed_hz: force loads are amplitudes at this speed and grow as (Ω/Ω_nom)² (0: fixed).
+  double nominal_hz = 0;
+  /// speed_hz and a body with a rotor: the rotor spins at the excitation frequency.
+  bool spin_follows = false;
+  /// `scenarios`: the flexible variant with the mounts' translational rates scaled by each
+  /// factor (the nominal variant is `flexible`), and their names ("mounts -20%").
+  std::vector<DesignModels> scenarios;
+  std::vector<std::string> scenario_names;
 };
 
 /// The inputs of analysis `d` of case `c`; `m`, `s`: the case's model and system as built.
@@ -68,6 +80,7 @@ OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, cons
 struct DesignSetup {
   bool bars = false;
   bool rigid = false;
+  std::string scenario;  ///< "" for the nominal model, else its name
   std::shared_ptr<const BuiltModel> base;      ///< without the designed absorbers
   std::shared_ptr<const System> base_sys;
   std::shared_ptr<const BuiltModel> labels;    ///< the model whose nodes T's rows number
@@ -84,6 +97,13 @@ struct DesignSetup {
 /// in the variant's baseline), or the lumped absorbers of the variant's model with them.
 DesignSetup make_setup(const OptimiseInputs& in, const DesignModels& variant,
                        const std::vector<absorber::BarAbsorberSpec>& specs);
+
+/// The nominal flexible setup followed by one per scenario (`scenarios`), bars at `specs`.
+std::vector<DesignSetup> make_flexible_setups(const OptimiseInputs& in,
+                                              const std::vector<absorber::BarAbsorberSpec>& specs);
+
+/// The setups as DesignScenarios (models, objectives and constraints borrowed from them).
+std::vector<absorber::DesignScenario> scenarios_of(const std::vector<const DesignSetup*>& setups);
 
 /// Load sets at each frequency as response points of `setup` (forces Tᵀ F).
 std::vector<absorber::ResponsePoint> setup_points(const OptimiseInputs& in,
@@ -107,16 +127,32 @@ Matrix amplitudes(const absorber::DesignModel& model, const Vector& p,
 Matrix baseline_amplitudes(const OptimiseInputs& in, const DesignModels& variant,
                            double* objective = nullptr);
 
+/// A variant's baseline load points at the given frequencies (Hz) and its outputs (on the
+/// baseline system's reduced DOFs).
+std::vector<absorber::ResponsePoint> baseline_points_at(const OptimiseInputs& in,
+                                                        const DesignModels& variant,
+                                                        const std::vector<double>& frequencies_hz);
+std::vector<absorber::Output> baseline_outputs(const OptimiseInputs& in,
+                                               const DesignModels& variant);
+
+/// A variant's baseline output amplitudes at the given frequencies (Hz).
+Matrix baseline_amplitudes_at(const OptimiseInputs& in, const DesignModels& variant,
+                              const std::vector<double>& frequencies_hz);
+
 /// Objective value from output amplitudes (n_outputs × n_points), as DesignProblem poses it.
 double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
                        const std::vector<absorber::Output>& outs);
 
-/// Runs the analysis' method(s) on the problem. Throws NumericalError naming the method and
-/// the binding constraints when one does not succeed. warm_start: the problem's start is a
-/// design found elsewhere (optimise::IpoptOptions::warm_start).
+/// Runs the analysis' method(s) on the problem: Ipopt from each of `starts` (the best
+/// feasible result kept, every start's outcome appended to `outcomes`), Nelder–Mead from the
+/// problem's start. Throws NumericalError naming the method and the binding constraints when
+/// one does not succeed. warm_start: the one start is a design found elsewhere
+/// (optimise::IpoptOptions::warm_start).
 std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
                                            const OptimiseAnalysisDef& d,
                                            const std::string& name, const Log& log,
+                                           const std::vector<optimise::StartPoint>& starts,
+                                           std::vector<OptimiseStart>& outcomes,
                                            bool warm_start = false);
 
 /// Channels (before / start / after per output) from amplitude tables.

@@ -10,6 +10,7 @@
 
 #include "absorber/bar_absorber_design.h"
 #include "absorber/objective.h"
+#include "common/format.h"
 #include "study/analyses/optimise/optimise_placement.h"
 #include "study/analyses/optimise/optimise_reduction.h"
 #include "study/analyses/run_harmonic.h"
@@ -64,41 +65,84 @@ std::vector<BarReport> bar_reports(const BuiltModel& m) {
 
 namespace {
 
-/// The optimiser runs on one design setup, on its full model or (flexible frame with
-/// `reduction:`) on its reduction.
+/// The optimiser runs on the design setups (the nominal flexible one and its scenarios, or
+/// the rigid frame's), on their full models or (flexible frame with `reduction:`) on their
+/// reductions, from several starts.
 struct Designed {
-  std::shared_ptr<detail::ReducedSetup> reduced;
-  std::unique_ptr<absorber::DesignProblem> problem;  ///< on the model designed on
+  std::vector<std::shared_ptr<detail::ReducedSetup>> reduced;  ///< per setup, when reduced
+  std::unique_ptr<absorber::DesignProblem> problem;            ///< on the models designed on
   std::vector<OptimiseMethodRun> runs;
+  std::vector<OptimiseStart> starts;  ///< every start's outcome (Ipopt)
+  std::vector<std::string> warnings;
   const Vector& design() const { return runs.front().result.design; }
   double objective() const { return runs.front().result.objective; }
 };
 
-/// `start`: a design found elsewhere (default: the setup's start); `reuse`: the reduction of
-/// an earlier design on the same setup.
-Designed design_on(const detail::OptimiseInputs& in, const detail::DesignSetup& st,
-                   const std::string& name, const Log& log, const Vector* start = nullptr,
-                   std::shared_ptr<detail::ReducedSetup> reuse = nullptr) {
+/// The problem over the setups, on their reductions when `reduced` holds them.
+std::unique_ptr<absorber::DesignProblem> problem_on(
+    const std::vector<const detail::DesignSetup*>& setups,
+    const std::vector<std::shared_ptr<detail::ReducedSetup>>& reduced, const Vector& x0) {
+  std::vector<absorber::DesignScenario> sc = detail::scenarios_of(setups);
+  for (std::size_t i = 0; i < reduced.size(); ++i) {
+    sc[i].model = reduced[i]->model.get();
+    sc[i].objective = reduced[i]->objective;
+    sc[i].constraints = reduced[i]->constraints;
+  }
+  return std::make_unique<absorber::DesignProblem>(std::move(sc), x0);
+}
+
+/// The starts of a design: the case's values, the classical tuning and space-filling points.
+std::vector<optimise::StartPoint> design_starts(const detail::OptimiseInputs& in,
+                                                const detail::DesignSetup& st,
+                                                const absorber::DesignProblem& problem) {
+  const OptimiseAnalysisDef::Starts& s = in.def->starts;
+  std::vector<optimise::StartPoint> out;
+  if (s.case_values) out.push_back({"case", st.start});
+  if (s.tuned) out.push_back({"tuned", detail::tuned_start(in, st)});
+  const Index np = problem.n_parameters();
+  const std::vector<Vector> pts = optimise::space_filling_points(
+      problem.x_lower().head(np), problem.x_upper().head(np), s.space_filling, s.seed);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    out.push_back({"space-filling " + std::to_string(i + 1), pts[i]});
+  return out;
+}
+
+/// `start`: a design found elsewhere (one warm start instead of the analysis' starts);
+/// `reuse`: the reductions of an earlier design on the same setups.
+Designed design_on(const detail::OptimiseInputs& in,
+                   const std::vector<const detail::DesignSetup*>& setups, const std::string& name,
+                   const Log& log, const Vector* start = nullptr,
+                   const std::vector<std::shared_ptr<detail::ReducedSetup>>* reuse = nullptr) {
   Designed out;
+  const detail::DesignSetup& st = *setups.front();
   const Vector& x0 = start ? *start : st.start;
   if (in.def->reduction && !st.rigid) {
-    out.reduced =
-        reuse ? reuse : std::make_shared<detail::ReducedSetup>(detail::reduce_setup(in, st));
-    const absorber::ReducedDesign& r = *out.reduced->model;
-    if (log && !reuse) {
-      std::ostringstream msg;
-      msg << name << ": Craig-Bampton " << st.model->n_dofs() << " -> " << r.n_dofs() << " DOF ("
-          << r.n_boundary() << " boundary + " << r.n_modes() << " modes) in " << r.seconds()
-          << " s";
-      log(msg.str());
+    if (reuse) {
+      out.reduced = *reuse;
+    } else {
+      for (const detail::DesignSetup* s : setups) {
+        out.reduced.push_back(std::make_shared<detail::ReducedSetup>(detail::reduce_setup(in, *s)));
+        if (!log) continue;
+        const absorber::ReducedDesign& r = *out.reduced.back()->model;
+        std::ostringstream msg;
+        msg << name << (s->scenario.empty() ? "" : " [" + s->scenario + "]") << ": Craig-Bampton "
+            << s->model->n_dofs() << " -> " << r.n_dofs() << " DOF (" << r.n_boundary()
+            << " boundary + " << r.n_modes() << " modes) in " << r.seconds() << " s";
+        log(msg.str());
+      }
     }
-    out.problem = std::make_unique<absorber::DesignProblem>(r, out.reduced->objective,
-                                                            out.reduced->constraints, x0);
-  } else {
-    out.problem =
-        std::make_unique<absorber::DesignProblem>(*st.model, st.objective, st.constraints, x0);
   }
-  out.runs = detail::run_methods(*out.problem, *in.def, name, log, start != nullptr);
+  out.problem = problem_on(setups, out.reduced, x0);
+  std::vector<optimise::StartPoint> starts;
+  if (start) {
+    starts.push_back({"warm", *start});
+  } else if (in.def->method != OptimiseAnalysisDef::Method::nelder_mead) {
+    starts = design_starts(in, st, *out.problem);
+  }
+  out.runs = detail::run_methods(*out.problem, *in.def, name, log, starts, out.starts,
+                                 start != nullptr);
+  for (const OptimiseMethodRun& r : out.runs)
+    for (const std::string& w : r.result.warnings) out.warnings.push_back(name + ": " + w);
   return out;
 }
 
@@ -109,13 +153,29 @@ std::vector<absorber::BarAbsorberSpec> place_bars(const detail::OptimiseInputs& 
                                                   OptimiseRun& run) {
   const OptimiseAnalysisDef& d = *in.def;
   if (d.placement.empty()) return in.specs;
-  if (d.placement_rule == OptimiseAnalysisDef::PlacementRule::rank) {
+  using Rule = OptimiseAnalysisDef::PlacementRule;
+  if (d.placement_rule == Rule::rank) {
     run.placement = detail::rank_placement(in);
+  } else if (d.placement_rule == Rule::objective) {
+    // the objective at the classical tuning, on the nominal full model (no reduction, no
+    // optimisation: one forward evaluation per candidate)
+    run.placement = detail::objective_placement(
+        in,
+        [&](const std::vector<absorber::BarAbsorberSpec>& specs) {
+          const detail::DesignSetup st = detail::make_setup(in, in.flexible, specs);
+          const Matrix y = amplitudes(*st.model, detail::tuned_start(in, st),
+                                      st.objective.response.points, st.objective.response.outputs);
+          return detail::objective_value(d.objective, y, st.objective.response.outputs);
+        },
+        log, name);
   } else {
     run.placement = detail::enumerate_placement(
         in,
         [&](const std::vector<absorber::BarAbsorberSpec>& specs) {
-          return design_on(in, detail::make_setup(in, in.flexible, specs), name, {}).objective();
+          const std::vector<detail::DesignSetup> setups = detail::make_flexible_setups(in, specs);
+          std::vector<const detail::DesignSetup*> ptrs;
+          for (const detail::DesignSetup& s : setups) ptrs.push_back(&s);
+          return design_on(in, ptrs, name, {}).objective();
         },
         log, name);
   }
@@ -129,23 +189,25 @@ std::vector<absorber::BarAbsorberSpec> place_bars(const detail::OptimiseInputs& 
 }
 
 /// The flexible-frame design and, for compare_rigid, the rigid-frame one. With both, each is
-/// the better of two starts, the case's values and the other frame's design (a local
-/// optimiser: the comparison is then not one local optimum against another).
+/// the better of its own starts and the other frame's design (warm).
 struct Designs {
   Designed flexible;
   std::optional<Designed> rigid;
   bool flexible_from_rigid = false, rigid_from_flexible = false;
 };
 
-Designs design_frames(const detail::OptimiseInputs& in, const detail::DesignSetup& flex,
-                      const detail::DesignSetup* rig, const std::string& name, const Log& log) {
-  Designs out{design_on(in, flex, name, log), std::nullopt};
+Designs design_frames(const detail::OptimiseInputs& in,
+                      const std::vector<const detail::DesignSetup*>& flex,
+                      const detail::DesignSetup* rig, const std::string& name, const Log& log,
+                      const Vector* start = nullptr) {
+  Designs out{design_on(in, flex, name, log, start), std::nullopt};
   if (!rig) return out;
-  Designed& rd = out.rigid.emplace(design_on(in, *rig, name + " (rigid frame)", log));
+  Designed& rd = out.rigid.emplace(design_on(in, {rig}, name + " (rigid frame)", log));
   try {
     Designed second = design_on(in, flex, name + " (from the rigid design)", log, &rd.design(),
-                                out.flexible.reduced);
+                                &out.flexible.reduced);
     if (second.objective() < out.flexible.objective()) {
+      second.starts = out.flexible.starts;
       out.flexible = std::move(second);
       out.flexible_from_rigid = true;
     }
@@ -153,7 +215,7 @@ Designs design_frames(const detail::OptimiseInputs& in, const detail::DesignSetu
     // the first start's design stands
   }
   try {
-    Designed second = design_on(in, *rig, name + " (rigid frame, from the flexible design)", log,
+    Designed second = design_on(in, {rig}, name + " (rigid frame, from the flexible design)", log,
                                 &out.flexible.design());
     if (second.objective() < rd.objective()) {
       rd = std::move(second);
@@ -228,7 +290,7 @@ RigidComparison compare_rigid(const detail::OptimiseInputs& in, const detail::De
   cmp.objective_flexible_on_flexible = run.objective_after;
   Vector x(problem.n_variables());
   x.head(pr.size()) = pr;
-  if (problem.epigraph()) x(pr.size()) = problem.objective_at(pr);
+  x = problem.complete(pr);
   optimise::DesignResult check;
   cmp.rigid_on_flexible_violation = optimise::describe_constraints(problem, x, 1e-6, check);
   if (cmp.rigid_on_flexible_violation > 1e-6) {  // rounding-level excess is not a violation
@@ -328,60 +390,246 @@ const char* objective_name(OptimiseAnalysisDef::Objective o) {
   return "?";
 }
 
+/// The fine grid of the robustness check: 241 points over the design grid's span (a single
+/// tone: ±2 % around it).
+std::vector<double> fine_grid(const detail::OptimiseInputs& in) {
+  const auto [lo, hi] = std::minmax_element(in.def->frequencies_hz.begin(),
+                                            in.def->frequencies_hz.end());
+  double f1 = *lo, f2 = *hi;
+  if (f2 - f1 < 1e-9 * f2) f1 *= 0.98, f2 *= 1.02;
+  constexpr int kFine = 241;
+  std::vector<double> f;
+  for (int j = 0; j < kFine; ++j) f.push_back(f1 + (f2 - f1) * j / (kFine - 1));
+  return f;
+}
+
+/// The design's response on the fine grid in every scenario, on the models designed on, and
+/// the untreated response there (each variant's baseline on its full model).
+RobustnessCheck check_robustness(const detail::OptimiseInputs& in,
+                                 const std::vector<detail::DesignSetup>& setups,
+                                 const Designed& fd, const std::vector<Matrix>& before) {
+  RobustnessCheck rc;
+  rc.frequencies_hz = fine_grid(in);
+  for (const absorber::Output& o : setups.front().objective.response.outputs)
+    rc.outputs.push_back(o.name);
+  const Vector& p = fd.design();
+  rc.worst_ratio = -1;
+  for (std::size_t s = 0; s < setups.size(); ++s) {
+    const detail::DesignSetup& st = setups[s];
+    rc.scenarios.push_back(st.scenario.empty() ? "nominal" : st.scenario);
+    auto pts = detail::setup_points(in, st, rc.frequencies_hz);
+    const absorber::DesignModel* model = st.model.get();
+    const std::vector<absorber::Output>* outs = &st.objective.response.outputs;
+    if (!fd.reduced.empty()) {
+      model = fd.reduced[s]->model.get();
+      pts = detail::reduce_points(*fd.reduced[s]->model, pts);
+      outs = &fd.reduced[s]->objective.response.outputs;
+    }
+    const Matrix after = amplitudes(*model, p, pts, *outs);
+    rc.before.push_back(before[s]);
+    rc.after.push_back(after);
+    rc.worst_before = std::max(rc.worst_before, before[s].maxCoeff());
+    rc.worst_after = std::max(rc.worst_after, after.maxCoeff());
+    for (Index j = 0; j < after.cols(); ++j) {
+      for (Index k = 0; k < after.rows(); ++k) {
+        const double r = after(k, j) / before[s](k, j);
+        if (r > rc.worst_ratio) {
+          rc.worst_ratio = r;
+          rc.worst_ratio_hz = rc.frequencies_hz[static_cast<std::size_t>(j)];
+          rc.worst_ratio_output = rc.outputs[static_cast<std::size_t>(k)];
+          rc.worst_ratio_scenario = rc.scenarios.back();
+        }
+      }
+    }
+  }
+  rc.never_amplifies = rc.worst_ratio <= 1.0;
+  return rc;
+}
+
+/// Grid points to add for a worst-case (peak) design: the fine grid's local maxima of the
+/// largest |y|² (or, with no_amplification, of the largest after/before ratio above 1) that
+/// exceed what the grid sees by 0.1 %; at most 6 per round, the largest first.
+std::vector<double> points_between(const detail::OptimiseInputs& in, const RobustnessCheck& rc,
+                                   double grid_worst) {
+  const std::size_t n = rc.frequencies_hz.size();
+  std::vector<double> top(n, 0.0), ratio(n, 0.0);
+  for (std::size_t s = 0; s < rc.after.size(); ++s) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const Index jj = static_cast<Index>(j);
+      top[j] = std::max(top[j], rc.after[s].col(jj).cwiseAbs2().maxCoeff());
+      ratio[j] = std::max(ratio[j], rc.after[s].col(jj).cwiseQuotient(rc.before[s].col(jj)).maxCoeff());
+    }
+  }
+  std::vector<std::pair<double, double>> found;  // (excess, f)
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool peak = (j == 0 || top[j] >= top[j - 1]) && (j + 1 == n || top[j] >= top[j + 1]);
+    if (peak && top[j] > grid_worst * 1.001) found.emplace_back(top[j] / grid_worst, rc.frequencies_hz[j]);
+    const bool rpeak =
+        (j == 0 || ratio[j] >= ratio[j - 1]) && (j + 1 == n || ratio[j] >= ratio[j + 1]);
+    if (in.def->no_amplification && rpeak && ratio[j] > 1.001)
+      found.emplace_back(ratio[j], rc.frequencies_hz[j]);
+  }
+  std::sort(found.rbegin(), found.rend());
+  std::vector<double> out;
+  for (const auto& [excess, f] : found) {
+    const bool near = std::any_of(in.frequencies_hz.begin(), in.frequencies_hz.end(),
+                                  [&](double g) { return std::abs(g - f) < 1e-9 * f; }) ||
+                      std::any_of(out.begin(), out.end(), [&](double g) { return g == f; });
+    if (!near && out.size() < 6) out.push_back(f);
+  }
+  return out;
+}
+
+/// A variant's untreated response on the fine grid. With `reduction:` on a Craig–Bampton
+/// reduction of the baseline (boundary: the bodies' DOFs and the load and output nodes; the
+/// analysis' cut-off), as the design is checked on its reduction; else on the full model.
+Matrix fine_baseline(const detail::OptimiseInputs& in, const detail::DesignModels& v,
+                     const std::vector<double>& f) {
+  const OptimiseAnalysisDef& d = *in.def;
+  if (!d.reduction) return detail::baseline_amplitudes_at(in, v, f);
+  const absorber::LumpedAbsorberDesign base = detail::fixed_system(*v.base_sys);
+  const fem::Constraints& con = v.base_sys->constraints;
+  const std::vector<char> structural = detail::structural_nodes(*v.base);
+  std::vector<char> keep(structural.size(), 0);
+  for (const OutputDef& o : d.outputs) keep[static_cast<std::size_t>(resolve_node(*v.base, o.at))] = 1;
+  for (Index n : in.load_nodes) keep[static_cast<std::size_t>(n)] = 1;
+  std::vector<Index> boundary;
+  for (Index r = 0; r < con.n_reduced(); ++r) {
+    const auto node = static_cast<std::size_t>(con.full_dof(r) / fem::kDofsPerNode);
+    if (node >= structural.size() || !structural[node] || keep[node]) boundary.push_back(r);
+  }
+  solver::CraigBamptonOptions opt;
+  opt.cutoff_hz = d.reduction->cutoff_hz;
+  opt.n_modes = d.reduction->modes;
+  const absorber::ReducedDesign red(base, Vector(), boundary, opt);
+  std::vector<absorber::ResponsePoint> pts =
+      detail::reduce_points(red, detail::baseline_points_at(in, v, f));
+  std::vector<absorber::Output> outs = detail::baseline_outputs(in, v);
+  for (absorber::Output& o : outs) o.ell = red.reduce(o.ell);
+  return amplitudes(red, Vector(), pts, outs);
+}
+
+/// Each variant's untreated response on the fine grid (computed once).
+std::vector<Matrix> fine_baselines(const detail::OptimiseInputs& in) {
+  const std::vector<double> f = fine_grid(in);
+  std::vector<Matrix> out{fine_baseline(in, in.flexible, f)};
+  for (const detail::DesignModels& v : in.scenarios) out.push_back(fine_baseline(in, v, f));
+  return out;
+}
+
+std::vector<const detail::DesignSetup*> pointers(const std::vector<detail::DesignSetup>& v) {
+  std::vector<const detail::DesignSetup*> out;
+  for (const detail::DesignSetup& s : v) out.push_back(&s);
+  return out;
+}
+
+/// The final figures on the full models (nominal and scenarios): objectives before (the worst
+/// variant's untreated objective), at the start and at the design, channels, reduction check.
+void full_model_figures(const detail::OptimiseInputs& in,
+                        const std::vector<detail::DesignSetup>& flex, const Designs& designs,
+                        const std::string& name, const Log& log, OptimiseRun& run) {
+  const OptimiseAnalysisDef& d = *in.def;
+  const Designed& fd = designs.flexible;
+  const detail::DesignSetup& nominal = flex.front();
+  absorber::DesignProblem full(detail::scenarios_of(pointers(flex)), nominal.start);
+  const Vector& p = fd.design();
+  const auto& pts = nominal.objective.response.points;
+  const auto& outs = nominal.objective.response.outputs;
+  const Matrix y_before = detail::baseline_amplitudes(in, in.flexible, &run.objective_before);
+  for (const detail::DesignModels& v : in.scenarios) {
+    double o = 0;
+    detail::baseline_amplitudes(in, v, &o);
+    run.objective_before = std::max(run.objective_before, o);
+  }
+  const Matrix y_start = amplitudes(*nominal.model, nominal.start, pts, outs);
+  const Matrix y_after = amplitudes(*nominal.model, p, pts, outs);
+  run.objective_start = full.objective_at(nominal.start);
+  run.objective_after = full.objective_at(p);
+  run.channels = detail::channels_of(d, y_before, y_start, y_after);
+  if (!fd.reduced.empty()) {
+    absorber::DesignProblem nominal_full(*nominal.model, nominal.objective, nominal.constraints,
+                                         nominal.start);
+    absorber::DesignProblem nominal_red(*fd.reduced.front()->model,
+                                        fd.reduced.front()->objective,
+                                        fd.reduced.front()->constraints, nominal.start);
+    run.reduction = detail::check_reduction(in, nominal, *fd.reduced.front(), p, nominal_full,
+                                            nominal_red);
+    log_reduction(*run.reduction, name, log);
+  }
+}
+
 }  // namespace
 
 OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
                          const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const OptimiseAnalysisDef& d = a.as<OptimiseAnalysisDef>();
-  const detail::OptimiseInputs in = detail::optimise_inputs(c, d, m, s);
+  detail::OptimiseInputs in = detail::optimise_inputs(c, d, m, s);
   OptimiseRun run;
   run.name = a.name;
   run.objective = objective_name(d.objective);
-  run.frequencies_hz = d.frequencies_hz;
+  if (d.speed) run.nominal_speed_hz = d.speed->nominal_hz;
+  run.scenario_names = in.scenario_names;
 
   const std::vector<absorber::BarAbsorberSpec> specs = place_bars(in, a.name, log, run);
-  const detail::DesignSetup flex = detail::make_setup(in, in.flexible, specs);
-  for (const auto& p : flex.model->parameters()) {
+  const std::vector<Matrix> before_fine = fine_baselines(in);
+  std::vector<detail::DesignSetup> flex;
+  std::optional<detail::DesignSetup> rig;
+  std::optional<Designs> designs;
+  Vector previous;
+  for (int round = 0;; ++round) {
+    flex = detail::make_flexible_setups(in, specs);
+    if (in.rigid) rig.emplace(detail::make_setup(in, *in.rigid, specs));
+    designs.emplace(design_frames(in, pointers(flex), rig ? &*rig : nullptr, a.name, log,
+                                  round > 0 ? &previous : nullptr));
+    if (round == 0) run.starts = designs->flexible.starts;
+    run.robustness = check_robustness(in, flex, designs->flexible, before_fine);
+    if (d.objective != OptimiseAnalysisDef::Objective::peak || round >= d.refine_rounds) break;
+    const std::vector<double> added =
+        points_between(in, *run.robustness, designs->flexible.objective());
+    if (added.empty()) break;
+    std::string list;
+    for (double f : added) list += (list.empty() ? "" : ", ") + format_number(f, 6);
+    if (log) log(a.name + ": worst case between grid points; adding " + list + " Hz and redesigning");
+    in.frequencies_hz.insert(in.frequencies_hz.end(), added.begin(), added.end());
+    std::sort(in.frequencies_hz.begin(), in.frequencies_hz.end());
+    run.refinements += static_cast<int>(added.size());
+    previous = designs->flexible.design();
+  }
+  run.frequencies_hz = in.frequencies_hz;
+  const Designed& fd = designs->flexible;
+  run.runs = fd.runs;
+  run.warnings = fd.warnings;
+  run.constraint_names = fd.problem->constraint_names();
+  for (const auto& p : flex.front().model->parameters()) {
     run.variables.push_back(p.name);
     run.units.push_back(p.unit);
   }
-  run.start = flex.start;
-  std::optional<detail::DesignSetup> rig;
-  if (in.rigid) rig.emplace(detail::make_setup(in, *in.rigid, specs));
-  const Designs designs = design_frames(in, flex, rig ? &*rig : nullptr, a.name, log);
-  const Designed& fd = designs.flexible;
-  run.runs = fd.runs;
-  run.constraint_names = fd.problem->constraint_names();
-  // The final check is on the full model: its own problem when the loop ran reduced.
-  std::unique_ptr<absorber::DesignProblem> full_own;
-  if (fd.reduced) {
-    full_own = std::make_unique<absorber::DesignProblem>(*flex.model, flex.objective,
-                                                         flex.constraints, flex.start);
-  }
-  absorber::DesignProblem& problem = full_own ? *full_own : *fd.problem;
-  const Vector& p = fd.design();
+  run.start = flex.front().start;
   check_lumped_mass_budget(in, a.name);
-
-  // Responses before (baseline system), at the start and at the design, on the full model.
-  const auto& pts = flex.objective.response.points;
-  const auto& outs = flex.objective.response.outputs;
-  const Matrix y_before = detail::baseline_amplitudes(in, in.flexible, &run.objective_before);
-  const Matrix y_start = amplitudes(*flex.model, flex.start, pts, outs);
-  const Matrix y_after = amplitudes(*flex.model, p, pts, outs);
-  run.objective_start = problem.objective_at(flex.start);
-  run.objective_after = problem.objective_at(p);
-  run.channels = detail::channels_of(d, y_before, y_start, y_after);
-  if (fd.reduced) {
-    run.reduction = detail::check_reduction(in, flex, *fd.reduced, p, problem, *fd.problem);
-    log_reduction(*run.reduction, a.name, log);
+  full_model_figures(in, flex, *designs, a.name, log, run);
+  const RobustnessCheck& rc = *run.robustness;
+  if (!rc.never_amplifies) {
+    run.warnings.push_back(a.name + ": the design amplifies the untreated response by " +
+                           format_number(rc.worst_ratio, 4) + "x at " +
+                           format_number(rc.worst_ratio_hz, 5) + " Hz (" + rc.worst_ratio_output +
+                           ", " + rc.worst_ratio_scenario + ")");
   }
-  if (rig) run.rigid = compare_rigid(in, flex, *rig, designs, problem, y_before, run);
-
+  if (run.objective_after > run.objective_start * (1 + 1e-9)) {
+    run.warnings.push_back(a.name + ": the design's objective " +
+                           format_number(run.objective_after) + " is worse than its start " +
+                           format_number(run.objective_start) + " on the full model");
+  }
+  const detail::DesignSetup& nominal = flex.front();
+  if (rig) {
+    absorber::DesignProblem full(detail::scenarios_of(pointers(flex)), nominal.start);
+    const Matrix y_before = detail::baseline_amplitudes(in, in.flexible);
+    run.rigid = compare_rigid(in, nominal, *rig, *designs, full, y_before, run);
+  }
   if (in.bars) {
-    bar_table(flex, p, run);
+    bar_table(nominal, fd.design(), run);
   } else {
-    lumped_table(in, flex, p, run);
+    lumped_table(in, nominal, fd.design(), run);
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (log) {
@@ -389,6 +637,7 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
     msg << a.name << ": objective " << run.objective_before << " (no absorber) → "
         << run.objective_after << " in " << run.seconds << " s";
     log(msg.str());
+    for (const std::string& w : run.warnings) log("WARNING: " + w);
   }
   return run;
 }

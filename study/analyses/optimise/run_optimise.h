@@ -23,6 +23,32 @@ struct OptimiseMethodRun {
   optimise::DesignResult result;
 };
 
+/// One Ipopt start of a design (multi-start): where it began and where it ended.
+struct OptimiseStart {
+  std::string label;   ///< "case", "tuned", "space-filling 1", ..., "warm"
+  std::string status;  ///< optimise::to_string of its DesignStatus
+  double start_objective = 0, objective = 0;
+  int iterations = 0, evaluations = 0;
+  bool chosen = false;  ///< the best feasible result, reported as the design
+  std::string message;
+};
+
+/// The design checked between the grid points: the response on a fine grid over the design
+/// band (on the model designed on: the reduced one with `reduction:`), in every scenario,
+/// before and after.
+struct RobustnessCheck {
+  std::vector<double> frequencies_hz;
+  std::vector<std::string> scenarios;  ///< "nominal", then the scenario names
+  std::vector<std::string> outputs;    ///< "<point>.<direction>"
+  /// Per scenario: |y| (outputs × frequencies) without and with the designed absorbers.
+  std::vector<Matrix> before, after;
+  double worst_before = 0, worst_after = 0;  ///< largest |y| over outputs, points, scenarios
+  /// Largest after/before over outputs, frequencies and scenarios, and where.
+  double worst_ratio = 0, worst_ratio_hz = 0;
+  std::string worst_ratio_output, worst_ratio_scenario;
+  bool never_amplifies = false;  ///< worst_ratio ≤ 1
+};
+
 /// A row of the design table: one absorber direction (lumped) or one bar.
 struct DesignTableRow {
   std::string absorber, direction;  ///< direction "x" / "y" / "z" (lumped) or "bar"
@@ -120,6 +146,12 @@ struct OptimiseRun {
   Vector start;  ///< the case's values
   std::vector<std::string> constraint_names;
   std::vector<OptimiseMethodRun> runs;  ///< in the order run; runs[0] gives the design
+  std::vector<OptimiseStart> starts;    ///< the flexible design's Ipopt starts
+  std::optional<double> nominal_speed_hz;  ///< speed_hz: the nominal speed
+  std::vector<std::string> scenario_names;  ///< beyond the nominal model
+  int refinements = 0;  ///< grid points added between grid points (peak objectives)
+  std::optional<RobustnessCheck> robustness;
+  std::vector<std::string> warnings;
   /// Objective without the designed absorbers (h2 of an undamped baseline: +∞), at the
   /// start and at the design.
   double objective_before = 0, objective_start = 0, objective_after = 0;
