@@ -1,7 +1,6 @@
 #include "optimise/ipopt_adapter.h"
 
 #include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,17 +9,14 @@
 #include <exception>
 
 #include "common/error.h"
+#include "optimise/candidates.h"
+#include "optimise/ipopt_tnlp.h"
 
 namespace tmdfe::optimise {
 
 namespace {
 
-using Ipopt::Number;
-using IpIndex = Ipopt::Index;
-
-constexpr double kInf = 2e19;  // Ipopt treats |bound| ≥ 1e19 as none
-
-double ipopt_bound(double b) { return std::max(-kInf, std::min(kInf, b)); }
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Collects Ipopt output in a string (derivative checker, progress) instead of the console.
 class StringJournal : public Ipopt::Journal {
@@ -42,149 +38,6 @@ class StringJournal : public Ipopt::Journal {
 
  private:
   std::string& sink_;
-};
-
-class Adapter : public Ipopt::TNLP {
- public:
-  Adapter(Problem& problem, const IpoptOptions& options, DesignResult& result)
-      : problem_(problem), result_(result), exact_hessian_(options.hessian == IpoptHessian::exact) {
-    TMDFE_ASSERT(!exact_hessian_ || problem.has_hessian());
-    const bool scale = options.scaling != IpoptScaling::none;
-    sx_ = scale ? problem.x_typical() : Vector(Vector::Ones(problem.n_variables()));
-    sg_ = scale ? problem.g_typical() : Vector(Vector::Ones(problem.n_constraints()));
-    sf_ = scale ? problem.f_typical() : 1.0;
-  }
-
-  std::exception_ptr error;
-  Vector final_x;
-
-  bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
-                    IndexStyleEnum& style) override {
-    n = problem_.n_variables();
-    m = problem_.n_constraints();
-    nnz_jac = n * m;                               // dense Jacobian: few variables
-    nnz_h = exact_hessian_ ? n * (n + 1) / 2 : 0;  // dense lower triangle
-    style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex m, Number* gl,
-                       Number* gu) override {
-    for (IpIndex i = 0; i < n; ++i) {
-      xl[i] = scaled_bound(problem_.x_lower()[i], sx_[i]);
-      xu[i] = scaled_bound(problem_.x_upper()[i], sx_[i]);
-    }
-    for (IpIndex i = 0; i < m; ++i) {
-      gl[i] = scaled_bound(problem_.g_lower()[i], sg_[i]);
-      gu[i] = scaled_bound(problem_.g_upper()[i], sg_[i]);
-    }
-    return true;
-  }
-
-  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*, IpIndex,
-                          bool init_lambda, Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
-    for (IpIndex i = 0; i < n; ++i) x[i] = problem_.start()[i] / sx_[i];
-    return true;
-  }
-
-  // Ipopt sees x̂ = x / x_typ, f̂ = f / f_typ, ĝ = g / g_typ: every quantity O(1), so that
-  // its tolerances and its derivative checker (which compares against max(1, |∂|)) work in
-  // SI units of any size (displacements of 1e-7 m, stiffnesses of 1e5 N/m).
-  bool eval_f(IpIndex n, const Number* x, bool, Number& f) override {
-    return guarded([&] { f = problem_.f(unscale(x, n)) / sf_; });
-  }
-  bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override {
-    return guarded([&] {
-      Eigen::Map<Vector>(grad, n) = problem_.grad_f(unscale(x, n)).cwiseProduct(sx_) / sf_;
-    });
-  }
-  bool eval_g(IpIndex n, const Number* x, bool, IpIndex m, Number* g) override {
-    return guarded(
-        [&] { Eigen::Map<Vector>(g, m) = problem_.g(unscale(x, n)).cwiseQuotient(sg_); });
-  }
-  bool eval_jac_g(IpIndex n, const Number* x, bool, IpIndex m, IpIndex, IpIndex* irow,
-                  IpIndex* jcol, Number* values) override {
-    return guarded([&] {
-      if (values == nullptr) {
-        for (IpIndex r = 0, k = 0; r < m; ++r) {
-          for (IpIndex c = 0; c < n; ++c, ++k) {
-            irow[k] = r;
-            jcol[k] = c;
-          }
-        }
-        return;
-      }
-      const Matrix jac = problem_.jac_g(unscale(x, n));
-      for (IpIndex r = 0, k = 0; r < m; ++r) {
-        for (IpIndex c = 0; c < n; ++c, ++k) values[k] = jac(r, c) * sx_[c] / sg_[r];
-      }
-    });
-  }
-  // ∇²_x̂ L̂ = diag(x_typ) (σ/f_typ ∇²f + Σᵢ λᵢ/g_typ,ᵢ ∇²gᵢ) diag(x_typ), lower triangle row
-  // by row.
-  bool eval_h(IpIndex n, const Number* x, bool, Number obj_factor, IpIndex m, const Number* lambda,
-              bool, IpIndex, IpIndex* irow, IpIndex* jcol, Number* values) override {
-    if (values == nullptr) {
-      for (IpIndex r = 0, k = 0; r < n; ++r) {
-        for (IpIndex c = 0; c <= r; ++c, ++k) irow[k] = r, jcol[k] = c;
-      }
-      return true;
-    }
-    return guarded([&] {
-      const Vector l =
-          m > 0 ? Vector(Eigen::Map<const Vector>(lambda, m).cwiseQuotient(sg_)) : Vector();
-      const Matrix h = problem_.hessian(unscale(x, n), obj_factor / sf_, l);
-      for (IpIndex r = 0, k = 0; r < n; ++r) {
-        for (IpIndex c = 0; c <= r; ++c, ++k) values[k] = h(r, c) * sx_[r] * sx_[c];
-      }
-    });
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value, Number inf_pr,
-                             Number, Number, Number, Number, Number, Number, IpIndex,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    result_.history.push_back({iter, obj_value * sf_, inf_pr});
-    // Never a request to stop: an error stored here fails the next evaluation instead.
-    guarded([&] { problem_.iterate_accepted(); });
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, IpIndex n, const Number* x, const Number*,
-                         const Number*, IpIndex, const Number*, const Number*, Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    final_x = unscale(x, n);
-  }
-
- private:
-  Vector unscale(const Number* x, IpIndex n) const {
-    return Eigen::Map<const Vector>(x, n).cwiseProduct(sx_);
-  }
-  static double scaled_bound(double b, double s) {
-    return std::abs(b) >= 1e19 ? ipopt_bound(b) : ipopt_bound(b / s);
-  }
-
-  template <class F>
-  bool guarded(F&& body) {
-    if (error) return false;
-    try {
-      body();
-      return true;
-    } catch (const RejectedPoint& e) {
-      ++result_.n_rejected_points;
-      result_.last_rejection = e.what();
-      return false;
-    } catch (...) {
-      error = std::current_exception();
-      return false;
-    }
-  }
-
-  Problem& problem_;
-  DesignResult& result_;
-  bool exact_hessian_;
-  Vector sx_, sg_;
-  double sf_ = 1;
 };
 
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
@@ -246,6 +99,9 @@ void set_options(Ipopt::OptionsList& o, const IpoptOptions& options) {
   } else {
     o.SetStringValue("mu_strategy", "adaptive");
   }
+  if (options.bound_push) o.SetNumericValue("bound_push", *options.bound_push);
+  if (options.bound_frac) o.SetNumericValue("bound_frac", *options.bound_frac);
+  if (options.mu_init) o.SetNumericValue("mu_init", *options.mu_init);
   if (options.acceptable) {
     o.SetNumericValue("acceptable_tol", options.acceptable->tol);
     o.SetIntegerValue("acceptable_iter", options.acceptable->iterations);
@@ -260,14 +116,201 @@ void set_options(Ipopt::OptionsList& o, const IpoptOptions& options) {
   }
 }
 
+std::string format(const char* fmt, double a, double b = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+/// a and b with 3 significant digits, or as many more (up to 12) as tell them apart.
+std::pair<std::string, std::string> distinct(double a, double b) {
+  char sa[32], sb[32];
+  for (int digits = 3; digits <= 12; ++digits) {
+    std::snprintf(sa, sizeof sa, "%.*g", digits, a);
+    std::snprintf(sb, sizeof sb, "%.*g", digits, b);
+    if (std::string(sa) != sb) break;
+  }
+  return {sa, sb};
+}
+
+/// f and g at x, or nullopt when the point is rejected.
+std::optional<std::pair<double, Vector>> evaluate(Problem& problem, const Vector& x) {
+  try {
+    const double f = problem.f(x);
+    return std::make_pair(f, problem.g(x));
+  } catch (const RejectedPoint&) {
+    return std::nullopt;
+  }
+}
+
+/// The start as a candidate (evaluated here when Ipopt pushed it into the bounds), and
+/// result.start_objective / start_feasible.
+void record_start(Problem& problem, IpoptTnlp& nlp, const Vector& start, DesignResult& result) {
+  std::optional<double> f = nlp.start_f;
+  Vector g = nlp.start_g ? *nlp.start_g : Vector();
+  if (!f) {
+    const auto fg = evaluate(problem, start);
+    if (!fg) return;
+    f = fg->first;
+    g = fg->second;
+    nlp.candidates.offer(start, *f, g, true);
+  }
+  result.start_feasible = nlp.candidates.feasible(start, g);
+  try {
+    result.start_objective = value_of(problem, start, *f);
+  } catch (const RejectedPoint&) {
+    result.start_objective = kNaN;
+  }
+}
+
+/// Ipopt's end point: f, g (from the candidates or evaluated here) and feasibility.
+struct EndPoint {
+  Vector x;
+  double f = kNaN;
+  Vector g;
+  bool feasible = false;
+};
+
+/// Ipopt's end point (for a problem with auxiliaries its solution part completed by
+/// Problem::complete: the design is p, the auxiliaries are eliminated), with f and g (from the
+/// candidates or evaluated here) and its feasibility.
+EndPoint end_point(Problem& problem, IpoptTnlp& nlp, const Vector& start) {
+  EndPoint e;
+  e.x = nlp.final_x.size() ? nlp.final_x : start;
+  if (problem.n_solution_variables() < problem.n_variables()) {
+    try {
+      e.x = problem.complete(problem.solution(e.x));
+    } catch (const RejectedPoint&) {
+      return e;
+    }
+  }
+  const Index k = nlp.candidates.find(e.x);
+  if (k >= 0) {
+    e.f = nlp.candidates.all()[static_cast<size_t>(k)].f;
+    e.g = nlp.candidates.all()[static_cast<size_t>(k)].g;
+    e.feasible = true;
+    return e;
+  }
+  if (const auto fg = evaluate(problem, e.x)) {
+    e.f = fg->first;
+    e.g = fg->second;
+    e.feasible = nlp.candidates.offer(e.x, e.f, e.g, false);
+  }
+  return e;
+}
+
+DesignStatus verdict_of(Ipopt::ApplicationReturnStatus status) {
+  if (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level)
+    return DesignStatus::solved;
+  return status == Ipopt::Infeasible_Problem_Detected ? DesignStatus::infeasible
+                                                      : DesignStatus::failed;
+}
+
+/// Ipopt's end point against the best feasible candidate (see solve_ipopt).
+struct Choice {
+  EndPoint end;
+  double end_value = kNaN;  ///< objective at the end point
+  bool end_ok = false;      ///< end point feasible with a finite objective
+  BestCandidate best;
+  const Candidate* chosen = nullptr;  ///< the best candidate when it replaces the end point
+};
+
+Choice choose(Problem& problem, const IpoptOptions& options, IpoptTnlp& nlp,
+              const Vector& start, bool converged) {
+  Choice c;
+  c.end = end_point(problem, nlp, start);
+  // At the end point f = objective_at (for auxiliaries: f at complete(p), by contract).
+  c.end_value = c.end.f;
+  c.end_ok = c.end.feasible && std::isfinite(c.end_value);
+  // Converged: price the violations within tolerance at Ipopt's multipliers, so that using
+  // the tolerance on an active constraint is no gain.
+  const bool have_multipliers = nlp.final_multipliers.z_lower.size() == problem.n_variables();
+  const Multipliers* prices = converged && have_multipliers ? &nlp.final_multipliers : nullptr;
+  const double end_merit = c.end_value + violation_price(problem, c.end.x, c.end.g, prices);
+  c.best = best_candidate(problem, nlp.candidates, prices, options.rescore_candidates);
+  const bool use_best =
+      c.best.found && (!c.end_ok || c.best.merit < end_merit - 1e-9 * std::abs(end_merit));
+  if (use_best) c.chosen = &nlp.candidates.all()[static_cast<size_t>(c.best.index)];
+  return c;
+}
+
+/// The warning of a solved result whose design is not Ipopt's converged end point (none
+/// otherwise).
+std::optional<std::string> warning(const Choice& c, const IpoptTnlp& nlp, bool converged,
+                                   const std::string& ipopt_status, double feasibility_tol) {
+  const std::string head = converged ? "Ipopt ended"
+                                     : "Ipopt did not converge (" +
+                                           ipopt_status.substr(ipopt_status.find(": ") + 2) + ")";
+  const std::string at = converged ? " at" : " and ended at";
+  const double v = nlp.candidates.violation(c.end.x, c.end.g);
+  if (!c.chosen && !c.end_ok) {
+    return format("Ipopt's end point violates a bound or constraint by %.3g (scaled), more than "
+                  "the feasibility tolerance %.3g",
+                  v, feasibility_tol);
+  }
+  if (!c.chosen) {
+    if (converged) return std::nullopt;
+    return head + "; its end point is the best feasible point it evaluated and is reported";
+  }
+  if (!c.end_ok) {
+    return head + at +
+           format(" an infeasible point (max scaled violation %.3g); the best feasible point it "
+                  "evaluated (%.3g) is reported",
+                  v, c.best.value);
+  }
+  const auto [e, b] = distinct(c.end_value, c.best.value);
+  return head + at + " " + e +
+         (c.chosen->is_start
+              ? ", worse than its feasible start (" + b + "); the start is reported"
+              : ", worse than the best feasible point it evaluated (" + b +
+                    "); the best point is reported");
+}
+
+/// Chooses between Ipopt's end point and the best feasible candidate, describes the design
+/// and concludes the result (see solve_ipopt).
+void conclude_ipopt(Problem& problem, const IpoptOptions& options, IpoptTnlp& nlp,
+                    Ipopt::ApplicationReturnStatus status, const Vector& start,
+                    DesignResult& result) {
+  record_start(problem, nlp, start, result);
+  DesignStatus verdict = verdict_of(status);
+  const bool converged = verdict == DesignStatus::solved;
+  const Choice c = choose(problem, options, nlp, start, converged);
+  result.final_objective = c.end_value;
+  if (!converged && c.best.found && options.accept_best_feasible) verdict = DesignStatus::solved;
+  const bool solved = verdict == DesignStatus::solved;
+  if (solved) {
+    result.ended_worse = c.chosen != nullptr;
+    result.best_source = !c.chosen ? "final" : (c.chosen->is_start ? "start" : "iterate");
+    const auto w =
+        warning(c, nlp, converged, result.optimiser_message, options.feasibility_tol);
+    if (w) result.warnings.push_back(*w);
+  }
+  // The design (or, not solved, the end point for diagnostics); multipliers belong to the end.
+  const Vector& x = solved && c.chosen ? c.chosen->x : c.end.x;
+  const bool have_multipliers = nlp.final_multipliers.z_lower.size() == problem.n_variables();
+  if (have_multipliers) result.multipliers = nlp.final_multipliers;
+  const BindingOptions binding{options.active_tol, options.bound_tol};
+  const double violation =
+      describe_constraints(problem, x, binding, result,
+                           have_multipliers && !c.chosen ? &nlp.final_multipliers : nullptr);
+  result.objective = problem.objective_at(problem.solution(x));
+  conclude(result, verdict, problem.solution(x), violation);
+}
+
 }  // namespace
 
 DesignResult solve_ipopt(Problem& problem, const IpoptOptions& options) {
+  return solve_ipopt(problem, options, problem.start());
+}
+
+DesignResult solve_ipopt(Problem& problem, const IpoptOptions& options, const Vector& start) {
   const auto t0 = std::chrono::steady_clock::now();
+  TMDFE_ASSERT(start.size() == problem.n_variables());
   DesignResult result;
   const int values0 = problem.n_value_evaluations();
   const int grads0 = problem.n_gradient_evaluations();
-  Ipopt::SmartPtr<Adapter> nlp = new Adapter(problem, options, result);
+  const Vector x0 = start.cwiseMax(problem.x_lower()).cwiseMin(problem.x_upper());
+  Ipopt::SmartPtr<IpoptTnlp> nlp = new IpoptTnlp(problem, options, x0, result);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   if (options.capture_output) {
     Ipopt::SmartPtr<Ipopt::Journal> j =
@@ -280,19 +323,11 @@ DesignResult solve_ipopt(Problem& problem, const IpoptOptions& options) {
   if (nlp->error) std::rethrow_exception(nlp->error);
 
   result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
+  result.optimiser_message = status_text(status);
+  result.last_iterate = nlp->final_x.size() ? nlp->final_x : x0;
+  conclude_ipopt(problem, options, *nlp, status, x0, result);
   result.n_objective_evaluations = problem.n_value_evaluations() - values0;
   result.n_gradient_evaluations = problem.n_gradient_evaluations() - grads0;
-  result.optimiser_message = status_text(status);
-  result.last_iterate = nlp->final_x.size() ? nlp->final_x : problem.start();
-  const Vector& x = result.last_iterate;
-  const double violation = describe_constraints(problem, x, options.active_tol, result);
-  result.objective = problem.objective_at(problem.solution(x));
-  const DesignStatus verdict =
-      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level
-          ? DesignStatus::solved
-          : (status == Ipopt::Infeasible_Problem_Detected ? DesignStatus::infeasible
-                                                          : DesignStatus::failed);
-  conclude(result, verdict, problem.solution(x), violation);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

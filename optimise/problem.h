@@ -23,6 +23,16 @@ class RejectedPoint : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How an optimiser poses a variable internally (Ipopt adapter, NLopt global methods, the
+/// space-filling starts): linear \f$ \hat x = x / x_{typ} \f$, or logarithmic
+/// \f$ \hat x = \ln(x / x_{typ}) \f$ for a variable that spans decades (a damper, a
+/// stiffness), so that a relative change is the same step everywhere and a barrier's push from
+/// a bound moves it by a factor, not across the box. log needs a lower bound > 0.
+enum class VariableTransform {
+  linear,
+  log,
+};
+
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -41,6 +51,9 @@ class Problem {
   virtual const Vector& g_typical() const = 0;
   virtual const std::vector<std::string>& variable_names() const = 0;
   virtual const std::vector<std::string>& constraint_names() const = 0;
+  /// How variable i is posed internally (default linear). A log variable needs
+  /// x_lower()[i] > 0: the optimisers throw InputError naming it otherwise.
+  virtual VariableTransform transform(Index) const { return VariableTransform::linear; }
 
   virtual double f(const Vector& x) = 0;
   virtual Vector grad_f(const Vector& x) = 0;
