@@ -27,6 +27,7 @@ bench: build
 	@./$(BUILD)/bench/absorber_bench
 	@./$(BUILD)/bench/shell_bench
 	@./$(BUILD)/bench/reduced_bench
+	@./$(BUILD)/bench/optimiser_bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -144,7 +144,7 @@ void DesignProblem::check_scenarios() {
     std::vector<char> shares;
     for (const AmplitudeConstraint& c : sc.constraints) {
       check_set(c.set, "constraints." + c.name);
-      const std::size_t rows = c.set.points.size() * c.set.outputs.size();
+      const std::size_t rows = c.set.points.size() * (c.combined ? 1 : c.set.outputs.size());
       if (c.limits.empty() ? !(c.limit > 0)
                            : c.limits.size() != rows ||
                                  std::any_of(c.limits.begin(), c.limits.end(),
@@ -205,6 +205,11 @@ void DesignProblem::set_constraint_layout() {
     const std::string pre = scenario_prefix(sc);
     for (const AmplitudeConstraint& c : sc.constraints) {
       for (const ResponsePoint& pt : c.set.points) {
+        if (c.combined) {
+          g_names_.push_back(c.name + "[" + pre + "@" + hz_label(pt.omega) + " Hz]");
+          ++n_amplitude_;
+          continue;
+        }
         for (const Output& o : c.set.outputs) {
           g_names_.push_back(c.name + "[" + pre + o.name + "@" + hz_label(pt.omega) + " Hz]");
           ++n_amplitude_;
@@ -376,6 +381,21 @@ void DesignProblem::evaluate_scenario(std::size_t s, const Vector& x, bool gradi
       const HarmonicOutputs hc =
           harmonic_outputs(model, p, ac.set.points, ac.set.outputs, gradient, algebra_);
       a = squares(hc, 0, n, gradient ? &jac : nullptr, np);
+    }
+    if (ac.combined) {
+      // Σ_k w_k |y_kj|² per point j (rows j·n + k of a)
+      const Index npts = a.size() / std::max<Index>(n, 1);
+      Vector sum = Vector::Zero(npts);
+      Matrix jsum = gradient ? Matrix(Matrix::Zero(npts, np)) : Matrix();
+      for (Index j = 0; j < npts; ++j) {
+        for (Index k = 0; k < n; ++k) {
+          const double w = ac.set.outputs[static_cast<size_t>(k)].weight;
+          sum[j] += w * a[j * n + k];
+          if (gradient) jsum.row(j) += w * jac.row(j * n + k);
+        }
+      }
+      a = sum;
+      if (gradient) jac = jsum;
     }
     for (Index r = 0; r < a.size(); ++r) {
       const double l = ac.limits.empty() ? ac.limit : ac.limits[static_cast<size_t>(r)];

@@ -62,6 +62,9 @@ struct AmplitudeConstraint {
   ResponseSet set;
   double limit = 0;
   std::vector<double> limits;  ///< per (point, output), output fastest; empty: `limit`
+  /// One row per point on the outputs' combined magnitude √(Σ_k w_k |y_kj|²) ≤ limits[j]
+  /// (`limits` per point) instead of one row per output; named "<name>[@<f> Hz]".
+  bool combined = false;
 };
 
 /// One parameter scenario of a robust design: the same design parameters p acting on another

@@ -9,3 +9,6 @@ target_link_libraries(shell_bench PRIVATE tmdfe::fem tmdfe::meshgen tmdfe::solve
 add_executable(reduced_bench reduced_bench.cpp)
 target_link_libraries(reduced_bench PRIVATE tmdfe::study tmdfe_warnings)
 target_compile_definitions(reduced_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(optimiser_bench optimiser_bench.cpp)
+target_link_libraries(optimiser_bench PRIVATE tmdfe::study tmdfe_warnings)
+target_compile_definitions(optimiser_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -217,6 +217,7 @@ analyses:
       safety_factor: 2
       mass_budget: 2.4
     method: ipopt
+    max_iterations: 150
     reduction: {method: craig_bampton, cutoff_hz: 300}
     placement:
       bar_x: [pump.y_high, pump.y_mid, pump.y_low]

@@ -389,6 +389,9 @@ struct OptimiseAnalysisDef {
   /// `no_amplification`: |y_after| ≤ |y_before| at every output, grid point and scenario
   /// (as constraints; the check after the design is on a fine grid).
   bool no_amplification = false;
+  /// `no_amplification: per_output`: every output on its own, not their combined magnitude
+  /// √(Σ_k w_k |y_k|²) at each point (true).
+  bool no_amplification_per_output = false;
   /// `scenarios`: the design holds over these parameter spreads (worst case): the mounts'
   /// translational rates scaled by 1 ± mount_stiffness_percent/100 (rubber with temperature,
   /// age and batch).

@@ -411,7 +411,11 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   if (auto cf = m.find("compare_rigid")) d.compare_rigid = boolean(*cf);
   if (auto nf = m.find("no_amplification")) {
-    d.no_amplification = boolean(*nf);
+    if (nf->is_scalar() && nf->node().Scalar() == "per_output") {
+      d.no_amplification = d.no_amplification_per_output = true;
+    } else {
+      d.no_amplification = boolean(*nf);
+    }
     if (d.no_amplification && d.objective == OptimiseAnalysisDef::Objective::h2)
       nf->fail("with the h2 objective; expected rms or peak");
   }

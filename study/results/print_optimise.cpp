@@ -122,9 +122,15 @@ void print_bars(const std::vector<BarReport>& bars) {
 /// Every bound and constraint that binds at the design (the optimiser's report), or the
 /// names when no detail is known.
 void print_binding(const optimise::DesignResult& r) {
-  std::vector<std::string> binding = r.active_constraints;
-  binding.insert(binding.end(), r.active_bounds.begin(), r.active_bounds.end());
-  std::printf("      binding: %s\n", binding.empty() ? "none" : join(binding).c_str());
+  if (r.binding.empty()) {
+    std::printf("      binding: none (every variable inside its bounds, no constraint active)\n");
+    return;
+  }
+  std::printf("      binding (value, bound, multiplier = d objective / d bound):\n");
+  for (const optimise::BindingEntry& b : r.binding) {
+    std::printf("        %-40s %-5s %13.6g %13.6g %13s\n", b.name.c_str(), b.kind.c_str(), b.value,
+                b.bound, std::isfinite(b.multiplier) ? format_number(b.multiplier).c_str() : "-");
+  }
 }
 
 /// The design between the grid points: worst response and worst after/before ratio.
@@ -138,6 +144,9 @@ void print_robustness(const RobustnessCheck& rc) {
               rc.worst_ratio_hz, rc.worst_ratio_output.c_str(), rc.worst_ratio_scenario.c_str(),
               rc.never_amplifies ? "the design beats the untreated machine at every point"
                                  : "the design AMPLIFIES the untreated response there");
+  std::printf("      largest after/before of one output %.4f at %.4g Hz (%s, %s)\n",
+              rc.worst_output_ratio, rc.worst_output_ratio_hz, rc.worst_output.c_str(),
+              rc.worst_output_scenario.c_str());
 }
 
 void print_optimise(const OptimiseRun& o) {

@@ -196,7 +196,11 @@ json optimise_json(const OptimiseRun& run) {
                          {"worst_ratio_hz", rc.worst_ratio_hz},
                          {"worst_ratio_output", rc.worst_ratio_output},
                          {"worst_ratio_scenario", rc.worst_ratio_scenario},
-                         {"never_amplifies", rc.never_amplifies}};
+                         {"never_amplifies", rc.never_amplifies},
+                         {"worst_output_ratio", rc.worst_output_ratio},
+                         {"worst_output_ratio_hz", rc.worst_output_ratio_hz},
+                         {"worst_output", rc.worst_output},
+                         {"worst_output_scenario", rc.worst_output_scenario}};
   }
   return out;
 }

@@ -178,10 +178,18 @@ void pose_objective(const OptimiseInputs& in, const DesignModels& variant, Desig
   }
   if (d.no_amplification) {
     // |y_after| ≤ |y_before| of this variant's own baseline, at every output and point
+    // (per point on the outputs' combined magnitude √(Σ_k w_k |y_k|²), or per output)
     const Matrix before = baseline_amplitudes(in, variant);
-    absorber::AmplitudeConstraint c{"no_amplification", objective.response, 0, {}};
-    for (Index j = 0; j < before.cols(); ++j)
-      for (Index k = 0; k < before.rows(); ++k) c.limits.push_back(before(k, j));
+    const bool combined = !d.no_amplification_per_output;
+    absorber::AmplitudeConstraint c{"no_amplification", objective.response, 0, {}, combined};
+    for (Index j = 0; j < before.cols(); ++j) {
+      double ms = 0;
+      for (Index k = 0; k < before.rows(); ++k) {
+        if (!combined) c.limits.push_back(before(k, j));
+        ms += objective.response.outputs[static_cast<std::size_t>(k)].weight * before(k, j) * before(k, j);
+      }
+      if (combined) c.limits.push_back(std::sqrt(ms));
+    }
     out.constraints.push_back(std::move(c));
   }
   if (!out.bars || !(d.allowable_stress > 0 || d.tip_clearance > 0)) return;

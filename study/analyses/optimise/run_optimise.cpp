@@ -430,17 +430,36 @@ RobustnessCheck check_robustness(const detail::OptimiseInputs& in,
     rc.after.push_back(after);
     rc.worst_before = std::max(rc.worst_before, before[s].maxCoeff());
     rc.worst_after = std::max(rc.worst_after, after.maxCoeff());
+    const bool per_output = in.def->no_amplification_per_output;
     for (Index j = 0; j < after.cols(); ++j) {
+      const double hz = rc.frequencies_hz[static_cast<std::size_t>(j)];
+      double ms_after = 0, ms_before = 0;
       for (Index k = 0; k < after.rows(); ++k) {
+        const double w = (*outs)[static_cast<std::size_t>(k)].weight;
+        ms_after += w * after(k, j) * after(k, j);
+        ms_before += w * before[s](k, j) * before[s](k, j);
         const double r = after(k, j) / before[s](k, j);
-        if (r > rc.worst_ratio) {
-          rc.worst_ratio = r;
-          rc.worst_ratio_hz = rc.frequencies_hz[static_cast<std::size_t>(j)];
-          rc.worst_ratio_output = rc.outputs[static_cast<std::size_t>(k)];
-          rc.worst_ratio_scenario = rc.scenarios.back();
+        if (r > rc.worst_output_ratio) {
+          rc.worst_output_ratio = r;
+          rc.worst_output_ratio_hz = hz;
+          rc.worst_output = rc.outputs[static_cast<std::size_t>(k)];
+          rc.worst_output_scenario = rc.scenarios.back();
         }
       }
+      const double r = std::sqrt(ms_after / ms_before);
+      if (!per_output && r > rc.worst_ratio) {
+        rc.worst_ratio = r;
+        rc.worst_ratio_hz = hz;
+        rc.worst_ratio_output = "combined";
+        rc.worst_ratio_scenario = rc.scenarios.back();
+      }
     }
+  }
+  if (in.def->no_amplification_per_output) {
+    rc.worst_ratio = rc.worst_output_ratio;
+    rc.worst_ratio_hz = rc.worst_output_ratio_hz;
+    rc.worst_ratio_output = rc.worst_output;
+    rc.worst_ratio_scenario = rc.worst_output_scenario;
   }
   rc.never_amplifies = rc.worst_ratio <= 1.0;
   return rc;
@@ -457,7 +476,10 @@ std::vector<double> points_between(const detail::OptimiseInputs& in, const Robus
     for (std::size_t j = 0; j < n; ++j) {
       const Index jj = static_cast<Index>(j);
       top[j] = std::max(top[j], rc.after[s].col(jj).cwiseAbs2().maxCoeff());
-      ratio[j] = std::max(ratio[j], rc.after[s].col(jj).cwiseQuotient(rc.before[s].col(jj)).maxCoeff());
+      ratio[j] = std::max(ratio[j], in.def->no_amplification_per_output
+                                        ? rc.after[s].col(jj).cwiseQuotient(rc.before[s].col(jj)).maxCoeff()
+                                        : std::sqrt(rc.after[s].col(jj).squaredNorm() /
+                                                    rc.before[s].col(jj).squaredNorm()));
     }
   }
   std::vector<std::pair<double, double>> found;  // (excess, f)

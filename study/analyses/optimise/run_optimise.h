@@ -43,10 +43,14 @@ struct RobustnessCheck {
   /// Per scenario: |y| (outputs × frequencies) without and with the designed absorbers.
   std::vector<Matrix> before, after;
   double worst_before = 0, worst_after = 0;  ///< largest |y| over outputs, points, scenarios
-  /// Largest after/before over outputs, frequencies and scenarios, and where.
+  /// Largest after/before over frequencies and scenarios of the outputs' combined magnitude
+  /// √(Σ_k w_k |y_k|²) (`no_amplification: per_output`: of each output), and where.
   double worst_ratio = 0, worst_ratio_hz = 0;
   std::string worst_ratio_output, worst_ratio_scenario;
   bool never_amplifies = false;  ///< worst_ratio ≤ 1
+  /// Largest after/before of any single output (reported whatever the rule), and where.
+  double worst_output_ratio = 0, worst_output_ratio_hz = 0;
+  std::string worst_output, worst_output_scenario;
 };
 
 /// A row of the design table: one absorber direction (lumped) or one bar.
