@@ -42,6 +42,9 @@ struct AnalysisRunner {
   void operator()(const UpdateAnalysisDef&) const {
     out.updates.push_back(run_update(c, a, m, s, log));
   }
+  void operator()(const CampbellAnalysisDef&) const {
+    out.campbell.push_back(run_campbell(c, a, m, s, log));
+  }
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "study/analyses/run_campbell.h"
 #include "study/analyses/run_harmonic.h"
 #include "study/analyses/run_measure.h"
 #include "study/analyses/run_modal.h"
@@ -25,6 +26,7 @@ struct RunResults {
   std::vector<OptimiseRun> optimise;
   std::vector<UpdateRun> updates;
   std::vector<SensitivityRun> sensitivity;
+  std::vector<CampbellRun> campbell;
   std::vector<BarReport> bars;  ///< every bar absorber of the model: estimates vs FE
 };
 

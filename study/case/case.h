@@ -477,18 +477,32 @@ struct ModalAnalysisDef {
   bool allow_rigid_modes = false;  ///< true for free or partly free structures
 };
 
+/// `type: campbell`: the complex modes of the modally reduced system over the spin speed of
+/// one rotor (a Campbell diagram), tracked by MAC, with the critical speeds where they cross
+/// the excitation-order lines f = order·speed.
+struct CampbellAnalysisDef {
+  std::vector<double> speeds_hz;  ///< spin speeds (Hz): ≥ 0, increasing, at least 2
+  int modes = 20;                 ///< modal basis: the lowest n modes (when no band)
+  std::optional<std::array<double, 2>> band_hz;  ///< modal basis: all modes in [f1, f2] Hz
+  SourceLocation band_where;      ///< of band_hz (a band without modes is reported there)
+  std::string band_path;          ///< "analyses[i].band_hz"
+  std::string rotor_body;         ///< the body whose rotor spins (resolved by read_case)
+  std::vector<double> excitation_orders = {1.0};  ///< engine orders (> 0, distinct)
+  double modal_damping = 0;       ///< modal damping ratio ζ added to every kept mode
+};
+
 /// The analysis types, in the order of AnalysisSpec's alternatives.
 enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate, optimise,
-                          sensitivity, update };
+                          sensitivity, update, campbell };
 
 /// One analysis's own definition; the alternative held is its type.
 using AnalysisSpec =
     std::variant<ModalAnalysisDef, HarmonicAnalysisDef, StaticAnalysisDef, IdentifyAnalysisDef,
                  EvaluateAnalysisDef, SimulateAnalysisDef, OptimiseAnalysisDef,
-                 SensitivityAnalysisDef, UpdateAnalysisDef>;
+                 SensitivityAnalysisDef, UpdateAnalysisDef, CampbellAnalysisDef>;
 static_assert(std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(
-                                 AnalysisType::update), AnalysisSpec>,
-                             UpdateAnalysisDef>,
+                                 AnalysisType::campbell), AnalysisSpec>,
+                             CampbellAnalysisDef>,
               "AnalysisType and AnalysisSpec list the types in the same order");
 
 struct AnalysisDef {

@@ -33,6 +33,9 @@ const KeysByType& analysis_keys() {
       {"update",
        {"type", "name", "modes", "parameters", "targets", "tolerance_percent", "max_iterations",
         "min_mac"}},
+      {"campbell",
+       {"type", "name", "speed_hz", "speeds_hz", "modes", "band_hz", "rotor_body",
+        "excitation_orders", "modal_damping"}},
   };
   return keys;
 }
@@ -299,6 +302,7 @@ struct SpecReader {
   }
   void operator()(SensitivityAnalysisDef& d) const { read_sensitivity(m, d, r); }
   void operator()(UpdateAnalysisDef& d) const { read_update(m, d, r); }
+  void operator()(CampbellAnalysisDef& d) const { read_campbell(m, d, r); }
 };
 
 }  // namespace
@@ -310,13 +314,13 @@ void read_analyses(const Field& f, CaseReader& r) {
   std::vector<std::size_t> unnamed;
   for (const Field& item : items) {
     const MapField m(
-        item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise | sensitivity | update, ...}");
+        item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise | sensitivity | update | campbell, ...}");
     AnalysisDef a;
     a.where = item.where();
     const std::size_t type = choice(
         m.require("type"),
         {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise",
-         "sensitivity", "update"},
+         "sensitivity", "update", "campbell"},
         "an analysis type");
     a.spec = spec_of_type(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());

@@ -91,6 +91,9 @@ void read_sensitivity(const MapField& m, SensitivityAnalysisDef& d, const CaseRe
 /// `type: update` (read_case_update.cpp) {modes, parameters (bounds required), targets,
 /// tolerance_percent, max_iterations, min_mac}.
 void read_update(const MapField& m, UpdateAnalysisDef& d, const CaseReader& r);
+/// `type: campbell` (read_case_campbell.cpp) {speed_hz | speeds_hz, modes | band_hz,
+/// rotor_body, excitation_orders, modal_damping}.
+void read_campbell(const MapField& m, CampbellAnalysisDef& d, const CaseReader& r);
 
 /// The node sets mesh::make_platform makes (mesh/platform.h: root, deck, one per beam, brace
 /// and point, brace_feet with braces), ordered as mesh::Mesh::sets().

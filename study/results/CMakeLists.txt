@@ -2,9 +2,9 @@
 # print_<kind>.cpp per kind of analysis.
 tmdfe_library(tmdfe_study_results tmdfe::study_results study/results
   SOURCES write_results.cpp write_records.cpp write_measure.cpp write_optimise.cpp
-          write_sensitivity.cpp write_update.cpp
+          write_sensitivity.cpp write_update.cpp write_campbell.cpp
           print_summary.cpp print_measure.cpp print_optimise.cpp print_sensitivity.cpp
-          print_update.cpp
+          print_update.cpp print_campbell.cpp
   PUBLIC tmdfe::study_analyses
   PRIVATE tmdfe::mesh tmdfe::signal nlohmann_json::nlohmann_json)
 target_compile_definitions(tmdfe_study_results PRIVATE TMDFE_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "study/results/print_campbell.h"
 #include "study/results/print_measure.h"
 #include "study/results/print_optimise.h"
 #include "study/results/print_sensitivity.h"
@@ -101,6 +102,7 @@ void print_summary(const Case& c, const BuiltModel& m, const System& s, const Ru
   for (const auto& o : r.optimise) detail::print_optimise(o);
   for (const auto& u : r.updates) detail::print_update(u);
   for (const auto& sr : r.sensitivity) detail::print_sensitivity(sr);
+  for (const auto& cr : r.campbell) detail::print_campbell(cr);
 }
 
 void print_files_written(double seconds, const std::string& dir,

@@ -9,6 +9,7 @@
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
+#include "study/results/write_campbell.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
@@ -365,6 +366,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
   detail::write_optimise_results(r, j, list);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
+  detail::write_campbell_results(r.campbell, out, j, list, names);
   j["analyses"] = list;
   {
     std::ofstream f(out.path("results.json"));

@@ -7,3 +7,6 @@ target_compile_definitions(app_measure_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FIL
 tmdfe_add_test(app_rig_cli_tests rig_cli_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
 add_dependencies(app_rig_cli_tests tmdfe)
 target_compile_definitions(app_rig_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")
+tmdfe_add_test(app_campbell_cli_tests campbell_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(app_campbell_cli_tests tmdfe)
+target_compile_definitions(app_campbell_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")

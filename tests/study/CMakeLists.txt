@@ -10,3 +10,5 @@ tmdfe_add_test(study_sensitivity_tests sensitivity_analysis_test.cpp
   LIBS tmdfe::study nlohmann_json::nlohmann_json)
 tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
   read_case_reduction_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cpp
+  LIBS tmdfe::study)

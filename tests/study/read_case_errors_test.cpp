@@ -393,7 +393,7 @@ TEST_F(ReadCase, UnknownAnalysisType) {
   const std::string msg = error_of(kMaterials + kSections + kNodes + "analyses: [{type: modl}]\n");
   EXPECT_THAT(msg, HasSubstr("case.yaml:4:19: analyses[0].type: 'modl'; expected one of: modal, "
                              "harmonic, static, identify, evaluate, simulate, optimise, "
-                             "sensitivity, update. Did you mean 'modal'?"));
+                             "sensitivity, update, campbell. Did you mean 'modal'?"));
 }
 
 TEST_F(ReadCase, UnknownAnalysisKeySuggestsTheLongerKey) {
