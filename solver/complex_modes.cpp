@@ -179,8 +179,8 @@ double step_mac(const std::vector<const ComplexMode*>& prev, std::size_t i,
   const double fi = prev[i]->frequency_hz;
   double sum = 0.0;
   for (const ComplexMode* p : prev) {
-    if (std::abs(p->frequency_hz - fi) <= kRepeated * fi) sum += mac(p->modal_coordinates,
-                                                                     next.modal_coordinates);
+    if (std::abs(p->frequency_hz - fi) <= kRepeated * fi)
+      sum += mac(p->modal_coordinates, next.modal_coordinates);
   }
   return std::min(sum, 1.0);
 }
@@ -199,8 +199,8 @@ CampbellCurves track_modes(const CampbellTable& table) {
     const std::vector<ComplexMode> now = oscillatory_modes(table.modes[k]);
     if (now.size() < first.size()) {
       std::ostringstream msg;
-      msg << "Campbell tracking: " << now.size() << " oscillatory modes at spin "
-          << table.spins[k] << " rad/s, but " << first.size() << " at " << table.spins[0]
+      msg << "Campbell tracking: " << now.size() << " oscillatory modes at spin " << table.spins[k]
+          << " rad/s, but " << first.size() << " at " << table.spins[0]
           << " rad/s (a mode has become overdamped)";
       throw NumericalError(msg.str());
     }
@@ -253,7 +253,8 @@ bool refine(const ComplexModeSolver& solver, double order, Probe a, Probe b, Pro
   for (int it = 0; it < 100; ++it) {
     Probe c;
     c.spin = b.spin - b.g * (b.spin - a.spin) / (b.g - a.g);
-    const ComplexMode& ref = std::abs(c.spin - a.spin) < std::abs(b.spin - c.spin) ? a.mode : b.mode;
+    const ComplexMode& ref =
+        std::abs(c.spin - a.spin) < std::abs(b.spin - c.spin) ? a.mode : b.mode;
     if (!follow(solver, c.spin, ref, c.mode)) return false;
     c.g = c.mode.s.imag() - order * c.spin;
     const double width = std::abs(b.spin - a.spin);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file Complex (damped, gyroscopic) modes of the modally reduced system, the Campbell
 /// table over spin speed, its modes tracked from speed to speed, and the speeds where they
-/// cross excitation-order lines. State space of \f$ \ddot y + (C_r + \Omega G_r)\dot y +
-/// (\Lambda + iK_{h,r}) y = 0 \f$ with \f$ C_r = \Phi^T C\Phi + \mathrm{diag}(2\zeta_i\omega_i) \f$.
+/// cross excitation-order lines. State space of
+/// \f$ \ddot y + (C_r + \Omega G_r)\dot y + (\Lambda + iK_{h,r}) y = 0 \f$ with
+/// \f$ C_r = \Phi^T C\Phi + \mathrm{diag}(2\zeta_i\omega_i) \f$.
 #include <memory>
 #include <vector>
 
@@ -111,8 +112,8 @@ CampbellCurves track_modes(const CampbellTable& table);
 struct CampbellCrossing {
   Index curve = 0;
   double order = 1;
-  double spin = 0;            ///< rad/s
-  double frequency_hz = 0;    ///< the curve's damped frequency there (= order·spin/2π)
+  double spin = 0;          ///< rad/s
+  double frequency_hz = 0;  ///< the curve's damped frequency there (= order·spin/2π)
   double damping_ratio = 0;
   int whirl = 0;
   /// Root refined on the solver (regula falsi on Im(s(Ω)) − order·Ω, the mode followed by

@@ -74,6 +74,10 @@ solver::WhirlOptions whirl_options(const BodyDef& body, const Vec3& axis, Index 
   // Below a 1e-6 share of its kinetic energy in the rotor body's motion normal to the axis,
   // a mode does not whirl the rotor (and its sense would be rounding noise).
   w.min_size = 1e-6;
+  // An elliptic orbit of semi-axes a ≥ b has |Im(q_a q̄_b)| / ((|q_a|² + |q_b|²)/2) =
+  // 2ab/(a² + b²): 0.02 is b/a ≈ 1 %. Flatter orbits (e.g. from non-proportional damping
+  // alone) are planar, "none".
+  w.tolerance = 0.02;
   return w;
 }
 
@@ -150,7 +154,8 @@ CampbellRun run_campbell(const Case& c, const AnalysisDef& a, const BuiltModel& 
   const solver::CampbellCurves tracked = solver::track_modes(solver::campbell_table(solver, spins));
   fill_curves(tracked, run);
 
-  for (const solver::CampbellCrossing& x : solver::crossings(tracked, d.excitation_orders, &solver)) {
+  for (const solver::CampbellCrossing& x :
+       solver::crossings(tracked, d.excitation_orders, &solver)) {
     run.critical_speeds.push_back({x.order, static_cast<int>(x.curve), x.spin / kTwoPi,
                                    x.frequency_hz, x.damping_ratio, x.whirl, x.refined});
     if (!x.refined) {

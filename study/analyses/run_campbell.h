@@ -20,25 +20,25 @@ struct CampbellCurve {
 /// A speed where a tracked mode's frequency equals order × speed.
 struct CriticalSpeed {
   double order = 1;
-  int mode = 0;             ///< curve index (0-based)
+  int mode = 0;  ///< curve index (0-based)
   double speed_hz = 0;
   double frequency_hz = 0;  ///< = order·speed_hz
   double damping_ratio = 0;
-  int whirl = 0;            ///< +1 forward, −1 backward, 0 none
-  bool refined = false;     ///< solved to rounding level (else interpolated between speeds)
+  int whirl = 0;         ///< +1 forward, −1 backward, 0 none
+  bool refined = false;  ///< solved to rounding level (else interpolated between speeds)
 };
 
 struct CampbellRun {
   std::string name;
   std::string rotor_body;
-  double polar_inertia = 0;         ///< kg·m²
-  Vec3 axis = Vec3::UnitZ();        ///< spin axis (unit)
-  int modes_used = 0;               ///< modes of the modal basis
+  double polar_inertia = 0;                  ///< kg·m²
+  Vec3 axis = Vec3::UnitZ();                 ///< spin axis (unit)
+  int modes_used = 0;                        ///< modes of the modal basis
   std::vector<double> basis_frequencies_hz;  ///< their undamped frequencies at rest
   double modal_damping = 0;
   std::vector<double> speeds_hz;
-  std::vector<double> orders;       ///< excitation orders
-  std::vector<CampbellCurve> curves;  ///< in frequency order at the first speed
+  std::vector<double> orders;                  ///< excitation orders
+  std::vector<CampbellCurve> curves;           ///< in frequency order at the first speed
   std::vector<CriticalSpeed> critical_speeds;  ///< by increasing speed
   std::vector<std::string> warnings;
   double seconds = 0;

@@ -36,8 +36,7 @@ void print_campbell(const CampbellRun& r) {
   for (std::size_t i = 0; i < r.curves.size(); ++i) {
     const CampbellCurve& c = r.curves[i];
     std::printf("    %4zu  %13.5f  %13.5f  %14.5f  %-8s  %7.4f\n", i + 1, c.frequency_hz.front(),
-                c.frequency_hz.back(), c.damping_ratio.back(), curve_whirl(c),
-                c.min_tracking_mac);
+                c.frequency_hz.back(), c.damping_ratio.back(), curve_whirl(c), c.min_tracking_mac);
   }
   if (r.critical_speeds.empty()) {
     std::printf("    no critical speeds of the excitation orders in the speed range\n");
@@ -45,8 +44,8 @@ void print_campbell(const CampbellRun& r) {
     std::printf("    critical speeds: order  mode     speed_hz        rpm   whirl      zeta\n");
     for (const CriticalSpeed& x : r.critical_speeds) {
       std::printf("                   %5.3g  %4d  %11.5f  %9.1f   %-8s  %8.5f%s\n", x.order,
-                  x.mode + 1, x.speed_hz, 60.0 * x.speed_hz, whirl_name(x.whirl),
-                  x.damping_ratio, x.refined ? "" : " (interpolated)");
+                  x.mode + 1, x.speed_hz, 60.0 * x.speed_hz, whirl_name(x.whirl), x.damping_ratio,
+                  x.refined ? "" : " (interpolated)");
     }
   }
   for (const auto& w : r.warnings) std::printf("    warning: %s\n", w.c_str());

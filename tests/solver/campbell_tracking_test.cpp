@@ -57,7 +57,7 @@ TEST(CampbellTracking, CurvesCrossInsteadOfSwapping) {
     EXPECT_EQ(c.curves[b][k].whirl, -1) << k;
     EXPECT_EQ(c.curves[3 - b][k].whirl, +1) << k;
   }
-  EXPECT_LT(c.curves[b].back().s.imag(), w_u);  // it did cross the oscillator
+  EXPECT_LT(c.curves[b].back().s.imag(), w_u);         // it did cross the oscillator
   for (double mac : c.min_mac) EXPECT_GT(mac, 0.999);  // the pair at rest counts as one space
 }
 

@@ -121,8 +121,9 @@ TEST_F(Campbell, TiltWhirlFrequenciesFollowTheClosedForm) {
 }
 
 TEST_F(Campbell, AtRestEqualsTheModalAnalysis) {
-  const RunResults r = run(disc_case('z', "  - {type: modal, modes: 6}\n"
-                                          "  - {type: campbell, speed_hz: {from: 0, to: 40}}\n"));
+  const RunResults r = run(disc_case('z',
+                                     "  - {type: modal, modes: 6}\n"
+                                     "  - {type: campbell, speed_hz: {from: 0, to: 40}}\n"));
   ASSERT_EQ(r.modal.size(), 1u);
   ASSERT_EQ(r.campbell.size(), 1u);
   const CampbellRun& cr = r.campbell[0];
@@ -134,15 +135,16 @@ TEST_F(Campbell, AtRestEqualsTheModalAnalysis) {
     const CampbellCurve& c = cr.curves[static_cast<std::size_t>(i)];
     EXPECT_NEAR(c.frequency_hz[0], f_modal[i], 1e-9 * f_modal[i]) << i;
     EXPECT_NEAR(c.damping_ratio[0], 0.0, 1e-9) << i;
-    EXPECT_NEAR(cr.basis_frequencies_hz[static_cast<std::size_t>(i)], f_modal[i], 1e-12 * f_modal[i]);
+    EXPECT_NEAR(cr.basis_frequencies_hz[static_cast<std::size_t>(i)], f_modal[i],
+                1e-12 * f_modal[i]);
   }
 }
 
 TEST_F(Campbell, CriticalSpeedsOfTheSynchronousLineMatchTheClosedForm) {
   // A coarse grid: the crossings are bracketed by it and then solved on the model.
-  const RunResults r = run(disc_case(
-      'z', "  - {type: campbell, speed_hz: {from: 0, to: 40, points: 9}, "
-           "excitation_orders: [1, 2]}\n"));
+  const RunResults r = run(disc_case('z',
+                                     "  - {type: campbell, speed_hz: {from: 0, to: 40, points: 9}, "
+                                     "excitation_orders: [1, 2]}\n"));
   const CampbellRun& cr = r.campbell[0];
   const double n_fwd = std::sqrt(k_theta / (Jd - Jp)) / (2 * pi);  // 31.83 Hz
   const double n_bwd = std::sqrt(k_theta / (Jd + Jp)) / (2 * pi);  // 15.92 Hz
@@ -160,21 +162,19 @@ TEST_F(Campbell, CriticalSpeedsOfTheSynchronousLineMatchTheClosedForm) {
   // (J_d·4 − J_p·2)Ω² = k_θ: both below 40 Hz.
   for (const CriticalSpeed& x : cr.critical_speeds) {
     if (x.order != 2 || x.whirl == 0) continue;
-    const double expected =
-        std::sqrt(k_theta / (4 * Jd + (x.whirl > 0 ? -2 : 2) * Jp)) / (2 * pi);
+    const double expected = std::sqrt(k_theta / (4 * Jd + (x.whirl > 0 ? -2 : 2) * Jp)) / (2 * pi);
     EXPECT_NEAR(x.speed_hz, expected, 1e-6 * expected) << whirl_name(x.whirl);
   }
   // Sorted by speed; the four non-whirling modes cross each line once too.
-  EXPECT_TRUE(std::is_sorted(cr.critical_speeds.begin(), cr.critical_speeds.end(),
-                             [](const CriticalSpeed& a, const CriticalSpeed& b) {
-                               return a.speed_hz < b.speed_hz;
-                             }));
+  EXPECT_TRUE(std::is_sorted(
+      cr.critical_speeds.begin(), cr.critical_speeds.end(),
+      [](const CriticalSpeed& a, const CriticalSpeed& b) { return a.speed_hz < b.speed_hz; }));
   EXPECT_EQ(cr.critical_speeds.size(), 12u);
 }
 
 TEST_F(Campbell, ModalDampingSetsTheDampingRatioAtRest) {
-  const RunResults r = run(disc_case(
-      'z', "  - {type: campbell, speeds_hz: [0, 20], modal_damping: 0.02, modes: 5}\n"));
+  const RunResults r = run(
+      disc_case('z', "  - {type: campbell, speeds_hz: [0, 20], modal_damping: 0.02, modes: 5}\n"));
   const CampbellRun& cr = r.campbell[0];
   EXPECT_EQ(cr.modes_used, 5);
   ASSERT_EQ(cr.curves.size(), 5u);

@@ -25,11 +25,12 @@ std::string campbell(const std::string& bodies, const std::string& analysis) {
 }
 
 TEST_F(ReadCase, CampbellDefaultsAndKeys) {
-  const Case c = read_case(write(campbell(
-      kFan, "  - {type: campbell, name: cd, speed_hz: {from: 0, to: 50, points: 11}, "
-            "band_hz: [0, 200], rotor_body: fan, excitation_orders: [1, 2.5], "
-            "modal_damping: 0.01}\n"
-            "  - {type: campbell, speeds_hz: [10, 20, 45]}\n")));
+  const Case c = read_case(
+      write(campbell(kFan,
+                     "  - {type: campbell, name: cd, speed_hz: {from: 0, to: 50, points: 11}, "
+                     "band_hz: [0, 200], rotor_body: fan, excitation_orders: [1, 2.5], "
+                     "modal_damping: 0.01}\n"
+                     "  - {type: campbell, speeds_hz: [10, 20, 45]}\n")));
   ASSERT_EQ(c.analyses.size(), 2u);
   const auto& d = c.analyses[0].as<CampbellAnalysisDef>();
   EXPECT_EQ(c.analyses[0].type(), AnalysisType::campbell);
@@ -57,9 +58,10 @@ TEST_F(ReadCase, CampbellDefaultsAndKeys) {
 TEST_F(ReadCase, CampbellNeedsABodyWithARotor) {
   const std::string msg =
       error_of(campbell(kBody, "  - {type: campbell, speed_hz: {from: 0, to: 50}}\n"));
-  EXPECT_THAT(msg, HasSubstr("case.yaml:6:12: analyses[0].type: 'campbell', but no body has a rotor; "
-                             "expected a campbell analysis only with a spinning rotor "
-                             "(bodies.NAME.rotor: {polar_inertia, axis})"));
+  EXPECT_THAT(msg,
+              HasSubstr("case.yaml:6:12: analyses[0].type: 'campbell', but no body has a rotor; "
+                        "expected a campbell analysis only with a spinning rotor "
+                        "(bodies.NAME.rotor: {polar_inertia, axis})"));
 }
 
 TEST_F(ReadCase, CampbellRotorBodyMustHaveARotor) {
@@ -96,8 +98,8 @@ TEST_F(ReadCase, CampbellSpeedRangeMustIncrease) {
 }
 
 TEST_F(ReadCase, CampbellSpeedRangeNeedsTwoPoints) {
-  const std::string msg = error_of(
-      campbell(kFan, "  - {type: campbell, speed_hz: {from: 0, to: 10, points: 1}}\n"));
+  const std::string msg =
+      error_of(campbell(kFan, "  - {type: campbell, speed_hz: {from: 0, to: 10, points: 1}}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:58: analyses[0].speed_hz.points: 1; expected an "
                              "integer in [2, 100000]"));
 }
@@ -123,8 +125,8 @@ TEST_F(ReadCase, CampbellNeedsSpeeds) {
 }
 
 TEST_F(ReadCase, CampbellTakesOneKindOfSpeeds) {
-  const std::string msg = error_of(campbell(
-      kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, speeds_hz: [0, 10]}\n"));
+  const std::string msg = error_of(
+      campbell(kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, speeds_hz: [0, 10]}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:62: analyses[0].speeds_hz: given together with "
                              "speed_hz"));
 }
@@ -143,15 +145,15 @@ TEST_F(ReadCase, CampbellModesAndBandExcludeEachOther) {
 }
 
 TEST_F(ReadCase, CampbellModalDampingRange) {
-  const std::string msg = error_of(campbell(
-      kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, modal_damping: 1.5}\n"));
+  const std::string msg = error_of(
+      campbell(kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, modal_damping: 1.5}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:66: analyses[0].modal_damping: 1.5; expected 0 <= "
                              "modal_damping < 1 (a damping ratio)"));
 }
 
 TEST_F(ReadCase, CampbellUnknownKeyNamesItsType) {
-  const std::string msg = error_of(campbell(
-      kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, spin_hz: 10}\n"));
+  const std::string msg =
+      error_of(campbell(kFan, "  - {type: campbell, speed_hz: {from: 0, to: 50}, spin_hz: 10}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:6:51: analyses[0].spin_hz: unknown key for type campbell "
                              "(a key of type harmonic)"));
 }
