@@ -1,5 +1,6 @@
 // Campbell analyses through the study layer: case text → read_case → build_model →
 // build_system → run_analyses, checked against the closed form of a rigid rotor on mounts.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -179,6 +180,18 @@ TEST_F(Campbell, ModalDampingSetsTheDampingRatioAtRest) {
   EXPECT_EQ(cr.modes_used, 5);
   ASSERT_EQ(cr.curves.size(), 5u);
   for (const CampbellCurve& c : cr.curves) EXPECT_NEAR(c.damping_ratio[0], 0.02, 1e-9);
+}
+
+TEST_F(Campbell, ABandWithoutModesIsAnInputErrorAtTheBand) {
+  // the disc's six modes lie between 14 and 23 Hz; the analysis is on line 14
+  try {
+    run(disc_case('z', "  - {type: campbell, speeds_hz: [0, 20], band_hz: [100, 200]}\n"));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(
+                              "case.yaml:14:51: analyses[0].band_hz: no modes in [100, 200] Hz; "
+                              "expected a band with at least one mode as the modal basis"));
+  }
 }
 
 }  // namespace
