@@ -9,6 +9,7 @@
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
+#include "study/results/write_campbell.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
@@ -368,6 +369,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     names.push_back(n);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
+  detail::write_campbell_results(r.campbell, out, j, list, names);
   j["analyses"] = list;
   {
     std::ofstream f(out.path("results.json"));
