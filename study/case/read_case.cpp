@@ -1,12 +1,9 @@
-/// \file study::read_case: loads the YAML file and reads its top-level keys in a fixed
-/// order (definitions before references), so the first error reported is deterministic.
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
+/// \file study::read_case: loads the YAML file (and the files it includes) and reads its
+/// top-level keys in a fixed order (definitions before references), so the first error
+/// reported is deterministic. Each key is read from the case file, then from the included
+/// files in include order (read_case_include.h).
 #include "study/case/case.h"
+#include "study/case/read_case_include.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study {
@@ -19,53 +16,21 @@ using detail::MapField;
 constexpr const char* kTopKeys =
     "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, "
     "node_sets, members, supports, point_masses, mounts, damping, absorbers, loads, "
-    "measurements, analyses";
-
-std::string load_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(path + ": cannot read the case file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot open the case file (" + std::strerror(errno) + ")");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the case file");
-  return text.str();
-}
-
-YAML::Node load_document(const std::string& path) {
-  const std::string text = load_text(path);
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    const SourceLocation where{path, e.mark.is_null() ? 0 : e.mark.line + 1,
-                               e.mark.is_null() ? 0 : e.mark.column + 1};
-    throw InputError(where.str() + ": YAML syntax error: " + e.msg);
-  }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
-    throw InputError(path +
-                     ":1:1: the case file is empty; expected a mapping with the "
-                     "top-level keys " +
-                     std::string(kTopKeys));
-  }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(SourceLocation{path, m.line + 1, m.column + 1}.str() +
-                     ": a second YAML document ('---'); a case file holds exactly one");
-  }
-  return docs[0];
-}
+    "measurements, analyses, include";
 
 }  // namespace
 
 Case read_case(const std::string& path) {
   Case c;
   c.file = path;
-  const YAML::Node doc = load_document(path);
+  const YAML::Node doc = detail::load_document(
+      path, detail::load_text(path, path, "case file"), "a case file");
+  if (!doc.IsDefined() || doc.IsNull()) {
+    throw InputError(path +
+                     ":1:1: the case file is empty; expected a mapping with the "
+                     "top-level keys " +
+                     std::string(kTopKeys));
+  }
   // Field keeps a pointer to the file name: c.file must not move while fields live.
   const Field root = Field::root(c.file, doc);
   if (!root.is_map()) {
@@ -76,7 +41,10 @@ Case read_case(const std::string& path) {
   top.allow_only({"format", "title", "materials", "sections", "shell_sections", "platforms",
                   "meshes", "nodes", "bodies", "node_sets", "members", "supports",
                   "point_masses", "mounts", "damping", "absorbers", "loads", "measurements",
-                  "analyses"});
+                  "analyses", "include"});
+  // Included files' fields point to names held here: it outlives every reader below.
+  const detail::IncludedFiles included(top);
+  included.check_unique_names();
 
   if (auto f = top.find("format")) {
     if (detail::integer(*f) != 1) f->fail_expected("1 (this program reads case format v1)");
@@ -85,7 +53,9 @@ Case read_case(const std::string& path) {
 
   detail::CaseReader r{c, {}, {}, {}, {}, {}, {}};
   const auto read = [&](const char* key, void (*reader)(const Field&, detail::CaseReader&)) {
-    if (auto f = top.find(key)) reader(*f, r);
+    for (const MapField& t : included.tops()) {
+      if (auto f = t.find(key)) reader(*f, r);
+    }
   };
   read("materials", detail::read_materials);
   read("sections", detail::read_sections);

@@ -37,7 +37,10 @@ std::string expected_kinds(RefUse use) {
   }
 }
 
+/// Within one file by position; across files (an included file, read after the case) `a`,
+/// the definition being added, is the later one.
 bool later(const SourceLocation& a, const SourceLocation& b) {
+  if (a.file != b.file) return true;
   return a.line != b.line ? a.line > b.line : a.column > b.column;
 }
 
@@ -57,7 +60,9 @@ void NameTable::add(const std::string& name, const NameInfo& info) {
     const NameInfo& there = info_later ? old : info;
     fail_at(here.where, here.path,
             "'" + name + "' is already the name of a " + kind_name(there.kind) + " (" + there.path +
-                " at line " + std::to_string(there.where.line) +
+                (there.where.file == here.where.file
+                     ? " at line " + std::to_string(there.where.line)
+                     : " at " + there.where.str()) +
                 "); node, body and node set names must all be different");
   }
   table_.emplace(name, info);

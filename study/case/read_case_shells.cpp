@@ -226,7 +226,7 @@ void read_mesh(const std::string& name, const MapField& m, CaseReader& r, MeshDe
   const std::string given = text(ff, "a .msh file path");
   const std::filesystem::path path = std::filesystem::path(given).is_absolute()
                                          ? std::filesystem::path(given)
-                                         : std::filesystem::path(r.c.file).parent_path() / given;
+                                         : std::filesystem::path(ff.file()).parent_path() / given;
   d.file = path.string();
   d.file_as_given = given;
   std::error_code ec;

@@ -1,5 +1,6 @@
 tmdfe_add_test(study_read_case_tests read_case_test.cpp read_case_errors_test.cpp
   read_case_harmonic_test.cpp read_case_shell_test.cpp read_case_absorbers_test.cpp
+  read_case_include_test.cpp
   LIBS tmdfe::study)
 tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_measure_tests identify_roundtrip_test.cpp measure_errors_test.cpp
