@@ -10,6 +10,7 @@
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
 #include "study/results/write_measure.h"
+#include "study/results/write_designed.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
 #include "study/results/write_update.h"
@@ -363,6 +364,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
   }
   detail::write_measure_results(r, out, j, list, names);
   detail::write_optimise_results(r, j, list);
+  detail::write_designed_snippets(c, r, out, j, names);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   j["analyses"] = list;

@@ -5,7 +5,8 @@ tmdfe_add_test(study_read_case_tests read_case_test.cpp read_case_errors_test.cp
 tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_measure_tests identify_roundtrip_test.cpp measure_errors_test.cpp
   evaluate_test.cpp LIBS tmdfe::study)
-tmdfe_add_test(study_optimise_tests run_optimise_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_optimise_tests run_optimise_test.cpp designed_snippet_test.cpp
+  LIBS tmdfe::study)
 tmdfe_add_test(study_update_tests run_update_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
 tmdfe_add_test(study_sensitivity_tests sensitivity_analysis_test.cpp
   LIBS tmdfe::study nlohmann_json::nlohmann_json)

@@ -380,6 +380,13 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
 
   if (in.bars) {
     bar_table(flex, p, run);
+    for (Index j = 0; j < flex.bar_design->n_bars(); ++j) {
+      const std::string& bar = in.designed[static_cast<std::size_t>(j)];
+      DesignedBar& out = run.designed_bars.emplace_back(
+          DesignedBar{flex.bar_design->spec_at(p, j), built(*in.flexible.with, bar).def->at.name});
+      for (const auto& [b, point] : run.placement ? run.placement->chosen : detail::Placement{})
+        if (b == bar) out.at = point;
+    }
   } else {
     lumped_table(in, flex, p, run);
   }

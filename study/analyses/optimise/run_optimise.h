@@ -111,6 +111,13 @@ struct RigidComparison {
   std::vector<RigidComparisonRow> rows;
 };
 
+/// A designed bar at the design: its spec and the point it is mounted at as the case spells
+/// it (the placement's choice, else the absorber's `at`).
+struct DesignedBar {
+  absorber::BarAbsorberSpec spec;
+  std::string at;
+};
+
 struct OptimiseRun {
   std::string name;
   std::string objective;  ///< rms, peak, h2
@@ -130,6 +137,7 @@ struct OptimiseRun {
   std::optional<ReductionReport> reduction;
   std::optional<PlacementReport> placement;
   std::optional<RigidComparison> rigid;
+  std::vector<DesignedBar> designed_bars;  ///< bars at the design, in design order
 };
 
 /// Runs one optimise analysis. Throws NumericalError when an optimiser does not succeed
