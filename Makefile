@@ -4,7 +4,7 @@ JOBS  ?= $(shell nproc)
 CASE  ?= cases/pump_rig.yaml
 OUT   ?= results/pump_rig
 
-.PHONY: run test deps configure build clean bench
+.PHONY: run test deps configure build clean bench study-loop
 
 deps:
 	@./scripts/install-deps.sh
@@ -27,6 +27,10 @@ bench: build
 	@./$(BUILD)/bench/absorber_bench
 	@./$(BUILD)/bench/shell_bench
 	@./$(BUILD)/bench/reduced_bench
+
+# The study's loop on cases/study_rig/ with the bars tmdfe designs (cases/study_rig/README.md).
+study-loop: build
+	@TMDFE=./$(BUILD)/app/tmdfe ./scripts/study-loop.sh
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

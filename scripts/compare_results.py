@@ -37,7 +37,9 @@ def normalised_stdout(path, outdir):
 
 
 def shipped_cases():
-    return sorted(p for p in (ROOT / "cases").rglob("*.yaml"))
+    """Every case file under cases/ (files without `analyses:` are snippets other cases include)."""
+    return sorted(p for p in (ROOT / "cases").rglob("*.yaml")
+                  if re.search(r"^analyses:", p.read_text(), re.M))
 
 
 def run(binary, outdir):

@@ -57,7 +57,7 @@ EOF
 step "design: three 6x6 mm steel bars over 46-48 Hz ($RIG/design.yaml; about two minutes)"
 logged "$OUT/design.log" "$TMDFE" run "$RIG/design.yaml" -o "$OUT/design"
 cp "$OUT/design/bars_designed.yaml" "$RIG/bars_designed.yaml"
-sed -n 's/^# (objective/   objective/p' "$RIG/bars_designed.yaml"
+grep -A1 '^# Objective' "$RIG/bars_designed.yaml" | sed 's/^#/  /'
 
 step "simulate: the after record with the designed bars ($RIG/rig_after_designed.yaml)"
 logged "$OUT/simulate.log" "$TMDFE" simulate "$RIG/rig_after_designed.yaml"

@@ -1,11 +1,13 @@
-# Absorbers designed by the optimise analysis 'bars' of cases/study_rig/design.yaml
-# (objective rms over 11 frequencies 46-48 Hz): no absorber 1.39764e-06, start 1.04506e-06, design 8.98789e-07.
+# Absorbers designed by the optimise analysis 'bars' of cases/study_rig/design.yaml.
+# Objective (rms over 11 frequencies 46-48 Hz):
+#   no absorber 1.39764e-06, start 1.04506e-06, design 8.98789e-07.
 # Reduction of each output's RMS over those frequencies:
-#   pump.top.x 33.7 %, pump.top.y 59.2 %, pump.top.z 49.1 %, pump.drive_end.x 26.0 %
-#   pump.drive_end.y 33.4 %, pump.drive_end.z 28.8 %, pump.pump_end.x 26.0 %, pump.pump_end.y 34.3 %
-#   pump.pump_end.z 67.7 %
-# Written by `tmdfe run`; a case that includes it (include: [bars_designed.yaml])
-# builds these absorbers at the design. It must define what they name: pump.back_high, pump.x_high, pump.y_high; material steel.
+#   pump.top.x 33.7 %, pump.top.y 59.2 %, pump.top.z 49.1 %
+#   pump.drive_end.x 26.0 %, pump.drive_end.y 33.4 %, pump.drive_end.z 28.8 %
+#   pump.pump_end.x 26.0 %, pump.pump_end.y 34.3 %, pump.pump_end.z 67.7 %
+# Written by `tmdfe run`. A case that includes it (include: [bars_designed.yaml]) builds
+# these absorbers at the design; it must define the points and materials they name:
+#   pump.back_high, pump.x_high, pump.y_high, steel
 absorbers:
   bar_x:
     type: bar

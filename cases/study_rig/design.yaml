@@ -41,12 +41,14 @@ mounts:
   - {between: [pump.m4, ground], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
 
 # Start: 0.65 kg tips (47 mm diameter, 47.7 mm long: the study's 1 % mass ratio each) on
-# 78.3 mm free lengths, the FE bar on a rigid base tuned to 49 Hz, above the speed range. On
+# 78.3 mm free lengths, the FE bar on a rigid base tuned to 48.5 Hz, above the speed range. On
 # the mass-like pump (its mount modes are at 12-19 Hz) an undamped absorber tuned to f_a
 # leaves a resonance at about f_a (1 + mu/2), just above the notch: tuned to 47 Hz
 # (80.55 mm) that resonance falls inside 46-48 Hz, the start is worse than no absorber and
-# the local optimiser ends at bars detuned far from the range (about 3 % better than no
-# absorber); from above the range it reaches the local optimum just above 48 Hz.
+# the local optimiser ends at bars detuned far from the range (61 and 30 Hz, 3 % better than
+# no absorber); from above the range it reaches the local optimum just above 48 Hz. Root
+# stresses at the design are about 9 MPa (printed in the design table), far below a
+# 125 MPa allowable, so the stress constraint at every frequency is left out.
 absorbers:
   bar_x:
     type: bar

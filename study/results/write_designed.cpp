@@ -110,29 +110,27 @@ std::vector<const AbsorberDef*> designed_lumped(const Case& c, const OptimiseRun
 void write_header(std::ostream& o, const Case& c, const OptimiseRun& run,
                   const std::set<std::string>& points, const std::set<std::string>& materials) {
   const std::vector<double>& f = run.frequencies_hz;
-  o << "# Absorbers designed by the optimise analysis '" << run.name << "' of " << c.file << "\n";
-  o << "# (objective " << run.objective << " over ";
+  o << "# Absorbers designed by the optimise analysis '" << run.name << "' of " << c.file
+    << ".\n# Objective (" << run.objective << " over ";
   if (f.size() == 1) {
     o << format_number(f.front()) << " Hz";
   } else {
     o << f.size() << " frequencies " << format_number(f.front()) << "-" << format_number(f.back())
       << " Hz";
   }
-  o << "): no absorber " << format_number(run.objective_before) << ", start "
+  o << "):\n#   no absorber " << format_number(run.objective_before) << ", start "
     << format_number(run.objective_start) << ", design " << format_number(run.objective_after)
     << ".\n# Reduction of each output's RMS over those frequencies:";
   for (std::size_t i = 0; i < run.channels.size(); ++i) {
     const OptimiseChannel& ch = run.channels[i];
-    o << (i % 4 == 0 ? "\n#  " : ",") << " " << ch.point << "." << direction_name(ch.direction)
+    o << (i % 3 == 0 ? "\n#  " : ",") << " " << ch.point << "." << direction_name(ch.direction)
       << " " << format_number(ch.reduction_percent, "%.1f") << " %";
   }
-  o << "\n# Written by `tmdfe run`; a case that includes it (include: [" << designed_file_name(run.name)
-    << "])\n# builds these absorbers at the design. It must define what they name: "
-    << join(std::vector<std::string>(points.begin(), points.end()));
-  if (!materials.empty()) {
-    o << "; material " << join(std::vector<std::string>(materials.begin(), materials.end()));
-  }
-  o << ".\n";
+  std::vector<std::string> names(points.begin(), points.end());
+  names.insert(names.end(), materials.begin(), materials.end());
+  o << "\n# Written by `tmdfe run`. A case that includes it (include: ["
+    << designed_file_name(run.name) << "]) builds\n# these absorbers at the design; it must "
+    << "define the points and materials they name:\n#   " << join(names) << "\n";
 }
 
 }  // namespace

@@ -36,6 +36,16 @@ TEST(SimulateCommand, RegeneratesTheShippedBeforeRecord) {
   fs::remove_all(d);
 }
 
+TEST(SimulateCommand, CaseIncludingTheDesignSnippetRegeneratesTheAfterDesignedRecord) {
+  // rig_after_designed.yaml builds its bars from bars_designed.yaml (`include:`)
+  const fs::path d = scratch("simulate_designed");
+  const CmdResult r =
+      tmdfe("simulate " + rig("rig_after_designed.yaml") + " -o " + d.string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(d / "after_designed.csv"), slurp(rig("after_designed.csv")));
+  fs::remove_all(d);
+}
+
 TEST(SimulateCommand, CaseWithoutSimulateIsAnInputError) {
   const fs::path d = scratch("nosim");
   const CmdResult r = tmdfe("simulate " + rig("identify.yaml") + " -o " + d.string(), d);
