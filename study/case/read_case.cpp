@@ -23,8 +23,8 @@ constexpr const char* kTopKeys =
 Case read_case(const std::string& path) {
   Case c;
   c.file = path;
-  const YAML::Node doc = detail::load_document(
-      path, detail::load_text(path, path, "case file"), "a case file");
+  const YAML::Node doc =
+      detail::load_document(path, detail::load_text(path, path, "case file"), "a case file");
   if (!doc.IsDefined() || doc.IsNull()) {
     throw InputError(path +
                      ":1:1: the case file is empty; expected a mapping with the "

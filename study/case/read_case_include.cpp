@@ -10,7 +10,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <utility>
 
 namespace tmdfe::study::detail {
 
@@ -83,8 +82,7 @@ std::string load_text(const std::string& path, const std::string& prefix, std::s
   return text.str();
 }
 
-YAML::Node load_document(const std::string& path, const std::string& text,
-                         std::string_view what) {
+YAML::Node load_document(const std::string& path, const std::string& text, std::string_view what) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -110,10 +108,6 @@ IncludedFiles::IncludedFiles(const MapField& top) {
   include_all(top, chain);
 }
 
-std::vector<std::string> IncludedFiles::files() const {
-  return std::vector<std::string>(names_.begin(), names_.end());
-}
-
 /// `chain`: canonical paths of the files being included, the case file first (a cycle is a
 /// file already on it).
 void IncludedFiles::include_all(const MapField& top, std::vector<std::string>& chain) {
@@ -129,9 +123,10 @@ void IncludedFiles::include_all(const MapField& top, std::vector<std::string>& c
     const auto on_chain = std::find(chain.begin(), chain.end(), canonical);
     if (on_chain != chain.end()) {
       std::string cycle;
-      for (auto it = on_chain; it != chain.end(); ++it) cycle += fs::path(*it).filename().string() + " -> ";
-      item.fail("'" + given + "' closes an include cycle (" + cycle +
-                p.filename().string() + "); expected no file to include itself");
+      for (auto it = on_chain; it != chain.end(); ++it)
+        cycle += fs::path(*it).filename().string() + " -> ";
+      item.fail("'" + given + "' closes an include cycle (" + cycle + p.filename().string() +
+                "); expected no file to include itself");
     }
     for (const Loaded& l : loaded_) {
       if (l.canonical != canonical) continue;

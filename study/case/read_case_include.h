@@ -23,8 +23,7 @@ std::string load_text(const std::string& path, const std::string& prefix, std::s
 
 /// The one YAML document of `text`, read from `path`: a syntax error names path:line:col.
 /// Returns a null node for an empty file; a second document is an InputError.
-YAML::Node load_document(const std::string& path, const std::string& text,
-                         std::string_view what);
+YAML::Node load_document(const std::string& path, const std::string& text, std::string_view what);
 
 /// The case file's top-level mapping and those of every file it includes (recursively), in
 /// reading order: the case's own first, then depth-first in include order. Errors name the
@@ -39,8 +38,6 @@ class IncludedFiles {
   IncludedFiles& operator=(const IncludedFiles&) = delete;
 
   const std::vector<MapField>& tops() const { return tops_; }
-  /// The paths of the included files as resolved (relative to their including file).
-  std::vector<std::string> files() const;
   /// Throws InputError at the later definition when a name under one of includable_keys()
   /// is defined in two files, naming the first.
   void check_unique_names() const;

@@ -40,8 +40,8 @@ const AbsorberDef& absorber_def(const Case& c, const std::string& name) {
 void write_tip(std::ostream& o, const absorber::TipBody& t) {
   if (t.shape == absorber::TipShape::cylinder) {
     o << "    tip: {cylinder: {diameter: " << exact(t.diameter) << ", length: " << exact(t.length)
-      << ", density: " << exact(t.density) << "}, axis: "
-      << (t.axis == absorber::TipCylinderAxis::across_bar ? "across" : "along")
+      << ", density: " << exact(t.density)
+      << "}, axis: " << (t.axis == absorber::TipCylinderAxis::across_bar ? "across" : "along")
       << ", offset: " << exact(t.offset) << "}\n";
     return;
   }
@@ -91,8 +91,8 @@ void write_lumped(std::ostream& o, const AbsorberDef& def, const OptimiseRun& ru
     k += sep + exact(ki);
     c += sep + exact(ci);
   }
-  o << "  " << def.name << ":\n    type: lumped\n    at: " << def.at.name << "\n    form: "
-    << (def.form == AbsorberDef::Form::shared ? "shared" : "per_direction")
+  o << "  " << def.name << ":\n    type: lumped\n    at: " << def.at.name
+    << "\n    form: " << (def.form == AbsorberDef::Form::shared ? "shared" : "per_direction")
     << "\n    mass: " << exact(def.mass) << "\n    directions: [" << dirs << "]\n    k: [" << k
     << "]\n    c: [" << c << "]\n";
 }

@@ -2,10 +2,9 @@
 /// \file `<name>_designed.yaml`: the absorbers an optimise analysis designed, as a case
 /// snippet (an `absorbers:` mapping) that another case includes (`include:`) to build them
 /// at their design values (docs/results.md, "optimise"). Internal to study/results/.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
 #include "study/analyses/run_case.h"

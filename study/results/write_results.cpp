@@ -9,8 +9,8 @@
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
-#include "study/results/write_measure.h"
 #include "study/results/write_designed.h"
+#include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
 #include "study/results/write_update.h"

@@ -127,7 +127,7 @@ class DesignedSnippet : public ::testing::Test {
   Case including(const std::string& snippet) const {
     write("designed.yaml", snippet);
     return read_case(write("after.yaml", kRig + "include: [designed.yaml]\n"
-                                               "analyses: [{type: modal, modes: 4}]\n"));
+                                                "analyses: [{type: modal, modes: 4}]\n"));
   }
   fs::path dir_;
 };

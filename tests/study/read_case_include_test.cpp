@@ -13,14 +13,14 @@ using ::testing::StartsWith;
 
 // A lumped absorber on the pump of kBody, as an included file holds it.
 const std::string kSnippet =
-    "# designed absorber\n"         // 1
-    "absorbers:\n"                  // 2
-    "  tmd:\n"                      // 3
-    "    type: lumped\n"            // 4
-    "    at: pump\n"                // 5
-    "    mass: 0.65\n"              // 6
-    "    directions: [x]\n"         // 7
-    "    k: [5.0e4]\n";             // 8
+    "# designed absorber\n"  // 1
+    "absorbers:\n"           // 2
+    "  tmd:\n"               // 3
+    "    type: lumped\n"     // 4
+    "    at: pump\n"         // 5
+    "    mass: 0.65\n"       // 6
+    "    directions: [x]\n"  // 7
+    "    k: [5.0e4]\n";      // 8
 
 // kBase (lines 1-4), kBody (5), then the include (6).
 std::string including(const std::string& list) { return kBase + kBody + "include: " + list + "\n"; }
@@ -102,16 +102,18 @@ TEST_F(ReadCase, NameClashAcrossKindsAndFilesNamesBothFiles) {
   // a node in the included file named like the case's body
   write("nodes: {pump: [0, 0, 1]}\n", "nodes.yaml");
   // (nodes are read before bodies: the case's body is the later definition)
-  EXPECT_THAT(error_of(including("[nodes.yaml]")),
-              StartsWith((dir_ / "case.yaml").string() +
-                         ":5:10: bodies.pump: 'pump' is already the name of a node (nodes.pump at " +
-                         (dir_ / "nodes.yaml").string() + ":1:9);"));
+  EXPECT_THAT(
+      error_of(including("[nodes.yaml]")),
+      StartsWith((dir_ / "case.yaml").string() +
+                 ":5:10: bodies.pump: 'pump' is already the name of a node (nodes.pump at " +
+                 (dir_ / "nodes.yaml").string() + ":1:9);"));
 }
 
 TEST_F(ReadCase, MissingIncludedFileIsAnErrorAtTheIncludeEntry) {
   EXPECT_THAT(error_of(including("[snippet.yaml, nowhere.yaml]")),
-              StartsWith((dir_ / "case.yaml").string() + ":6:11: include[0]: 'snippet.yaml': "
-                                                         "cannot open the included file " +
+              StartsWith((dir_ / "case.yaml").string() +
+                         ":6:11: include[0]: 'snippet.yaml': "
+                         "cannot open the included file " +
                          (dir_ / "snippet.yaml").string() + " (No such file or directory)"));
 }
 

@@ -80,8 +80,8 @@ class StudyLoop : public ::testing::Test {
     def_ = &a.as<OptimiseAnalysisDef>();
     in_ = std::make_unique<detail::OptimiseInputs>(
         detail::optimise_inputs(*design_case_, *def_, *design_model_, *design_sys_));
-    setup_ = std::make_unique<detail::DesignSetup>(
-        detail::make_setup(*in_, in_->flexible, in_->specs));
+    setup_ =
+        std::make_unique<detail::DesignSetup>(detail::make_setup(*in_, in_->flexible, in_->specs));
     after_case_ = std::make_unique<Case>(read_case(rig("rig_after_designed.yaml")));
     after_model_ = std::make_unique<BuiltModel>(build_model(*after_case_));
     after_sys_ = std::make_unique<System>(build_system(*after_case_, *after_model_));
@@ -181,9 +181,10 @@ TEST_F(StudyLoop, EvaluatedReductionsReproduceTheDesignsPrediction) {
     const double rest = std::max(0.0, power - tone_rms * tone_rms);
     const double band_after = std::sqrt(std::pow(tone_rms * (1 - predicted / 100), 2) + rest);
     const double predicted_band = 100.0 * (1.0 - band_after / e.rms_before(c));
-    std::printf("    %-30s predicted %5.1f %%  evaluated at 47 Hz %5.1f %%  band %5.1f %% (%5.1f)\n",
-                e.labels[static_cast<std::size_t>(c)].c_str(), predicted,
-                e.tone_reduction_percent(c), e.rms_reduction_percent(c), predicted_band);
+    std::printf(
+        "    %-30s predicted %5.1f %%  evaluated at 47 Hz %5.1f %%  band %5.1f %% (%5.1f)\n",
+        e.labels[static_cast<std::size_t>(c)].c_str(), predicted, e.tone_reduction_percent(c),
+        e.rms_reduction_percent(c), predicted_band);
     EXPECT_NEAR(e.tone_reduction_percent(c), predicted, 2.0) << e.labels[c];
     EXPECT_NEAR(e.rms_reduction_percent(c), predicted_band, 2.0) << e.labels[c];
     pb.push_back(before(c, i47)), pa.push_back(after(c, i47));

@@ -384,8 +384,10 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
       const std::string& bar = in.designed[static_cast<std::size_t>(j)];
       DesignedBar& out = run.designed_bars.emplace_back(
           DesignedBar{flex.bar_design->spec_at(p, j), built(*in.flexible.with, bar).def->at.name});
-      for (const auto& [b, point] : run.placement ? run.placement->chosen : detail::Placement{})
+      if (!run.placement) continue;
+      for (const auto& [b, point] : run.placement->chosen) {
         if (b == bar) out.at = point;
+      }
     }
   } else {
     lumped_table(in, flex, p, run);
