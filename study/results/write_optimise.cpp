@@ -279,7 +279,7 @@ std::vector<std::string> write_optimise_files(
       f << "\n";
     }
     if (!f) throw std::runtime_error("error writing " + path(csv).string());
-    j[run.name]["files"] = {{"robustness_csv", csv}};
+    j[run.name]["files"]["robustness_csv"] = csv;
     names.push_back(csv);
   }
   return names;

@@ -10,6 +10,7 @@
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
 #include "study/results/write_campbell.h"
+#include "study/results/write_designed.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
@@ -367,6 +368,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
   for (const std::string& n : detail::write_optimise_files(
            r, [&](const std::string& name) { return out.path(name); }, j))
     names.push_back(n);
+  detail::write_designed_snippets(c, r, out, j, names);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   detail::write_campbell_results(r.campbell, out, j, list, names);

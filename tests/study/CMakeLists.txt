@@ -1,10 +1,12 @@
 tmdfe_add_test(study_read_case_tests read_case_test.cpp read_case_errors_test.cpp
   read_case_harmonic_test.cpp read_case_shell_test.cpp read_case_absorbers_test.cpp
+  read_case_include_test.cpp
   LIBS tmdfe::study)
 tmdfe_add_test(study_run_tests run_static_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_measure_tests identify_roundtrip_test.cpp measure_errors_test.cpp
   evaluate_test.cpp LIBS tmdfe::study)
-tmdfe_add_test(study_optimise_tests run_optimise_test.cpp robust_design_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_optimise_tests run_optimise_test.cpp robust_design_test.cpp
+  designed_snippet_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_update_tests run_update_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
 tmdfe_add_test(study_sensitivity_tests sensitivity_analysis_test.cpp
   LIBS tmdfe::study nlohmann_json::nlohmann_json)
@@ -12,3 +14,4 @@ tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
   read_case_reduction_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cpp
   LIBS tmdfe::study)
+tmdfe_add_test(study_loop_tests study_loop_test.cpp LIBS tmdfe::study)

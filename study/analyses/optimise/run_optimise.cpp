@@ -650,6 +650,15 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
   }
   if (in.bars) {
     bar_table(nominal, fd.design(), run);
+    for (Index j = 0; j < nominal.bar_design->n_bars(); ++j) {
+      const std::string& bar = in.designed[static_cast<std::size_t>(j)];
+      DesignedBar& out = run.designed_bars.emplace_back(DesignedBar{
+          nominal.bar_design->spec_at(fd.design(), j), built(*in.flexible.with, bar).def->at.name});
+      if (!run.placement) continue;
+      for (const auto& [b, point] : run.placement->chosen) {
+        if (b == bar) out.at = point;
+      }
+    }
   } else {
     lumped_table(in, nominal, fd.design(), run);
   }
