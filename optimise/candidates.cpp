@@ -88,9 +88,8 @@ BestCandidate best_candidate(Problem& problem, const CandidateSet& set, const Mu
     order[k] = k;
   }
   // Rank by f + price (stable: ties keep the earlier candidate first).
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return all[a].f + price[a] < all[b].f + price[b];
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return all[a].f + price[a] < all[b].f + price[b]; });
   const bool aux = has_auxiliaries(problem) && rescore > 0;
   const size_t n = aux ? std::min(order.size(), static_cast<size_t>(std::max(rescore, 1)))
                        : std::min<size_t>(order.size(), 1);

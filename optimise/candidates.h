@@ -60,9 +60,9 @@ double violation_price(const Problem& problem, const Vector& x, const Vector& g,
 
 struct BestCandidate {
   bool found = false;
-  Index index = -1;     ///< in CandidateSet::all()
-  double value = 0;     ///< objective_at its solution part
-  double merit = 0;     ///< value + violation_price
+  Index index = -1;  ///< in CandidateSet::all()
+  double value = 0;  ///< objective_at its solution part
+  double merit = 0;  ///< value + violation_price
 };
 
 /// The lowest-merit candidate (ties: the earlier). When the problem has auxiliary variables,

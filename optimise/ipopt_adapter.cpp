@@ -215,8 +215,8 @@ struct Choice {
   const Candidate* chosen = nullptr;  ///< the best candidate when it replaces the end point
 };
 
-Choice choose(Problem& problem, const IpoptOptions& options, IpoptTnlp& nlp,
-              const Vector& start, bool converged) {
+Choice choose(Problem& problem, const IpoptOptions& options, IpoptTnlp& nlp, const Vector& start,
+              bool converged) {
   Choice c;
   c.end = end_point(problem, nlp, start);
   // At the end point f = objective_at (for auxiliaries: f at complete(p), by contract).
@@ -244,9 +244,10 @@ std::optional<std::string> warning(const Choice& c, const IpoptTnlp& nlp, bool c
   const std::string at = converged ? " at" : " and ended at";
   const double v = nlp.candidates.violation(c.end.x, c.end.g);
   if (!c.chosen && !c.end_ok) {
-    return format("Ipopt's end point violates a bound or constraint by %.3g (scaled), more than "
-                  "the feasibility tolerance %.3g",
-                  v, feasibility_tol);
+    return format(
+        "Ipopt's end point violates a bound or constraint by %.3g (scaled), more than "
+        "the feasibility tolerance %.3g",
+        v, feasibility_tol);
   }
   if (!c.chosen) {
     if (converged) return std::nullopt;
@@ -254,16 +255,16 @@ std::optional<std::string> warning(const Choice& c, const IpoptTnlp& nlp, bool c
   }
   if (!c.end_ok) {
     return head + at +
-           format(" an infeasible point (max scaled violation %.3g); the best feasible point it "
-                  "evaluated (%.3g) is reported",
-                  v, c.best.value);
+           format(
+               " an infeasible point (max scaled violation %.3g); the best feasible point it "
+               "evaluated (%.3g) is reported",
+               v, c.best.value);
   }
   const auto [e, b] = distinct(c.end_value, c.best.value);
   return head + at + " " + e +
-         (c.chosen->is_start
-              ? ", worse than its feasible start (" + b + "); the start is reported"
-              : ", worse than the best feasible point it evaluated (" + b +
-                    "); the best point is reported");
+         (c.chosen->is_start ? ", worse than its feasible start (" + b + "); the start is reported"
+                             : ", worse than the best feasible point it evaluated (" + b +
+                                   "); the best point is reported");
 }
 
 /// Chooses between Ipopt's end point and the best feasible candidate, describes the design
@@ -281,8 +282,7 @@ void conclude_ipopt(Problem& problem, const IpoptOptions& options, IpoptTnlp& nl
   if (solved) {
     result.ended_worse = c.chosen != nullptr;
     result.best_source = !c.chosen ? "final" : (c.chosen->is_start ? "start" : "iterate");
-    const auto w =
-        warning(c, nlp, converged, result.optimiser_message, options.feasibility_tol);
+    const auto w = warning(c, nlp, converged, result.optimiser_message, options.feasibility_tol);
     if (w) result.warnings.push_back(*w);
   }
   // The design (or, not solved, the end point for diagnostics); multipliers belong to the end.

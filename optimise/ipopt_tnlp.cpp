@@ -56,8 +56,8 @@ bool IpoptTnlp::get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex m, Nu
   return true;
 }
 
-bool IpoptTnlp::get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*,
-                                   Number*, IpIndex, bool init_lambda, Number*) {
+bool IpoptTnlp::get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                                   IpIndex, bool init_lambda, Number*) {
   if (!init_x || init_z || init_lambda) return false;
   for (IpIndex i = 0; i < n; ++i) x[i] = start_z_[i];
   return true;
@@ -143,8 +143,8 @@ bool IpoptTnlp::eval_h(IpIndex n, const Number* x, bool, Number obj_factor, IpIn
 }
 
 bool IpoptTnlp::intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number obj_value,
-                                      Number inf_pr, Number, Number, Number, Number, Number,
-                                      Number, IpIndex, const Ipopt::IpoptData*,
+                                      Number inf_pr, Number, Number, Number, Number, Number, Number,
+                                      IpIndex, const Ipopt::IpoptData*,
                                       Ipopt::IpoptCalculatedQuantities*) {
   result_.history.push_back({iter, obj_value * sf_, inf_pr});
   // Never a request to stop: an error stored here fails the next evaluation instead.

@@ -25,19 +25,19 @@ class IpoptTnlp : public Ipopt::TNLP {
   IpoptTnlp(Problem& problem, const IpoptOptions& options, const Vector& start,
             DesignResult& result);
 
-  std::exception_ptr error;      ///< the first non-RejectedPoint exception of a callback
-  CandidateSet candidates;       ///< feasible evaluated points
-  std::optional<Vector> start_g; ///< g at the start when Ipopt evaluated it there
-  std::optional<double> start_f; ///< f at the start when Ipopt evaluated it there
-  Vector final_x;                ///< Ipopt's end point (problem units); empty if none
-  Multipliers final_multipliers; ///< at final_x, problem units (ipopt_adapter.h)
+  std::exception_ptr error;       ///< the first non-RejectedPoint exception of a callback
+  CandidateSet candidates;        ///< feasible evaluated points
+  std::optional<Vector> start_g;  ///< g at the start when Ipopt evaluated it there
+  std::optional<double> start_f;  ///< f at the start when Ipopt evaluated it there
+  Vector final_x;                 ///< Ipopt's end point (problem units); empty if none
+  Multipliers final_multipliers;  ///< at final_x, problem units (ipopt_adapter.h)
 
   bool get_nlp_info(IpIndex& n, IpIndex& m, IpIndex& nnz_jac, IpIndex& nnz_h,
                     IndexStyleEnum& style) override;
   bool get_bounds_info(IpIndex n, Number* xl, Number* xu, IpIndex m, Number* gl,
                        Number* gu) override;
-  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                          IpIndex, bool init_lambda, Number*) override;
+  bool get_starting_point(IpIndex n, bool init_x, Number* x, bool init_z, Number*, Number*, IpIndex,
+                          bool init_lambda, Number*) override;
   bool eval_f(IpIndex n, const Number* x, bool, Number& f) override;
   bool eval_grad_f(IpIndex n, const Number* x, bool, Number* grad) override;
   bool eval_g(IpIndex n, const Number* x, bool, IpIndex m, Number* g) override;

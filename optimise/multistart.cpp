@@ -121,7 +121,8 @@ std::vector<Vector> space_filling_points(const Vector& lower, const Vector& uppe
     const int b = bases[static_cast<size_t>(i)];
     int digits = 1;
     for (long long reach = b; reach <= n; reach *= b) ++digits;
-    for (int k = 0; k < digits; ++k) perms[static_cast<size_t>(i)].push_back(permutation_fixing_zero(b, rng));
+    for (int k = 0; k < digits; ++k)
+      perms[static_cast<size_t>(i)].push_back(permutation_fixing_zero(b, rng));
   }
   std::vector<Vector> points;
   for (int j = 1; j <= n; ++j) {
@@ -132,10 +133,13 @@ std::vector<Vector> space_filling_points(const Vector& lower, const Vector& uppe
       double u = 0, w = 1.0 / b;
       int k = 0;
       for (int rest = j; rest > 0; rest /= b, w /= b, ++k) {
-        u += w * perms[static_cast<size_t>(i)][static_cast<size_t>(k)][static_cast<size_t>(rest % b)];
+        u += w *
+             perms[static_cast<size_t>(i)][static_cast<size_t>(k)][static_cast<size_t>(rest % b)];
       }
-      const bool log = !transforms.empty() && transforms[static_cast<size_t>(i)] == VariableTransform::log;
-      x[i] = log ? lower[i] * std::pow(upper[i] / lower[i], u) : lower[i] + u * (upper[i] - lower[i]);
+      const bool log =
+          !transforms.empty() && transforms[static_cast<size_t>(i)] == VariableTransform::log;
+      x[i] =
+          log ? lower[i] * std::pow(upper[i] / lower[i], u) : lower[i] + u * (upper[i] - lower[i]);
     }
     points.push_back(std::move(x));
   }
@@ -149,8 +153,8 @@ std::vector<StartPoint> space_filling_starts(const Problem& problem, int n, unsi
   t.resize(static_cast<size_t>(np));
   std::vector<StartPoint> starts;
   int k = 0;
-  for (Vector& x : space_filling_points(problem.x_lower().head(np), problem.x_upper().head(np), n,
-                                        seed, t)) {
+  for (Vector& x :
+       space_filling_points(problem.x_lower().head(np), problem.x_upper().head(np), n, seed, t)) {
     starts.push_back({prefix + " " + std::to_string(++k), std::move(x)});
   }
   return starts;

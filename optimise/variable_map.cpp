@@ -29,9 +29,9 @@ VariableMap::VariableMap(std::vector<VariableTransform> transforms, Vector scale
   for (Index i = 0; i < size(); ++i) {
     TMDFE_ASSERT(scale_[i] > 0);
     if (transform(i) == VariableTransform::log && !(lower[i] > 0)) {
-      const std::string name =
-          i < static_cast<Index>(names.size()) ? names[static_cast<size_t>(i)]
-                                               : "variable " + std::to_string(i);
+      const std::string name = i < static_cast<Index>(names.size())
+                                   ? names[static_cast<size_t>(i)]
+                                   : "variable " + std::to_string(i);
       throw InputError("optimise: " + name + ": lower bound " + number(lower[i]) +
                        "; a log-transformed variable needs a lower bound > 0. Give it a "
                        "positive lower bound or pose it linearly.");
@@ -89,7 +89,8 @@ bool VariableMap::any_log() const {
 
 std::vector<VariableTransform> transforms_of(const Problem& problem) {
   std::vector<VariableTransform> t(static_cast<size_t>(problem.n_variables()));
-  for (Index i = 0; i < problem.n_variables(); ++i) t[static_cast<size_t>(i)] = problem.transform(i);
+  for (Index i = 0; i < problem.n_variables(); ++i)
+    t[static_cast<size_t>(i)] = problem.transform(i);
   return t;
 }
 

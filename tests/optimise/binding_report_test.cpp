@@ -27,8 +27,8 @@ const Scaling kScalings[] = {{1, 1, 1, 1, IpoptScaling::none},
 TEST(BindingReport, ConstraintMultiplierIsTheHandKktValue) {
   // min w (x − 2)² s.t. x ≤ 1 (a constraint): x = 1, 2w(x − 2) + λ = 0, λ = 2w.
   for (const Scaling& s : kScalings) {
-    test::Quadratic q(Vector::Constant(1, 2.0), Vector::Constant(1, s.w),
-                      Vector::Constant(1, -5.0), Vector::Constant(1, 5.0), Vector::Zero(1));
+    test::Quadratic q(Vector::Constant(1, 2.0), Vector::Constant(1, s.w), Vector::Constant(1, -5.0),
+                      Vector::Constant(1, 5.0), Vector::Zero(1));
     q.constrain(Vector::Ones(1), -1e20, 1.0, s.gt);
     q.ft_ = s.ft;
     q.xt_ = Vector::Constant(1, s.xt);

@@ -38,7 +38,7 @@ TEST(IpoptStart, OverrideIsWhereIpoptStarts) {
   const DesignResult r = solve_ipopt(q, {}, start);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_FALSE(q.f_points.empty());
-  EXPECT_EQ(q.f_points.front(), start);  // inside the bounds by more than Ipopt's push
+  EXPECT_EQ(q.f_points.front(), start);   // inside the bounds by more than Ipopt's push
   EXPECT_EQ(q.start(), Vector::Zero(2));  // the problem's own start is untouched
   EXPECT_DOUBLE_EQ(r.start_objective, 4.5);
   EXPECT_TRUE(r.start_feasible);
@@ -80,9 +80,10 @@ TEST(IpoptTracking, RunEndingWorseThanItsFeasibleStartReportsTheStart) {
   EXPECT_DOUBLE_EQ(r.objective, 1.0);
   EXPECT_GT(r.final_objective, 1.0);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "Ipopt did not converge (maximum number of iterations "
-                                      "exceeded) and ended at 1.0002, worse than its feasible "
-                                      "start (1); the start is reported"))
+  EXPECT_TRUE(contains(r.warnings[0],
+                       "Ipopt did not converge (maximum number of iterations "
+                       "exceeded) and ended at 1.0002, worse than its feasible "
+                       "start (1); the start is reported"))
       << r.warnings[0];
   EXPECT_TRUE(contains(r.message, r.warnings[0]));
 }
@@ -139,6 +140,23 @@ TEST(IpoptTracking, NeverWorseThanAFeasiblePointItEvaluated) {
     EXPECT_LE(r.objective, r.start_objective) << max_iter;
     EXPECT_DOUBLE_EQ(r.objective, p.f(r.design)) << max_iter;
   }
+}
+
+TEST(IpoptTracking, ConvergedRunEndingWorseThanItsStartReportsTheStart) {
+  // The rig's case in small: Ipopt converges ("optimal") from the feasible (0.8, 0) with
+  // f = 2.02 to a worse local minimum (3.90) across a Rastrigin ridge.
+  test::Rastrigin p(Vector{{0.8, 0.0}});
+  const DesignResult r = solve_ipopt(p);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.optimiser_message, "Ipopt: optimal solution found");
+  EXPECT_EQ(r.best_source, "start");
+  EXPECT_EQ(r.design, Vector({{0.8, 0.0}}));
+  EXPECT_DOUBLE_EQ(r.objective, r.start_objective);
+  EXPECT_GT(r.final_objective, r.objective + 1.0);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.message,
+            "Ipopt: optimal solution found; Ipopt ended at 3.9, worse than its "
+            "feasible start (2.02); the start is reported");
 }
 
 TEST(IpoptTracking, EpigraphProblemIsValuedWithTheBoundEliminated) {

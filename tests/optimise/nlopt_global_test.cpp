@@ -35,9 +35,9 @@ TEST(NloptGlobal, EachMethodFindsTheConstrainedGlobalMinimum) {
   const DesignResult local = solve_ipopt(bad);
   ASSERT_TRUE(local.ok());
   EXPECT_GT(local.objective, f_ref + 1.0);
-  for (const Case& c : {Case{NloptGlobal::mlsl_lds, 3000, 1e-7},
-                        Case{NloptGlobal::direct_l, 3000, 1e-4},
-                        Case{NloptGlobal::isres, 6000, 1e-3}}) {
+  for (const Case& c :
+       {Case{NloptGlobal::mlsl_lds, 3000, 1e-7}, Case{NloptGlobal::direct_l, 3000, 1e-4},
+        Case{NloptGlobal::isres, 6000, 1e-3}}) {
     test::Rastrigin p(Vector{{2.2, 2.2}});
     const DesignResult r = solve_nlopt_global(p, c.method, c.budget, 42);
     ASSERT_TRUE(r.ok()) << to_string(c.method) << ": " << r.message;

@@ -33,7 +33,7 @@ class Quadratic : public Problem {
     gn_ = {"linear"};
   }
   std::function<void(const Vector&)> before_f;
-  Vector xt_;  ///< typical magnitudes, 1 unless a test sets them
+  Vector xt_;                                  ///< typical magnitudes, 1 unless a test sets them
   double ft_ = 1.0;                            ///< f_typical, 1 unless a test sets it
   std::vector<VariableTransform> transforms_;  ///< empty: all linear
   /// Every x at which f was evaluated, in order.

@@ -18,8 +18,7 @@ namespace {
 using T = VariableTransform;
 
 TEST(VariableMap, InverseAndDerivativesMatchFiniteDifferences) {
-  const VariableMap map({T::linear, T::log}, Vector{{2.0, 1e-3}}, Vector{{-1.0, 1e-6}},
-                        {"a", "b"});
+  const VariableMap map({T::linear, T::log}, Vector{{2.0, 1e-3}}, Vector{{-1.0, 1e-6}}, {"a", "b"});
   const Vector x{{0.7, 3e-4}};
   const Vector z = map.to_internal(x);
   EXPECT_NEAR(z[0], 0.35, 1e-15);
@@ -54,8 +53,8 @@ test::Quadratic decades(std::vector<T> transforms) {
 TEST(VariableTransform, LogReachesTheClosedFormOptimumLikeLinear) {
   const double s = 0.3, d = 1.01;
   const Vector exact{{1e-3 - 1000 * s / (1e6 * d), 50 - 0.01 * s / (1e-2 * d)}};
-  for (const auto& t : {std::vector<T>{}, std::vector<T>{T::log, T::log},
-                        std::vector<T>{T::log, T::linear}}) {
+  for (const auto& t :
+       {std::vector<T>{}, std::vector<T>{T::log, T::log}, std::vector<T>{T::log, T::linear}}) {
     test::Quadratic q = decades(t);
     const DesignResult r = solve_ipopt(q);
     ASSERT_TRUE(r.ok()) << r.message;
