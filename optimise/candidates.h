@@ -22,11 +22,12 @@
 
 namespace tmdfe::optimise {
 
+/// A feasible evaluated point.
 struct Candidate {
-  Vector x;  ///< problem units
-  double f = 0;
-  Vector g;
-  bool is_start = false;
+  Vector x;               ///< all variables, problem units
+  double f = 0;           ///< Problem::f(x)
+  Vector g;               ///< Problem::g(x)
+  bool is_start = false;  ///< the optimiser's start point
 };
 
 class CandidateSet {

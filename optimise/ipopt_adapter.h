@@ -25,10 +25,10 @@
 
 namespace tmdfe::optimise {
 
-/// Scaling. The adapter itself poses x̂ = x/x_typical, f̂ = f/f_typical, ĝ = g/g_typical
-/// (the Problem's typical magnitudes, e.g. a design model's parameter typicals, f and g at
-/// the start); Ipopt's gradient-based scaling (f̂, ĝ scaled down where a start gradient entry
-/// exceeds 100) may act on top.
+/// Scaling. The adapter itself poses x̂ = x/x_typical (ln(x/x_typical) for a log variable),
+/// f̂ = f/f_typical, ĝ = g/g_typical (the Problem's typical magnitudes, e.g. a design model's
+/// parameter typicals, f and g at the start); Ipopt's gradient-based scaling (f̂, ĝ scaled down
+/// where a start gradient entry exceeds 100) may act on top.
 enum class IpoptScaling {
   typical_and_gradient,  ///< typical magnitudes, then Ipopt's gradient-based scaling
   typical,               ///< typical magnitudes only
@@ -100,16 +100,21 @@ struct IpoptOptions {
   std::optional<double> mu_init;
 };
 
-/// Solves the problem with Ipopt (MUMPS) from problem.start(). Never returns a design that is
-/// not feasible: infeasible or failed runs without a feasible evaluated point come back with
-/// status and message (require_design() throws).
+/// Solves the problem with Ipopt (MUMPS) from problem.start(). Never returns a design worse
+/// than a feasible point Ipopt evaluated (the start included), nor a design from a failed or
+/// infeasible run without a feasible evaluated point: such runs come back with status and
+/// message (require_design() throws). A converged end point that violates the constraints by
+/// more than feasibility_tol (Ipopt's own tolerances are looser) is kept, with a warning, when
+/// no feasible point was evaluated.
 ///
 /// Best point: every x at which Ipopt evaluated f and g is a candidate (candidates.h), and so
 /// is the start (evaluated after the solve if Ipopt pushed it into the bounds). When Ipopt's
 /// end point is infeasible, or worse than the best feasible candidate by a relative 1e-9
 /// (violations within the tolerance priced at Ipopt's multipliers when it converged), the
 /// design is that candidate: ended_worse, best_source "iterate" or "start", a warning, and
-/// NaN multipliers in the binding report (they belong to the end point). With Ipopt failed,
+/// NaN multipliers in the binding report (they belong to the end point). For a problem with
+/// auxiliaries the end point is judged at Problem::complete(solution) (the design is the
+/// solution; an epigraph t lagging behind it does not make it infeasible). With Ipopt failed,
 /// accept_best_feasible decides the status (above). objective_at is called last at the design
 /// (a Problem may keep state from that call).
 ///
