@@ -22,11 +22,12 @@
 
 namespace tmdfe::optimise {
 
+/// A feasible evaluated point.
 struct Candidate {
-  Vector x;  ///< problem units
-  double f = 0;
-  Vector g;
-  bool is_start = false;
+  Vector x;               ///< all variables, problem units
+  double f = 0;           ///< Problem::f(x)
+  Vector g;               ///< Problem::g(x)
+  bool is_start = false;  ///< the optimiser's start point
 };
 
 class CandidateSet {
@@ -60,9 +61,9 @@ double violation_price(const Problem& problem, const Vector& x, const Vector& g,
 
 struct BestCandidate {
   bool found = false;
-  Index index = -1;     ///< in CandidateSet::all()
-  double value = 0;     ///< objective_at its solution part
-  double merit = 0;     ///< value + violation_price
+  Index index = -1;  ///< in CandidateSet::all()
+  double value = 0;  ///< objective_at its solution part
+  double merit = 0;  ///< value + violation_price
 };
 
 /// The lowest-merit candidate (ties: the earlier). When the problem has auxiliary variables,
