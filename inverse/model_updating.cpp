@@ -382,6 +382,7 @@ optimise::IpoptOptions ipopt_options(const UpdatingOptions& options) {
   o.print_level = options.print_level;
   o.tol = options.tol;
   o.max_iter = options.max_iterations;
+  o.accept_best_feasible = false;  // a fit that did not converge is a failure, not a fit
   o.scaling = optimise::IpoptScaling::none;
   o.hessian = optimise::IpoptHessian::exact;
   // A fit that cannot match (non-zero residual at the optimum) converges only linearly

@@ -42,7 +42,12 @@ void print_placement(const PlacementReport& p) {
   for (const auto& [bar, point] : p.chosen) std::printf(" %s at %s;", bar.c_str(), point.c_str());
   std::printf("\n");
   if (!p.ranking.empty()) {
-    std::printf("      absorber    candidate          baseline |u| per frequency (m)     rms\n");
+    if (p.rule == "objective") {
+      std::printf("      absorber    candidate          objective at the classical tuning "
+                  "(earlier bars at their choice)\n");
+    } else {
+      std::printf("      absorber    candidate          baseline |u| per frequency (m)     rms\n");
+    }
     for (const auto& c : p.ranking) {
       std::printf("      %-11s %-18s", c.absorber.c_str(), c.point.c_str());
       for (double a : c.amplitude) std::printf(" %10.4e", a);

@@ -240,6 +240,7 @@ TEST(DesignOptimum, IterationLimitIsAFailureNotADesign) {
   DesignProblem prob(d, obj, {}, d.initial_design());
   optimise::IpoptOptions o;
   o.max_iter = 2;
+  o.accept_best_feasible = false;  // the strict mode: a limit is a failure, never a design
   const optimise::DesignResult r = optimise::solve_ipopt(prob, o);
   EXPECT_EQ(r.status, optimise::DesignStatus::failed);
   EXPECT_NE(r.message.find("maximum number of iterations"), std::string::npos) << r.message;

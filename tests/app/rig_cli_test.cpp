@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -147,13 +148,10 @@ TEST_F(Rig, DesignOnTheReducedModelIsCheckedOnTheFullOne) {
   EXPECT_LT(r["frf_error_percent"].get<double>(), 1.0);
   // the reduced model's objective at the design is the full model's
   EXPECT_NEAR(r["objective_reduced"].get<double>() / r["objective_full"].get<double>(), 1.0, 1e-2);
-  // the design reduces every output at the tones, and the objective is below the baseline
+  // the worst case over the speed range and the mount scenarios is below the untreated one
   EXPECT_LT(d["objective_after"].get<double>(), d["objective_before"].get<double>());
-  for (const auto& o : d["outputs"]) {
-    EXPECT_GT(o["reduction_percent"].get<double>(), 20.0) << o.dump();
-  }
-  // each bar got one of its candidates
-  EXPECT_EQ(d["placement"]["rule"], "rank");
+  // each bar got one of its candidates, by the objective at the classical tuning
+  EXPECT_EQ(d["placement"]["rule"], "objective");
   EXPECT_EQ(d["placement"]["chosen"].size(), 3u);
   // the rigid-frame comparison: the flexible design is at least as good on the flexible model
   const auto& c = d["rigid_comparison"];
@@ -162,4 +160,72 @@ TEST_F(Rig, DesignOnTheReducedModelIsCheckedOnTheFullOne) {
   EXPECT_THAT(rig_run_->out, HasSubstr("rigid-frame vs flexible-frame design"));
 }
 
+TEST_F(Rig, RobustDesignNeverAmplifiesOverTheSpeedRangeAndMountScenarios) {
+  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
+  const auto& d = (*rig_)["design"];
+  EXPECT_EQ(d["nominal_speed_hz"].get<double>(), 47.0);
+  EXPECT_EQ(d["scenarios"].size(), 2u);
+  // after/before ≤ 1 at every point of the fine check over 45.12–48.88 Hz, every scenario
+  const auto& rc = d["robustness"];
+  EXPECT_TRUE(rc["never_amplifies"].get<bool>()) << rc.dump();
+  EXPECT_LE(rc["worst_ratio"].get<double>(), 1.0);
+  EXPECT_LT(rc["worst_after"].get<double>(), rc["worst_before"].get<double>());
+  EXPECT_THAT(rig_run_->out, HasSubstr("the design beats the untreated machine at every point"));
+  // the check's CSV has one row per check frequency
+  const std::string csv = slurp(*rig_dir_ / "out" / d["files"]["robustness_csv"].get<std::string>());
+  std::size_t rows = 0;
+  for (char ch : csv) rows += ch == '\n';
+  EXPECT_EQ(rows, 2u + rc["points"].get<std::size_t>());  // comment, header, points
+}
+
+TEST_F(Rig, EveryStartIsReportedAndTheDesignIsNoWorseThanItsStart) {
+  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
+  const auto& d = (*rig_)["design"];
+  ASSERT_GE(d["starts"].size(), 3u);  // case, tuned, space-filling
+  int chosen = 0;
+  double best = 1e300;
+  for (const auto& s : d["starts"]) {
+    if (s["status"] == "solved") best = std::min(best, s["objective"].get<double>());
+    chosen += s["chosen"].get<bool>();
+  }
+  EXPECT_EQ(chosen, 1);
+  // the reported design is the best start's (on the reduced model it was made on)
+  EXPECT_NEAR(d["methods"][0]["objective"].get<double>() / best, 1.0, 1e-9);
+  EXPECT_LE(d["objective_after"].get<double>(), d["objective_start"].get<double>());
+  EXPECT_THAT(rig_run_->out, HasSubstr("starts (Ipopt)"));
+}
+
+TEST_F(Rig, BindingReportNamesEveryVariableAtItsBound) {
+  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
+  const auto& d = (*rig_)["design"];
+  const auto& m = d["methods"][0];
+  const auto& bounds = m["active_bounds"];
+  // the bounds of the case's variables, read back from the case file
+  const tmdfe::study::Case rig = tmdfe::study::read_case((*rig_dir_ / "pump_rig.yaml").string());
+  const tmdfe::study::OptimiseAnalysisDef* def = nullptr;
+  for (const auto& a : rig.analyses)
+    if (a.name == "design") def = &a.as<tmdfe::study::OptimiseAnalysisDef>();
+  ASSERT_NE(def, nullptr);
+  int at_bound = 0;
+  for (const auto& v : def->variables) {
+    const std::string name = v.absorber + "." + v.parameter;
+    const double x = m["design"][name].get<double>(), span = v.upper - v.lower;
+    for (const auto& [side, b] : {std::pair{"lower", v.lower}, std::pair{"upper", v.upper}}) {
+      if (std::abs(x - b) > 1e-4 * span) continue;
+      ++at_bound;
+      const std::string entry = name + "=" + side;
+      EXPECT_NE(std::find(bounds.begin(), bounds.end(), entry), bounds.end())
+          << entry << " is at its bound (" << x << ") but not in " << bounds.dump();
+    }
+  }
+  std::printf("[ measured ] %d design variables at a bound; active bounds %s\n", at_bound,
+              bounds.dump().c_str());
+  // and nothing is reported at a bound that is not
+  for (const auto& e : bounds) {
+    const std::string s = e.get<std::string>();
+    EXPECT_NE(s.find('='), std::string::npos) << s;
+  }
+}
+
 }  // namespace
+

@@ -163,8 +163,17 @@ std::vector<absorber::BarAbsorberSpec> place_bars(const detail::OptimiseInputs& 
         in,
         [&](const std::vector<absorber::BarAbsorberSpec>& specs) {
           const detail::DesignSetup st = detail::make_setup(in, in.flexible, specs);
-          const Matrix y = amplitudes(*st.model, detail::tuned_start(in, st),
-                                      st.objective.response.points, st.objective.response.outputs);
+          // at most 5 grid points (both ends, the middle and the quarters): a ranking, cheap
+          // on the full model
+          const auto& all = st.objective.response.points;
+          std::vector<absorber::ResponsePoint> pts;
+          const std::size_t n = all.size();
+          for (std::size_t q = 0; q < 5 && n > 0; ++q) {
+            const std::size_t j = n <= 5 ? q : (q * (n - 1)) / 4;
+            if (j < n && (pts.empty() || pts.back().omega != all[j].omega)) pts.push_back(all[j]);
+          }
+          const Matrix y = amplitudes(*st.model, detail::tuned_start(in, st), pts,
+                                      st.objective.response.outputs);
           return detail::objective_value(d.objective, y, st.objective.response.outputs);
         },
         log, name);

@@ -103,7 +103,7 @@ struct ReductionReport {
 struct PlacementCandidate {
   std::string absorber, point;
   std::vector<double> amplitude;  ///< baseline |u · working direction| per frequency (m)
-  double rms = 0;                 ///< √(mean of amplitude²) (m): the ranking key
+  double rms = 0;  ///< rank: √(mean of amplitude²) (m); objective: the objective at the tuning
   bool chosen = false;
 };
 struct PlacementCombination {
