@@ -168,7 +168,7 @@ TEST_F(Rig, RobustDesignNeverAmplifiesOverTheSpeedRangeAndMountScenarios) {
   // after/before ≤ 1 at every point of the fine check over 45.12–48.88 Hz, every scenario
   const auto& rc = d["robustness"];
   EXPECT_TRUE(rc["never_amplifies"].get<bool>()) << rc.dump();
-  EXPECT_LE(rc["worst_ratio"].get<double>(), 1.0);
+  EXPECT_LE(rc["worst_ratio"].get<double>(), 1.0 + 1e-6);
   EXPECT_LT(rc["worst_after"].get<double>(), rc["worst_before"].get<double>());
   EXPECT_THAT(rig_run_->out, HasSubstr("the design beats the untreated machine at every point"));
   // the check's CSV has one row per check frequency

@@ -94,21 +94,23 @@ System* RigSmall::s_ = nullptr;
 detail::OptimiseInputs* RigSmall::in_ = nullptr;
 detail::DesignSetup* RigSmall::setup_ = nullptr;
 
-TEST_F(RigSmall, BoundaryHoldsTheBodyTheBarsAndTheMountPointsOnly) {
+TEST_F(RigSmall, BoundaryHoldsTheBodyAndTheBarsOnly) {
+  // A bar design's parameters touch the bars only: the mounts' platform-side nodes are
+  // interior (their statics exact through the constraint modes; ReducedDesign checks that no
+  // parameter derivative leaves the boundary block).
   const std::vector<Index> b = detail::reduction_boundary(*in_, *setup_);
   const Index n = setup_->model->n_dofs();
   ASSERT_GT(n, 1000);
-  // pump (6) + 3 bars × 4 free nodes × 6 + 4 platform mount points × 6 = 102
-  EXPECT_EQ(static_cast<Index>(b.size()), 6 + 3 * 4 * 6 + 4 * 6);
+  // pump (6) + 3 bars × 4 free nodes × 6 = 78
+  EXPECT_EQ(static_cast<Index>(b.size()), 6 + 3 * 4 * 6);
   const BuiltModel& base = *setup_->base;
   std::vector<char> in(static_cast<std::size_t>(n), 0);
   for (Index r : b) in[static_cast<std::size_t>(r)] = 1;
   for (std::size_t r = 0; r < setup_->full_dof.size(); ++r) {
     const Index node = setup_->full_dof[r] / fem::kDofsPerNode;
-    if (node == *base.model.mesh.find("platform.m1") || node == *base.model.mesh.find("pump")) {
-      EXPECT_TRUE(in[r]) << r;
-    }
-    if (node == *base.model.mesh.find("platform.tip")) {
+    if (node == *base.model.mesh.find("pump")) EXPECT_TRUE(in[r]) << r;
+    if (node == *base.model.mesh.find("platform.m1") ||
+        node == *base.model.mesh.find("platform.tip")) {
       EXPECT_FALSE(in[r]) << r;
     }
   }
@@ -238,7 +240,7 @@ void check_reduction(const OptimiseRun* run_) {
   EXPECT_DOUBLE_EQ(r.objective_full, run_->objective_after);
   EXPECT_GT(r.seconds_per_evaluation_full, 0.0);
   EXPECT_GT(r.seconds_per_evaluation_reduced, 0.0);
-  EXPECT_EQ(r.n_boundary, 102);
+  EXPECT_EQ(r.n_boundary, 78);  // the pump and the bars (BoundaryHoldsTheBodyAndTheBarsOnly)
 }
 
 void check_rigid_comparison(const OptimiseRun* run_) {

@@ -470,7 +470,8 @@ RobustnessCheck check_robustness(const detail::OptimiseInputs& in,
     rc.worst_ratio_output = rc.worst_output;
     rc.worst_ratio_scenario = rc.worst_output_scenario;
   }
-  rc.never_amplifies = rc.worst_ratio <= 1.0;
+  // (to the constraints' tolerance: an active no-amplification constraint sits at 1 ± 1e-8)
+  rc.never_amplifies = rc.worst_ratio <= 1.0 + 1e-6;
   return rc;
 }
 

@@ -47,7 +47,7 @@ struct RobustnessCheck {
   /// √(Σ_k w_k |y_k|²) (`no_amplification: per_output`: of each output), and where.
   double worst_ratio = 0, worst_ratio_hz = 0;
   std::string worst_ratio_output, worst_ratio_scenario;
-  bool never_amplifies = false;  ///< worst_ratio ≤ 1
+  bool never_amplifies = false;  ///< worst_ratio ≤ 1 (+1e-6, the constraints' tolerance)
   /// Largest after/before of any single output (reported whatever the rule), and where.
   double worst_output_ratio = 0, worst_output_ratio_hz = 0;
   std::string worst_output, worst_output_scenario;
