@@ -155,12 +155,21 @@ TEST_F(Rig, DesignOnTheReducedModelIsCheckedOnTheFullOne) {
   EXPECT_EQ(d["placement"]["chosen"].size(), 3u);
   // the rigid-frame comparison: the flexible design is at least as good on the flexible model
   const auto& c = d["rigid_comparison"];
+  // (both designs are made on the reduced models: on the full one they compare to within
+  // the reduction's error, doubled for |y|² of the peak objective)
+  const double tol = 2e-2 * r["frf_error_percent"].get<double>() + 1e-6;
   EXPECT_LE(c["objective_flexible_design_on_flexible"].get<double>(),
-            c["objective_rigid_design_on_flexible"].get<double>() * (1 + 1e-6));
+            c["objective_rigid_design_on_flexible"].get<double>() * (1 + tol));
   EXPECT_THAT(rig_run_->out, HasSubstr("rigid-frame vs flexible-frame design"));
 }
 
-TEST_F(Rig, RobustDesignNeverAmplifiesOverTheSpeedRangeAndMountScenarios) {
+void check_starts_and_binding(const nlohmann::json& rig, const fs::path& dir,
+                              const std::string& out);
+
+// The robust design over the speed range and the mount scenarios never amplifies the
+// untreated response; every Ipopt start is reported and the design is the best of them, no
+// worse than its start; the binding report names every variable at a bound.
+TEST_F(Rig, RobustDesignNeverAmplifiesReportsEveryStartAndEveryBinding) {
   ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
   const auto& d = (*rig_)["design"];
   EXPECT_EQ(d["nominal_speed_hz"].get<double>(), 47.0);
@@ -176,11 +185,12 @@ TEST_F(Rig, RobustDesignNeverAmplifiesOverTheSpeedRangeAndMountScenarios) {
   std::size_t rows = 0;
   for (char ch : csv) rows += ch == '\n';
   EXPECT_EQ(rows, 2u + rc["points"].get<std::size_t>());  // comment, header, points
+  // (one test: each TEST_F of this fixture runs the whole rig once under ctest)
+  check_starts_and_binding(*rig_, *rig_dir_, rig_run_->out);
 }
 
-TEST_F(Rig, EveryStartIsReportedAndTheDesignIsNoWorseThanItsStart) {
-  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
-  const auto& d = (*rig_)["design"];
+void check_starts(const nlohmann::json& rig, const std::string& out) {
+  const auto& d = rig["design"];
   ASSERT_GE(d["starts"].size(), 3u);  // case, tuned, space-filling
   int chosen = 0;
   double best = 1e300;
@@ -192,18 +202,17 @@ TEST_F(Rig, EveryStartIsReportedAndTheDesignIsNoWorseThanItsStart) {
   // the reported design is the best start's (on the reduced model it was made on)
   EXPECT_NEAR(d["methods"][0]["objective"].get<double>() / best, 1.0, 1e-9);
   EXPECT_LE(d["objective_after"].get<double>(), d["objective_start"].get<double>());
-  EXPECT_THAT(rig_run_->out, HasSubstr("starts (Ipopt)"));
+  EXPECT_THAT(out, HasSubstr("starts (Ipopt)"));
 }
 
-TEST_F(Rig, BindingReportNamesEveryVariableAtItsBound) {
-  ASSERT_EQ(rig_run_->code, 0) << rig_run_->err;
-  const auto& d = (*rig_)["design"];
+void check_binding(const nlohmann::json& rig, const fs::path& dir) {
+  const auto& d = rig["design"];
   const auto& m = d["methods"][0];
   const auto& bounds = m["active_bounds"];
   // the bounds of the case's variables, read back from the case file
-  const tmdfe::study::Case rig = tmdfe::study::read_case((*rig_dir_ / "pump_rig.yaml").string());
+  const tmdfe::study::Case c = tmdfe::study::read_case((dir / "pump_rig.yaml").string());
   const tmdfe::study::OptimiseAnalysisDef* def = nullptr;
-  for (const auto& a : rig.analyses)
+  for (const auto& a : c.analyses)
     if (a.name == "design") def = &a.as<tmdfe::study::OptimiseAnalysisDef>();
   ASSERT_NE(def, nullptr);
   int at_bound = 0;
@@ -225,6 +234,12 @@ TEST_F(Rig, BindingReportNamesEveryVariableAtItsBound) {
     const std::string s = e.get<std::string>();
     EXPECT_NE(s.find('='), std::string::npos) << s;
   }
+}
+
+void check_starts_and_binding(const nlohmann::json& rig, const fs::path& dir,
+                              const std::string& out) {
+  check_starts(rig, out);
+  check_binding(rig, dir);
 }
 
 }  // namespace
