@@ -164,7 +164,7 @@ void write_designed_snippets(const Case& c, const RunResults& r, AtomicOutput& o
     f << designed_snippet(c, run);
     if (!f) throw std::runtime_error("error writing " + name);
     names.push_back(name);
-    j[run.name]["files"] = {{"designed_yaml", name}};
+    j[run.name]["files"]["designed_yaml"] = name;
   }
 }
 
