@@ -193,14 +193,18 @@ void check_starts(const nlohmann::json& rig, const std::string& out) {
   const auto& d = rig["design"];
   ASSERT_GE(d["starts"].size(), 3u);  // case, tuned, space-filling
   int chosen = 0;
-  double best = 1e300;
+  double best = 1e300, chosen_objective = 0;
   for (const auto& s : d["starts"]) {
     if (s["status"] == "solved") best = std::min(best, s["objective"].get<double>());
+    if (s["chosen"].get<bool>()) chosen_objective = s["objective"].get<double>();
     chosen += s["chosen"].get<bool>();
   }
   EXPECT_EQ(chosen, 1);
-  // the reported design is the best start's (on the reduced model it was made on)
-  EXPECT_NEAR(d["methods"][0]["objective"].get<double>() / best, 1.0, 1e-9);
+  // the chosen start is the best solved one (on the first grid; a refined grid then adds
+  // points between them and redesigns from it)
+  EXPECT_EQ(chosen_objective, best);
+  if (d["grid_points_added"].get<int>() == 0)
+    EXPECT_NEAR(d["methods"][0]["objective"].get<double>() / best, 1.0, 1e-9);
   EXPECT_LE(d["objective_after"].get<double>(), d["objective_start"].get<double>());
   EXPECT_THAT(out, HasSubstr("starts (Ipopt)"));
 }
