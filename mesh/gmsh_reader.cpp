@@ -1,8 +1,11 @@
 #include "mesh/gmsh_reader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <set>
@@ -218,6 +221,11 @@ class Reader {
 
   GmshMesh run() {
     bool have[4] = {false, false, false, false};  // format, entities, nodes, elements
+    if (lex_.at_end()) {
+      throw InputError(lex_.here().str() +
+                       ": the file is empty (or blank); expected an MSH 4.1 file with "
+                       "$MeshFormat, $Entities, $Nodes and $Elements");
+    }
     while (!lex_.at_end()) {
       const Token t = lex_.next("file", "a section header");
       if (t.text.size() < 2 || t.text[0] != '$') {
@@ -255,9 +263,9 @@ class Reader {
     const char* names[4] = {"$MeshFormat", "$Entities", "$Nodes", "$Elements"};
     for (int i = 0; i < 4; ++i) {
       if (!have[i]) {
-        throw InputError(SourceLocation{lex_.file()}, names[i],
-                         "missing section; expected an MSH 4.1 file with $MeshFormat, "
-                         "$Entities, $Nodes and $Elements");
+        throw InputError(lex_.here(), names[i],
+                         "missing section (the file ends here); expected an MSH 4.1 file "
+                         "with $MeshFormat, $Entities, $Nodes and $Elements");
       }
     }
     check_geometry();
@@ -752,8 +760,16 @@ GmshMesh parse_gmsh(std::istream& in, const std::string& file, const GmshReadOpt
 }
 
 GmshMesh read_gmsh(const std::string& path, const GmshReadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(SourceLocation{path}, "file", "is a directory; expected a Gmsh MSH 4.1 file");
+  }
   std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path}, "file", "cannot open the Gmsh mesh for reading");
+  if (!in) {
+    throw InputError(SourceLocation{path}, "file",
+                     std::string("cannot open the Gmsh mesh for reading (") + std::strerror(errno) +
+                         ")");
+  }
   return parse_gmsh(in, path, options);
 }
 

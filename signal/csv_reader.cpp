@@ -2,8 +2,10 @@
 #include "signal/csv_reader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <optional>
@@ -248,8 +250,15 @@ Index TimeHistory::channel(const std::string& name) const {
 }
 
 TimeHistory read_time_history_csv(const std::filesystem::path& file, const CsvReadOptions& o) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(SourceLocation{file.string()}, "file", "is a directory; expected a CSV file");
+  }
   std::ifstream in(file);
-  if (!in) throw InputError(SourceLocation{file.string()}, "file", "cannot open for reading");
+  if (!in) {
+    throw InputError(SourceLocation{file.string()}, "file",
+                     std::string("cannot open for reading (") + std::strerror(errno) + ")");
+  }
   return parse_time_history_csv(in, file.string(), o);
 }
 

@@ -206,7 +206,10 @@ void finish(ModalResult& res, const ModeSet& modes, const SparseMatrix& K, const
     const double floor = std::numeric_limits<double>::epsilon() *
                          ((k_abs * phi_abs).norm() + std::abs(lambda) * (m_abs * phi_abs).norm()) /
                          denom;
-    if (r > 1e-6 + 1e3 * floor && (worst < 0 || r > res.relative_residuals[worst])) worst = j;
+    // Written !(r <= tol) so that a NaN residual (overflowing or non-finite K, M) fails too.
+    if (!(r <= 1e-6 + 1e3 * floor) && (worst < 0 || !(r <= res.relative_residuals[worst]))) {
+      worst = j;
+    }
     res.eigenvalues[j] = lambda;
     res.modes.col(j) = phi;
     res.frequencies_hz[j] =
@@ -453,6 +456,27 @@ ModalResult solve_band(const SparseMatrix& K, const SparseMatrix& M, const Spars
   return res;
 }
 
+/// Downgrades a success whose eigenvalues, residuals or modes hold a NaN or an infinity (K or
+/// M with overflowing or non-finite entries): such a result is never reported as converged.
+ModalResult checked_finite(ModalResult res) {
+  if (res.status != ModalStatus::success) return res;
+  for (Index j = 0; j < res.eigenvalues.size(); ++j) {
+    if (std::isfinite(res.eigenvalues[j]) && std::isfinite(res.relative_residuals[j]) &&
+        res.modes.col(j).allFinite()) {
+      continue;
+    }
+    std::ostringstream msg;
+    msg << "mode " << j + 1 << " has eigenvalue " << res.eigenvalues[j]
+        << " and relative residual " << res.relative_residuals[j]
+        << ": not finite (K or M holds non-finite or overflowing entries; check the material "
+           "and section values)";
+    res.status = ModalStatus::not_converged;
+    res.message = msg.str();
+    break;
+  }
+  return res;
+}
+
 }  // namespace
 
 ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& opts) {
@@ -464,7 +488,7 @@ ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const Moda
     return res;
   }
   // Small models: the whole spectrum densely (Lanczos needs nev < n; this costs microseconds).
-  if (K.rows() <= opts.dense_limit) return solve_modes_dense(K, M, opts);
+  if (K.rows() <= opts.dense_limit) return checked_finite(solve_modes_dense(K, M, opts));
   TMDFE_ASSERT(K.rows() >= 2);
   const bool band = opts.band_hz_max > 0.0;
   TMDFE_ASSERT(band ? opts.band_hz_min <= opts.band_hz_max : opts.n_modes >= 1);
@@ -495,8 +519,8 @@ ModalResult solve_modes(const SparseMatrix& K, const SparseMatrix& M, const Moda
 
   const double lambda_ref = reference_eigenvalue(K, M);
   const SparseMatrix pattern = K + M;  // union pattern, analysed once per factor kind
-  return band ? solve_band(K, M, pattern, opts, lambda_ref)
-              : solve_lowest(K, M, pattern, opts, lambda_ref);
+  return checked_finite(band ? solve_band(K, M, pattern, opts, lambda_ref)
+                              : solve_lowest(K, M, pattern, opts, lambda_ref));
 }
 
 Index sturm_count(const SparseMatrix& K, const SparseMatrix& M, double sigma) {

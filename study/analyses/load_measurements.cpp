@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 
 #include "common/format.h"
@@ -21,11 +22,27 @@ signal::TimeHistory read_record(const std::string& name, const MeasurementDef& d
   opt.time_column = d.time_column;
   opt.sample_rate = d.sample_rate;
   for (const SensorDef& s : d.channels) opt.channels.push_back({s.column, s.scale});
+  const std::string key = "measurements." + name + ".file";
+  std::error_code ec;
+  if (std::filesystem::is_directory(d.file, ec)) {
+    throw input_error(d.file_where, key,
+                      "'" + d.file_as_given + "': " + d.file + " is a directory; expected a CSV file");
+  }
+  if (std::filesystem::exists(d.file, ec) && !std::filesystem::is_regular_file(d.file, ec)) {
+    throw input_error(d.file_where, key,
+                      "'" + d.file_as_given + "': " + d.file +
+                          " is not a regular file (a device or pipe); expected a CSV file");
+  }
+  if (!std::filesystem::exists(d.file, ec)) {
+    throw input_error(d.file_where, key,
+                      "'" + d.file_as_given + "': no such file (looked for " + d.file +
+                          "); expected a CSV file, relative to the case file's folder");
+  }
   try {
     return signal::read_time_history_csv(d.file, opt);
   } catch (const InputError& e) {
-    throw InputError(std::string(e.what()) + "; file of measurements." + name + " at " +
-                     d.where.str());
+    throw InputError(std::string(e.what()) + "; file of " + key + " at " +
+                     (d.file_where.line > 0 ? d.file_where : d.where).str());
   }
 }
 

@@ -62,6 +62,13 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
       }
     }
   }
+  run.rigid_body.assign(static_cast<std::size_t>(r.eigenvalues.size()), false);
+  for (Index i = 0; i < r.eigenvalues.size(); ++i) {
+    if (std::abs(r.frequencies_hz(i)) < kZeroEnergyHz) {
+      run.rigid_body[static_cast<std::size_t>(i)] = true;
+      run.result.frequencies_hz(i) = 0.0;
+    }
+  }
   run.modes_full = s.constraints.expand(r.modes);
   run.participation = solver::participation_factors(r.modes, s.M, Rr);
   run.effective_mass = run.participation.cwiseAbs2();

@@ -2,6 +2,7 @@
 /// \file The modal analysis: lowest n modes or all modes in a band, with the Sturm proof,
 /// participation factors and effective masses.
 #include <string>
+#include <vector>
 
 #include "solver/modal_solver.h"
 #include "study/build/system.h"
@@ -14,6 +15,9 @@ struct ModalRun {
   Matrix modes_full;         ///< n_full × n_modes, expanded through the constraints
   Matrix participation;      ///< n_modes × 6 (x y z rx ry rz about the centre of mass)
   Matrix effective_mass;     ///< participation², n_modes × 6 (kg, kg·m²)
+  /// Per mode: a rigid-body mode (|f| below 1e-4 Hz, allowed by allow_rigid_modes), whose
+  /// frequency is reported as exactly 0 (the solver's ±1e-5 Hz is rounding).
+  std::vector<bool> rigid_body;
   double seconds = 0.0;
 };
 

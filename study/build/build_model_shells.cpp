@@ -206,7 +206,13 @@ CaseMeshes mesh_case(const Case& c) {
                           std::make_shared<const mesh::Platform>(mesh::make_platform(d.params)));
   }
   for (const auto& [name, d] : c.meshes) {
-    out.meshes.emplace(name, std::make_shared<const mesh::GmshMesh>(mesh::read_gmsh(d.file)));
+    try {
+      out.meshes.emplace(name, std::make_shared<const mesh::GmshMesh>(mesh::read_gmsh(d.file)));
+    } catch (const InputError& e) {
+      // The .msh position first, then the case entry that named the file.
+      throw InputError(std::string(e.what()) + "; file of meshes." + name + ".file at " +
+                       d.file_where.str());
+    }
   }
   check_mesh_references(c, out);
   return out;

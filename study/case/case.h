@@ -137,6 +137,7 @@ struct MeshDef {
   SourceLocation where;
   std::string file;  ///< path as resolved (relative to the case file's folder)
   std::string file_as_given;  ///< as written in the case (for messages)
+  SourceLocation file_where;  ///< of the `file` value (messages about the file name it)
   struct Shells {
     SourceLocation where;
     std::string group, section;  ///< physical surface group, shell section
@@ -271,6 +272,7 @@ struct MeasurementDef {
   SourceLocation where;
   std::string file;  ///< path as resolved: relative to the case file's folder
   std::string file_as_given;
+  SourceLocation file_where;  ///< of the `file` value (messages about the file name it)
   std::string time_column;   ///< empty: sample_rate is used
   double sample_rate = 0;    ///< Hz (without a time column)
   std::vector<SensorDef> channels;
@@ -547,6 +549,10 @@ struct Case {
 /// reference to an unknown name. Neither meshes platforms nor reads Gmsh or measurement
 /// files (study::mesh_case and study::load_measurements do, with the same kind of errors).
 Case read_case(const std::string& path);
+
+/// read_case of the YAML `text` of a case file at `path` (which names it in messages and is
+/// the folder relative file names start from); the fuzz harness's entry point.
+Case parse_case(const std::string& text, const std::string& path);
 
 /// The platforms of a case as generated and its Gmsh meshes as read, by name.
 struct CaseMeshes {

@@ -95,6 +95,7 @@ void read_measurements(const Field& f, CaseReader& r) {
     fs::path p(d.file_as_given);
     if (p.is_relative()) p = fs::path(f.file()).parent_path() / p;
     d.file = p.string();
+    d.file_where = ff.where();
     const auto tf = m.find("time_column");
     const auto rf = m.find("sample_rate");
     if (tf && rf) {

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The per-key readers behind study::read_case (internal to read_case*.cpp).
 #include <functional>
+#include <istream>
 #include <set>
 #include <string>
 #include <vector>
@@ -102,6 +103,8 @@ RayleighDef read_rayleigh(const Field& f);
 /// Reads the spectrum CSV named by `f` (relative to the case file's folder) into
 /// d.file, d.table_hz and d.table_values; errors name the CSV's line and column.
 void read_spectrum(const Field& f, LoadDef& d);
+/// The table of a spectrum load from `in`, the contents of the file d.file that `f` names.
+void parse_spectrum(std::istream& in, const Field& f, LoadDef& d);
 
 /// [Ixx, Iyy, Izz] or a symmetric 3×3 tensor; positive semi-definite, principal moments
 /// satisfying the triangle inequality (kg·m²).

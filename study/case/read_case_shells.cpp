@@ -229,7 +229,12 @@ void read_mesh(const std::string& name, const MapField& m, CaseReader& r, MeshDe
                                          : std::filesystem::path(r.c.file).parent_path() / given;
   d.file = path.string();
   d.file_as_given = given;
+  d.file_where = ff.where();
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    ff.fail("'" + given + "': " + d.file +
+            " is a directory; expected a Gmsh MSH 4.1 file, relative to the case file's folder");
+  }
   if (!std::filesystem::is_regular_file(path, ec)) {
     ff.fail("'" + given + "': no such file (looked for " + d.file +
             "); expected a Gmsh MSH 4.1 file, relative to the case file's folder");
@@ -299,7 +304,8 @@ void read_shell_sections(const Field& f, CaseReader& r) {
     m.allow_only({"thickness", "material", "offset", "rayleigh"});
     ShellSectionDef s;
     s.where = e.key_where;
-    s.thickness = positive(m.require("thickness"), "thickness", "m");
+    const Field tf = m.require("thickness");
+    s.thickness = plausible(tf, "thickness", "m", kThickness);
     s.material = reference(m.require("material"), r.material_names, "material");
     if (auto of = m.find("offset")) s.offset = number(*of, "m");
     if (auto rf = m.find("rayleigh")) s.rayleigh = read_rayleigh(*rf);

@@ -121,9 +121,17 @@ void read_spectrum(const Field& f, LoadDef& d) {
   if (fs::is_directory(p, ec)) {
     f.fail("'" + name + "': " + d.file + " is a directory; expected a CSV file");
   }
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec)) {
+    // A device or pipe (/dev/zero, /dev/stdin) would be read without end.
+    f.fail("'" + name + "': " + d.file + " is not a regular file; expected a CSV file");
+  }
   std::ifstream in(p, std::ios::binary);
   if (!in) f.fail("'" + name + "': cannot open " + d.file + " (" + std::strerror(errno) + ")");
+  parse_spectrum(in, f, d);
+}
 
+void parse_spectrum(std::istream& in, const Field& f, LoadDef& d) {
+  const std::string name = text(f, "a CSV file name");
   const SpectrumFile csv(d.file, f);
   signal::CsvTableReader rows(in, {.delimiter = ',', .comment = '#'});
   signal::CsvRow header, row;

@@ -11,6 +11,10 @@ namespace tmdfe::study::detail {
 
 namespace {
 
+/// Candidates of known_list are ordered by edit distance up to this; farther ones keep their
+/// order after the closer ones.
+constexpr std::size_t kOrderLimit = 16;
+
 /// Below this length a direction counts as zero.
 constexpr double kTinyLength = 1e-9;
 
@@ -173,12 +177,57 @@ void allow_only_for_type(const MapField& m, const std::string& type, const KeysB
   }
 }
 
-double number(const Field& f, std::string_view unit) {
+double magnitude_limit(std::string_view unit) {
+  static const std::pair<std::string_view, double> kLimits[] = {
+      {"Hz", 1e6},       {"Pa", 1e13},    {"kg", 1e9},       {"kg*m^2", 1e12},
+      {"kg/m^3", 1e5},   {"m", 1e5},      {"m^2", 1e2},      {"m^4", 1e4},
+      {"N", 1e12},       {"kg*m", 1e6},   {"1/s", 1e4},      {"s", 1e7},
+      {"m/s^2", 1e4},    {"N^2/Hz", 1e24}, {"deg", 1e6},     {"N/m", 1e15},
+      {"N s/m", 1e12},   {"N*s/m", 1e12}, {"N/m, N*m/rad", 1e15},
+      {"N*s/m, N*m*s/rad", 1e12}};
+  for (const auto& [u, limit] : kLimits) {
+    if (u == unit) return limit;
+  }
+  return 1e15;
+}
+
+namespace {
+
+/// A finite number, whatever its magnitude.
+double any_number(const Field& f, std::string_view unit) {
   const std::string expected = "a number" + in_parentheses(unit);
   if (!f.is_scalar()) f.fail_expected(expected);
   if (is_quoted(f)) f.fail(f.shown() + " is quoted text; expected " + expected);
   double v = 0;
   if (!parse_number(f.node().Scalar(), v)) f.fail_expected(expected);
+  return v;
+}
+
+}  // namespace
+
+double number(const Field& f, std::string_view unit) {
+  const double v = any_number(f, unit);
+  const double limit = magnitude_limit(unit);
+  if (!(std::abs(v) <= limit)) {
+    f.fail_expected("a magnitude of at most " + fmt(limit) + in_parentheses(unit.empty() ? "-" : unit) +
+                    ": the plausible limit of a value in " +
+                    (unit.empty() ? std::string("no unit") : std::string(unit)) +
+                    " (docs/case-format.md, Plausibility ranges)");
+  }
+  return v;
+}
+
+double plausible(const Field& f, std::string_view symbol, std::string_view unit,
+                 const Plausible& range) {
+  const double v = any_number(f, unit);
+  // The sign rule first, as positive() and non_negative() word it.
+  if (range.min > 0 && !(v > 0)) f.fail_expected(std::string(symbol) + " > 0" + in_parentheses(unit));
+  if (range.min == 0 && !(v >= 0)) f.fail_expected(std::string(symbol) + " >= 0" + in_parentheses(unit));
+  if (!(v >= range.min && v <= range.max)) {
+    f.fail_expected(fmt(range.min) + " <= " + std::string(symbol) + " <= " + fmt(range.max) +
+                    in_parentheses(unit) + ": the plausible range of a " + range.what +
+                    " (docs/case-format.md, Plausibility ranges)");
+  }
   return v;
 }
 
@@ -284,22 +333,37 @@ std::string fmt(const Vec3& v) {
   return out.append("]");
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit) {
+  // Only the band |i − j| ≤ limit of the table can hold a value ≤ limit (Ukkonen 1985), so
+  // the cost is O(min(|a|, |b|)·limit) in three rows, whatever the lengths: a 20 000-character
+  // name costs microseconds, not gigabytes.
   const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  const std::size_t over = limit + 1;
+  if ((n > m ? n - m : m - n) > limit) return over;
+  std::vector<std::size_t> prev2(m + 1, over), prev(m + 1, over), row(m + 1, over);
+  for (std::size_t j = 0; j <= std::min(m, limit); ++j) prev[j] = j;
   for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
+    const std::size_t lo = i > limit ? i - limit : 1, hi = std::min(m, i + limit);
+    // Only the band and the cell on each side of it are read (from this row and the next
+    // two): the rest of the row keeps whatever an older row left there.
+    row[lo - 1] = lo == 1 && i <= limit ? i : over;
+    if (hi < m) row[hi + 1] = over;
+    std::size_t best = lo == 1 ? row[0] : over;
+    for (std::size_t j = lo; j <= hi; ++j) {
       const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      std::size_t d = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + cost});
       if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
           lower(a[i - 2]) == lower(b[j - 1])) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);  // transposition
+        d = std::min(d, prev2[j - 2] + 1);  // transposition
       }
+      row[j] = std::min(d, over);
+      best = std::min(best, row[j]);
     }
+    if (best > limit) return over;  // every path through this row already costs more
+    std::swap(prev2, prev);
+    std::swap(prev, row);
   }
-  return d[n][m];
+  return std::min(prev[m], over);
 }
 
 std::string did_you_mean(std::string_view wanted, const std::vector<std::string>& candidates) {
@@ -313,7 +377,7 @@ std::string did_you_mean(std::string_view wanted, const std::vector<std::string>
   bool unique = false;
   for (const std::string& c : candidates) {
     if (c == wanted) continue;
-    const std::size_t d = edit_distance(wanted, c);
+    const std::size_t d = edit_distance(wanted, c, limit);
     if (d < best_d) {
       best = &c, best_d = d, unique = true;
     } else if (d == best_d) {
@@ -322,7 +386,7 @@ std::string did_you_mean(std::string_view wanted, const std::vector<std::string>
   }
   if (!best && wanted.size() >= 3) {
     const auto starts = [](std::string_view s, std::string_view prefix) {
-      return s.size() > prefix.size() && edit_distance(s.substr(0, prefix.size()), prefix) == 0;
+      return s.size() > prefix.size() && edit_distance(s.substr(0, prefix.size()), prefix, 0) == 0;
     };
     for (const std::string& c : candidates) {
       if (starts(c, wanted) || (c.size() >= 3 && starts(wanted, c))) {
@@ -341,7 +405,7 @@ std::string known_list(std::string_view wanted, const std::vector<std::string>& 
   std::iota(order.begin(), order.end(), 0);
   std::vector<std::size_t> dist(candidates.size());
   for (std::size_t i = 0; i < candidates.size(); ++i)
-    dist[i] = edit_distance(wanted, candidates[i]);
+    dist[i] = edit_distance(wanted, candidates[i], kOrderLimit);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
   constexpr std::size_t kShown = 10;

@@ -97,6 +97,7 @@ void allow_only_for_type(const MapField& m, const std::string& type, const KeysB
 bool parse_number(std::string_view s, double& v);
 /// One of `words`, as its index ("'w'; expected one of: a, b. Did you mean 'a'?" otherwise).
 std::size_t choice(const Field& f, const std::vector<std::string>& words, std::string_view what);
+/// A finite number whose magnitude is at most magnitude_limit(unit).
 double number(const Field& f, std::string_view unit);
 double positive(const Field& f, std::string_view symbol, std::string_view unit);
 double non_negative(const Field& f, std::string_view symbol, std::string_view unit);
@@ -114,6 +115,28 @@ Vec3 direction(const Field& f, std::string_view what);
 /// A scalar naming one of `known` (e.g. a section); unknown → the known names, closest first.
 std::string reference(const Field& f, const std::vector<std::string>& known, std::string_view what);
 
+/// The largest plausible magnitude of a value in `unit` ("Hz": 1e6, "Pa": 1e13, "kg": 1e9,
+/// "m": 1e5, ...; 1e15 for units without a limit of their own): a value beyond it is a unit
+/// mistake or a typo, and it would overflow the matrices. docs/case-format.md lists them.
+double magnitude_limit(std::string_view unit);
+
+/// The plausible range of one kind of value (docs/case-format.md, "Plausibility ranges").
+struct Plausible {
+  double min, max;
+  const char* what;  ///< "Young's modulus (soft foam to 10x diamond)"
+};
+inline constexpr Plausible kYoungsModulus{1e3, 1e13, "Young's modulus (soft foam to 10x diamond)"};
+inline constexpr Plausible kDensity{1.0, 1e5, "density (light foam to 4x osmium)"};
+inline constexpr Plausible kSectionSize{1e-6, 10.0, "section dimension (1 um to 10 m)"};
+inline constexpr Plausible kThickness{1e-6, 10.0, "shell thickness (1 um to 10 m)"};
+inline constexpr Plausible kLossFactor{0.0, 10.0, "loss factor"};
+inline constexpr Plausible kRayleighBeta{0.0, 0.1, "Rayleigh beta (0.1 s damps 100 Hz at zeta = 31)"};
+
+/// A number within `range`; else InputError "v; expected symbol > 0 (unit)" (or ">= 0", for a
+/// range from 0) or "v; expected min <= symbol <= max (unit): the plausible range of <what>".
+double plausible(const Field& f, std::string_view symbol, std::string_view unit,
+                 const Plausible& range);
+
 /// True for the names tmdfe accepts: letters, digits, '_' and '-'.
 bool is_valid_name(std::string_view s);
 /// Throws unless the text is a valid name; `what` is "node", "body", ...
@@ -123,8 +146,9 @@ void check_name(const Field& f, const std::string& name, std::string_view what);
 std::string fmt(double v);
 std::string fmt(const Vec3& v);
 
-/// Optimal-string-alignment edit distance, case-insensitive.
-std::size_t edit_distance(std::string_view a, std::string_view b);
+/// Optimal-string-alignment edit distance, case-insensitive, when it is at most `limit`;
+/// limit + 1 otherwise. Costs O(min(|a|, |b|)·limit) time and O(|b|) memory.
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit);
 /// "; known: a, b, c" with candidates ordered by closeness to `wanted` (at most 10 shown),
 /// then ". Did you mean 'x'?" when one is a near miss. `none` is used when empty.
 std::string known_list(std::string_view wanted, const std::vector<std::string>& candidates,

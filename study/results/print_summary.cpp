@@ -40,9 +40,11 @@ void print_modal(const ModalRun& run, const System& s) {
     auto frac = [&](int d) {
       return s.mass.free_mass(d) > 0 ? run.effective_mass(i, d) / s.mass.free_mass(d) : 0.0;
     };
-    std::printf("    %4d  %12.5f   %5.3f %5.3f %5.3f   %9.2e\n", static_cast<int>(i + 1),
+    const bool rigid = static_cast<std::size_t>(i) < run.rigid_body.size() &&
+                       run.rigid_body[static_cast<std::size_t>(i)];
+    std::printf("    %4d  %12.5f   %5.3f %5.3f %5.3f   %9.2e%s\n", static_cast<int>(i + 1),
                 run.result.frequencies_hz(i), frac(0), frac(1), frac(2),
-                run.result.relative_residuals(i));
+                run.result.relative_residuals(i), rigid ? "   rigid-body mode" : "");
   }
 }
 

@@ -182,12 +182,13 @@ TEST(GmshReader, FormatErrors) {
   expect_error(with_line(2, "2.2 0 8"), {"t.msh:2:1", "version 2.2", "4.1"});
   expect_error(with_line(2, "4.0 0 8"), {"version 4.0"});
   expect_error(with_line(1, "$Nodes"), {"t.msh:1:1", "$MeshFormat first"});
-  expect_error("", {"$MeshFormat", "missing section"});
+  expect_error("", {"t.msh:1:1: the file is empty"});
+  expect_error("\n  \n", {"t.msh:3:1: the file is empty (or blank)"});
 }
 
 TEST(GmshReader, MissingOrMisplacedSections) {
   std::vector<std::string> no_elements(kBase.begin(), kBase.begin() + 31);
-  expect_error(join(no_elements), {"t.msh: $Elements: missing section"});
+  expect_error(join(no_elements), {"t.msh:32:1: $Elements: missing section (the file ends here)"});
   std::vector<std::string> no_entities = kBase;
   no_entities.erase(no_entities.begin() + 9, no_entities.begin() + 15);
   expect_error(join(no_entities), {"t.msh:10:1", "before $Entities"});

@@ -35,6 +35,23 @@ void expect_mass_orthonormal(const ModalResult& r, const SparseMatrix& m, double
   EXPECT_LT((g - Matrix::Identity(g.rows(), g.cols())).cwiseAbs().maxCoeff(), tol);
 }
 
+TEST(SolveModes, OverflowingStiffnessIsNeverReportedAsConverged) {
+  // K ~ 1e300 (a Young's modulus of 1e300): ‖Kφ‖² overflows, every residual is NaN. Both
+  // paths (dense for small models, Lanczos) must fail rather than report NaN residuals.
+  for (const bool lanczos : {false, true}) {
+    auto [k, m] = test::grid_problem(18, 16, 1.0, 0.85, 42);
+    k *= 1e300;
+    ModalOptions dense;
+    dense.dense_limit = 1000;
+    const ModalResult r = solve_modes(k, m, lanczos ? lanczos_options() : dense);
+    EXPECT_NE(r.status, ModalStatus::success) << (lanczos ? "Lanczos" : "dense");
+    if (!lanczos) {  // Lanczos may already fail inside Spectra, with its own message
+      EXPECT_EQ(r.status, ModalStatus::not_converged);
+      EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
+    }
+  }
+}
+
 TEST(SolveModes, LowestModesMatchDenseGeneralizedEigensolver) {
   const auto [k, m] = test::grid_problem(18, 16, 1.0, 0.85, 42);  // 288 DOF
   const DenseGeneralized dense{Matrix(k), Matrix(m)};

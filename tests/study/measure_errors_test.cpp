@@ -54,8 +54,8 @@ TEST_F(MeasureCase, NonNumericCsvValueNamesTheCsvLineAndColumn) {
       error_of(measurement_yaml(triaxial("pump", "a"), "time_column: time_s") + kIdentify);
   EXPECT_THAT(e, HasSubstr("rec.csv:7:11:")) << e;
   EXPECT_THAT(e, HasSubstr("a_y")) << e;
-  EXPECT_THAT(e, HasSubstr("; file of measurements.rec at ")) << e;
-  EXPECT_THAT(e, ::testing::EndsWith("case.yaml:" + std::to_string(model_lines() + 3) + ":5")) << e;
+  EXPECT_THAT(e, HasSubstr("; file of measurements.rec.file at ")) << e;
+  EXPECT_THAT(e, ::testing::EndsWith("case.yaml:" + std::to_string(model_lines() + 3) + ":11")) << e;
 }
 
 TEST_F(MeasureCase, MissingCsvColumnIsAnError) {
