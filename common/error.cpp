@@ -17,7 +17,7 @@ InputError input_error(const SourceLocation& where, const std::string& key_path,
   return InputError(where, key_path, what);
 }
 
-void assertion_failed(const char* expr, const std::source_location& where) {
+void assertion_failed(const char* expr, const CodeLocation& where) {
   throw InternalError(std::string("internal error: assertion '") + expr + "' failed at " +
                       where.file_name() + ":" + std::to_string(where.line()) + " in " +
                       where.function_name());

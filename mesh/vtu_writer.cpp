@@ -52,6 +52,7 @@ void write_vtu(const std::filesystem::path& path, const VtuData& data) {
   out << "      </PointData>\n      <CellData>\n";
   for (const auto& a : data.cell_data) write_array(out, a, data.cells.size());
   out << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  out.close();  // the last buffer is written here: a full disk shows only now
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 

@@ -1,7 +1,7 @@
 # Result files (results.json, CSV, VTU) and the printed summary tables: write_<kind>.cpp and
 # print_<kind>.cpp per kind of analysis.
 tmdfe_library(tmdfe_study_results tmdfe::study_results study/results
-  SOURCES write_results.cpp write_records.cpp write_measure.cpp write_optimise.cpp
+  SOURCES write_results.cpp result_json.cpp write_records.cpp write_measure.cpp write_optimise.cpp
           write_sensitivity.cpp write_update.cpp
           print_summary.cpp print_measure.cpp print_optimise.cpp print_sensitivity.cpp
           print_update.cpp

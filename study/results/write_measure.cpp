@@ -28,7 +28,9 @@ const char* solve_name(inverse::LineSolve s) {
   return "?";
 }
 
-void check(const std::ofstream& f, const std::filesystem::path& p) {
+/// Closes `f` (writing its last buffer) and throws if any write failed.
+void check(std::ofstream& f, const std::filesystem::path& p) {
+  f.close();
   if (!f) throw std::runtime_error("error writing " + p.string());
 }
 

@@ -2,13 +2,16 @@
 /// here; the other analyses' entries come from write_<kind>.cpp.
 #include "study/results/write_results.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
+#include "study/results/result_json.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
@@ -21,6 +24,11 @@ namespace {
 using nlohmann::json;
 
 json vec_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+bool is_rigid(const ModalRun& run, Index i) {
+  return static_cast<std::size_t>(i) < run.rigid_body.size() &&
+         run.rigid_body[static_cast<std::size_t>(i)];
+}
 
 json modal_json(const ModalRun& run, const System& s) {
   const solver::ModalResult& r = run.result;
@@ -37,6 +45,7 @@ json modal_json(const ModalRun& run, const System& s) {
                      {"frequency_hz", r.frequencies_hz(i)},
                      {"eigenvalue", r.eigenvalues(i)},
                      {"relative_residual", r.relative_residuals(i)},
+                     {"rigid_body", is_rigid(run, i)},
                      {"participation_factor", gamma},
                      {"effective_mass", eff},
                      {"effective_mass_fraction", frac}});
@@ -70,14 +79,15 @@ void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
   out.precision(10);
   out << "mode,frequency_hz,eigenvalue,relative_residual";
   for (int d = 0; d < 6; ++d) out << ",effective_mass_" << direction_name(d);
-  out << '\n';
+  out << ",rigid_body\n";
   const auto& r = run.result;
   for (Index i = 0; i < r.eigenvalues.size(); ++i) {
     out << i + 1 << ',' << r.frequencies_hz(i) << ',' << r.eigenvalues(i) << ','
         << r.relative_residuals(i);
     for (int d = 0; d < 6; ++d) out << ',' << run.effective_mass(i, d);
-    out << '\n';
+    out << ',' << (is_rigid(run, i) ? 1 : 0) << '\n';
   }
+  out.close();  // the last buffer is written here: a full disk shows only now
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
@@ -217,6 +227,7 @@ void write_frf_csv(const std::filesystem::path& path, const HarmonicRun& run) {
     }
     out << '\n';
   }
+  out.close();  // the last buffer is written here: a full disk shows only now
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
@@ -278,6 +289,7 @@ void write_static_csv(const std::filesystem::path& path, const fem::Model& model
     for (int c = 0; c < 6; ++c) out << ',' << run.u_full(fem::dof_index(k, c));
     out << '\n';
   }
+  out.close();  // the last buffer is written here: a full disk shows only now
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
@@ -296,17 +308,7 @@ void write_static_vtu(const std::filesystem::path& path, const fem::Model& model
   mesh::write_vtu(path, v);
 }
 
-}  // namespace
-
-std::string modes_csv_name(const std::string& analysis_name) {
-  return analysis_name == "modal" ? "modes.csv" : analysis_name + "_modes.csv";
-}
-
-std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
-                                                 const System& s, const RunResults& r,
-                                                 const std::filesystem::path& dir) {
-  AtomicOutput out(dir);
-  std::vector<std::string> names;
+json model_json(const Case& c, const BuiltModel& m, const System& s) {
   json j;
   j["tmdfe_version"] = TMDFE_VERSION;
   j["case"] = c.file;
@@ -324,8 +326,23 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
                 {"total_mass", s.mass.mass},
                 {"centre_of_mass", vec_json(s.mass.centre)},
                 {"assembly_seconds", s.seconds}};
-  json list = json::array();
+  return j;
+}
+
+/// NumericalError unless every entry of a shape written to a CSV or VTU file is finite
+/// (results.json holds only a few of them; check_finite covers it).
+void require_finite(bool finite, const std::string& analysis, const std::string& what) {
+  if (!finite) {
+    throw NumericalError(analysis + ": the " + what +
+                         " hold a NaN or an infinity; no result files written");
+  }
+}
+
+/// The modal, harmonic and static entries and files.
+void write_fe_results(const BuiltModel& m, const System& s, const RunResults& r,
+                      AtomicOutput& out, json& j, json& list, std::vector<std::string>& names) {
   for (const ModalRun& run : r.modal) {
+    require_finite(run.modes_full.allFinite(), run.name, "mode shapes");
     j[run.name] = modal_json(run, s);
     const std::string csv = modes_csv_name(run.name);
     const std::string vtu = run.name + ".vtu";
@@ -337,6 +354,9 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     names.push_back(vtu);
   }
   for (const HarmonicRun& run : r.harmonic) {
+    for (const OdsShape& o : run.ods) {
+      require_finite(o.u_full.allFinite(), run.name, "operating deflection shapes");
+    }
     j[run.name] = harmonic_json(run);
     const std::string csv = run.name + "_frf.csv";
     write_frf_csv(out.path(csv), run);
@@ -351,6 +371,7 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     list.push_back({{"name", run.name}, {"type", "harmonic"}});
   }
   for (const StaticRun& run : r.statics) {
+    require_finite(run.u_full.allFinite(), run.name, "displacements");
     j[run.name] = static_json(run);
     const std::string csv = run.name + "_displacements.csv";
     const std::string vtu = run.name + ".vtu";
@@ -361,17 +382,72 @@ std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel
     j[run.name]["files"] = {{"displacements_csv", csv}, {"displacements_vtu", vtu}};
     list.push_back({{"name", run.name}, {"type", "static"}});
   }
+}
+
+void write_json(const std::filesystem::path& path, const json& j) {
+  std::ofstream f(path);
+  f << j.dump(2) << '\n';
+  f.close();
+  if (!f) throw std::runtime_error("error writing " + path.filename().string());
+}
+
+/// Every file into the staging folder of `out`; returns the names written.
+std::vector<std::string> write_all(const Case& c, const BuiltModel& m, const System& s,
+                                   const RunResults& r, AtomicOutput& out) {
+  std::vector<std::string> names;
+  json j = model_json(c, m, s);
+  json list = json::array();
+  write_fe_results(m, s, r, out, j, list, names);
   detail::write_measure_results(r, out, j, list, names);
   detail::write_optimise_results(r, j, list);
   detail::write_update_results(r, out, j, list, names);
   detail::write_sensitivity_results(r.sensitivity, out, j, list, names);
   j["analyses"] = list;
-  {
-    std::ofstream f(out.path("results.json"));
-    f << j.dump(2) << '\n';
-    if (!f) throw std::runtime_error("error writing results.json");
-  }
+  detail::check_finite(j);
+  const json timings = detail::split_timings(j);
+  write_json(out.path("results.json"), j);
+  write_json(out.path("timings.json"), timings);
   names.push_back("results.json");
+  names.push_back("timings.json");
+  return names;
+}
+
+/// " (File too large)" for the errno of a failed write, or "" when errno names no write
+/// failure (then the message of the writer stands alone).
+std::string write_reason(int e) {
+  switch (e) {
+    case ENOSPC: case EFBIG: case EDQUOT: case EIO: case EACCES: case EPERM: case EROFS:
+      return std::string(" (") + std::strerror(e) + ")";
+    default:
+      return "";
+  }
+}
+
+}  // namespace
+
+std::string modes_csv_name(const std::string& analysis_name) {
+  return analysis_name == "modal" ? "modes.csv" : analysis_name + "_modes.csv";
+}
+
+std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
+                                                 const System& s, const RunResults& r,
+                                                 const std::filesystem::path& dir) {
+  AtomicOutput out(dir);
+  std::vector<std::string> names;
+  try {
+    errno = 0;
+    names = write_all(c, m, s, r, out);
+  } catch (const InputError&) {
+    throw;
+  } catch (const NumericalError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // A failed write (full disk, file size limit, ...) or file system operation: the staging
+    // folder is removed with `out`, the previous results stay.
+    throw OutputError("output folder " + out.dir().string() + ": cannot write the results: " +
+                      e.what() + write_reason(errno) +
+                      "; nothing written, the previous results, if any, are unchanged");
+  }
   out.commit();
   std::vector<std::filesystem::path> paths;
   for (const auto& n : names) paths.push_back(dir / n);

@@ -86,6 +86,7 @@ void write_csv(const std::string& path, const SensitivityRun& r) {
     for (Index j = 0; j < r.raw.cols(); ++j) out << ',' << r.raw(i, j);
     out << '\n';
   }
+  out.close();
   if (!out) throw std::runtime_error("error writing " + path);
 }
 

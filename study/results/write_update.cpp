@@ -81,6 +81,7 @@ void write_update_results(const RunResults& r, AtomicOutput& out, json& j, json&
     {
       std::ofstream f(out.path(yaml));
       f << run.snippet;
+      f.close();
       if (!f) throw std::runtime_error("error writing " + yaml);
     }
     names.push_back(yaml);
