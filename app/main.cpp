@@ -2,14 +2,19 @@
 // 2 numerical failure, 3 internal error.
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 
+#include "common/atomic_output.h"
 #include "common/error.h"
 #include "study/analyses/run_case.h"
 #include "study/build/build_model.h"
 #include "study/build/parameters.h"
+#include "study/build/validate.h"
 #include "study/case/case.h"
 #include "study/results/print_summary.h"
 #include "study/results/write_records.h"
@@ -31,10 +36,76 @@ int run_guarded(const std::function<void()>& body) {
   } catch (const NumericalError& e) {
     std::cerr << "numerical failure: " << e.what() << std::endl;
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "out of memory: the run needs more memory than the machine has (tmdfe check "
+                 "prints the size estimates)"
+              << std::endl;
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << std::endl;
     return 3;
   }
+}
+
+/// The case read, and its size estimated before anything is built.
+study::Case read_sized(const std::string& path, const study::Limits& limits) {
+  study::Case c = study::read_case(path);
+  study::check_model_size(c, limits);
+  return c;
+}
+
+/// A case read, validated, built and assembled: the one validation pass that check, run and
+/// simulate share (simulate without reading the records it writes), in member order. All of
+/// it happens before any analysis runs.
+struct Prepared {
+  study::Case c;
+  study::BuiltModel m;
+  study::MeasurementRecords records;
+  study::System s;
+  std::vector<study::SizeEstimate> estimates;
+
+  Prepared(const std::string& path, const study::Limits& limits, bool load_records)
+      : c(read_sized(path, limits)),
+        m(study::build_model(c)),
+        records(load_records ? study::load_measurements(c) : study::MeasurementRecords{}),
+        s(study::build_system(c, m)),
+        estimates(study::validate_model(c, m, s, limits)) {}
+};
+
+std::unique_ptr<Prepared> prepare(const std::string& path, const study::Limits& limits,
+                                  bool load_records) {
+  return std::make_unique<Prepared>(path, limits, load_records);
+}
+
+/// "--max-memory 8G": bytes with an optional k, M, G or T (powers of 1000) suffix.
+std::string parse_memory(const std::string& text, double& bytes) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return "'" + text + "': expected a size such as 8G, 500M or 2e9";
+  }
+  const std::string suffix = text.substr(used);
+  const double scale = suffix.empty() || suffix == "B"                    ? 1
+                       : suffix == "k" || suffix == "K" || suffix == "kB" ? 1e3
+                       : suffix == "M" || suffix == "MB"                  ? 1e6
+                       : suffix == "G" || suffix == "GB"                  ? 1e9
+                       : suffix == "T" || suffix == "TB"                  ? 1e12
+                                                                          : 0;
+  if (scale == 0 || !(v > 0) || !std::isfinite(v)) {
+    return "'" + text + "': expected a positive size such as 8G, 500M or 2e9 (bytes)";
+  }
+  bytes = v * scale;
+  return "";
+}
+
+void print_estimates(const Prepared& p, const study::Limits& limits) {
+  for (const study::SizeEstimate& e : p.estimates) {
+    std::printf("  size estimate, %s: %s (%s)\n", e.what.c_str(),
+                study::format_bytes(e.bytes).c_str(), e.basis.c_str());
+  }
+  std::printf("  memory limit: %s\n", limits.describe().c_str());
 }
 
 }  // namespace
@@ -43,6 +114,15 @@ int main(int argc, char** argv) {
   CLI::App app{"tmdfe: finite-element structural dynamics and vibration-absorber design"};
   app.set_version_flag("--version", std::string("tmdfe ") + TMDFE_VERSION);
   app.require_subcommand(1);
+  study::Limits limits;
+  app.add_option_function<std::string>(
+         "--max-memory",
+         [&](const std::string& s) {
+           const std::string error = parse_memory(s, limits.max_memory_bytes);
+           if (!error.empty()) throw CLI::ValidationError("--max-memory", error);
+         },
+         "memory limit for the size estimates (default: the machine's memory), e.g. 8G")
+      ->type_name("SIZE");
 
   std::string case_path, out_dir;
   bool quiet = false;
@@ -70,43 +150,37 @@ int main(int argc, char** argv) {
 
   if (*simulate) {
     return run_guarded([&] {
-      const study::Case c = study::read_case(sim_path);
+      const auto p = prepare(sim_path, limits, false);
       study::Log log;
       if (!sim_quiet) log = log_line;
-      const study::BuiltModel m = study::build_model(c);
-      const study::System s = study::build_system(c, m);
-      const auto runs = study::run_simulations(c, m, s, log);
+      const auto runs = study::run_simulations(p->c, p->m, p->s, log);
       if (runs.empty()) {
-        throw InputError(sim_path + ": no analysis of type simulate; expected at least one "
+        throw InputError(sim_path +
+                         ": no analysis of type simulate; expected at least one "
                          "for tmdfe simulate");
       }
       const auto files = study::write_records(runs, sim_dir);
-      study::print_simulate_summary(c, runs, files);
+      study::print_simulate_summary(p->c, runs, files);
     });
   }
 
   if (*check) {
     return run_guarded([&] {
-      const study::Case c = study::read_case(check_path);
-      const study::BuiltModel m = study::build_model(c);
-      study::load_measurements(c);
-      const study::System s = study::build_system(c, m);
-      study::check_parameters(c, m);
-      study::print_check_summary(check_path, c, m, s);
+      const auto p = prepare(check_path, limits, true);
+      study::print_check_summary(check_path, p->c, p->m, p->s);
+      print_estimates(*p, limits);
     });
   }
   return run_guarded([&] {
     const auto t0 = std::chrono::steady_clock::now();
-    const study::Case c = study::read_case(case_path);
     if (out_dir.empty()) out_dir = "results/" + std::filesystem::path(case_path).stem().string();
+    check_output_folder(out_dir);  // before any work: a bad -o is an input error
+    const auto p = prepare(case_path, limits, true);
     study::Log log;
     if (!quiet) log = log_line;
-    const study::BuiltModel m = study::build_model(c);
-    const study::MeasurementRecords records = study::load_measurements(c);
-    const study::System s = study::build_system(c, m);
-    const study::RunResults r = study::run_analyses(c, records, m, s, log);
-    const auto files = study::write_results(c, m, s, r, out_dir);
-    study::print_summary(c, m, s, r);
+    const study::RunResults r = study::run_analyses(p->c, p->records, p->m, p->s, log);
+    const auto files = study::write_results(p->c, p->m, p->s, r, out_dir);
+    study::print_summary(p->c, p->m, p->s, r);
     study::print_files_written(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_dir,
         files);

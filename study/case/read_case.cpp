@@ -36,8 +36,7 @@ std::string load_text(const std::string& path) {
   return text.str();
 }
 
-YAML::Node load_document(const std::string& path) {
-  const std::string text = load_text(path);
+YAML::Node load_document(const std::string& text, const std::string& path) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -62,10 +61,12 @@ YAML::Node load_document(const std::string& path) {
 
 }  // namespace
 
-Case read_case(const std::string& path) {
+Case read_case(const std::string& path) { return parse_case(load_text(path), path); }
+
+Case parse_case(const std::string& text, const std::string& path) {
   Case c;
   c.file = path;
-  const YAML::Node doc = load_document(path);
+  const YAML::Node doc = load_document(text, path);
   // Field keeps a pointer to the file name: c.file must not move while fields live.
   const Field root = Field::root(c.file, doc);
   if (!root.is_map()) {

@@ -17,7 +17,10 @@ constexpr const char* kInertiaForms =
 void read_section(const MapField& m, SectionDef& s) {
   const Field shape_f = m.require("shape");
   const std::string shape = text(shape_f, "a section shape");
-  const auto dim = [&](const char* key) { return positive(m.require(key), key, "m"); };
+  const auto dim = [&](const char* key) {
+    const Field f = m.require(key);
+    return plausible(f, key, "m", kSectionSize);
+  };
   if (shape == "rectangle") {
     m.allow_only({"shape", "b", "h"});
     s.shape = SectionShape::rectangle;
@@ -60,7 +63,9 @@ void read_section(const MapField& m, SectionDef& s) {
     s.J = positive(m.require("J"), "J", "m^4");
     if (auto f = m.find("Asy")) s.Asy = non_negative(*f, "Asy", "m^2");
     if (auto f = m.find("Asz")) s.Asz = non_negative(*f, "Asz", "m^2");
-    if (auto f = m.find("depth")) s.depth = positive(*f, "depth", "m");
+    if (auto f = m.find("depth")) {
+      s.depth = plausible(*f, "depth", "m", kSectionSize);
+    }
   } else {
     const std::vector<std::string> shapes = {"rectangle",   "circle",    "tube",
                                              "rect_hollow", "i_section", "general"};
@@ -81,12 +86,16 @@ void read_materials(const Field& f, CaseReader& r) {
     m.allow_only({"E", "nu", "rho", "loss_factor"});
     MaterialDef d;
     d.where = e.key_where;
-    d.E = positive(m.require("E"), "E", "Pa");
+    const Field ef = m.require("E");
+    d.E = plausible(ef, "E", "Pa", kYoungsModulus);
     const Field nu = m.require("nu");
     d.nu = number(nu, "");
     if (!(d.nu > -1 && d.nu < 0.5)) nu.fail_expected("-1 < nu < 0.5");
-    d.rho = positive(m.require("rho"), "rho", "kg/m^3");
-    if (auto lf = m.find("loss_factor")) d.loss_factor = non_negative(*lf, "loss_factor", "");
+    const Field rf = m.require("rho");
+    d.rho = plausible(rf, "rho", "kg/m^3", kDensity);
+    if (auto lf = m.find("loss_factor")) {
+      d.loss_factor = plausible(*lf, "loss_factor", "", kLossFactor);
+    }
     r.c.materials.emplace(e.key, d);
     r.material_names.push_back(e.key);
   }
@@ -207,7 +216,9 @@ RayleighDef read_rayleigh(const Field& f) {
   m.allow_only({"alpha", "beta"});
   RayleighDef d;
   if (auto af = m.find("alpha")) d.alpha = non_negative(*af, "alpha", "1/s");
-  if (auto bf = m.find("beta")) d.beta = non_negative(*bf, "beta", "s");
+  if (auto bf = m.find("beta")) {
+    d.beta = plausible(*bf, "beta", "s", kRayleighBeta);
+  }
   return d;
 }
 

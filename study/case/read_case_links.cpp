@@ -291,7 +291,9 @@ void read_mounts(const Field& f, CaseReader& r) {
     if (auto cf = m.find("c")) {
       d.c = six_values(*cf, "[cx, cy, cz] or [cx, cy, cz, crx, cry, crz]", "N*s/m, N*m*s/rad");
     }
-    if (auto lf = m.find("loss_factor")) d.loss_factor = non_negative(*lf, "loss_factor", "");
+    if (auto lf = m.find("loss_factor")) {
+      d.loss_factor = plausible(*lf, "loss_factor", "", kLossFactor);
+    }
     if (auto ff = m.find("frame")) d.frame = read_frame(*ff);
     if (auto lf = m.find("location")) d.location = vec3(*lf, "the spring location [x, y, z]", "m");
     r.c.mounts.push_back(d);

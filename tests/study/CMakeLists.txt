@@ -10,3 +10,4 @@ tmdfe_add_test(study_sensitivity_tests sensitivity_analysis_test.cpp
   LIBS tmdfe::study nlohmann_json::nlohmann_json)
 tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
   read_case_reduction_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_validation_tests validation_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
