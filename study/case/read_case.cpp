@@ -21,10 +21,13 @@ constexpr const char* kTopKeys =
 }  // namespace
 
 Case read_case(const std::string& path) {
+  return parse_case(detail::load_text(path, path, "case file"), path);
+}
+
+Case parse_case(const std::string& text, const std::string& path) {
   Case c;
   c.file = path;
-  const YAML::Node doc =
-      detail::load_document(path, detail::load_text(path, path, "case file"), "a case file");
+  const YAML::Node doc = detail::load_document(path, text, "a case file");
   if (!doc.IsDefined() || doc.IsNull()) {
     throw InputError(path +
                      ":1:1: the case file is empty; expected a mapping with the "

@@ -15,3 +15,4 @@ tmdfe_add_test(study_reduced_design_tests reduced_design_loop_test.cpp
 tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cpp
   LIBS tmdfe::study)
 tmdfe_add_test(study_loop_tests study_loop_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_validation_tests validation_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
