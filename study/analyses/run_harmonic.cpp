@@ -9,6 +9,7 @@
 #include "solver/complex_modes.h"
 #include "solver/frequency_grid.h"
 #include "solver/harmonic_driver.h"
+#include "solver/self_checks.h"
 
 namespace tmdfe::study {
 
@@ -196,6 +197,34 @@ const char* direction_name(int d) {
   return (d >= 0 && d < 6) ? names[d] : "?";
 }
 
+namespace {
+
+/// The backward error of the solution at the first, middle and last grid frequency, with a
+/// warning above the tolerance: kBackwardErrorTolerance for the direct method, the modal
+/// check tolerance for the modal one (its residual includes the truncation).
+void self_check(HarmonicRun& run, solver::HarmonicDriver& driver, const solver::DynamicSystem& sys,
+                double spin, const solver::HarmonicLoadFunction& F) {
+  const std::vector<double>& f = run.frequencies_hz;
+  if (f.empty()) return;
+  std::vector<double> at{f.front()};
+  for (double x : {f[f.size() / 2], f.back()}) {
+    if (x != at.back()) at.push_back(x);
+  }
+  run.backward_error_tolerance =
+      run.method == "direct" ? solver::kBackwardErrorTolerance : solver::kModalTolerance;
+  for (const solver::BackwardError& e : solver::harmonic_backward_errors(driver, sys, spin, F, at)) {
+    run.backward_errors.emplace_back(e.frequency_hz, e.value);
+    if (!(e.value <= run.backward_error_tolerance)) {
+      std::ostringstream msg;
+      msg << "the " << run.method << " solution at " << e.frequency_hz
+          << " Hz has backward error " << e.value << ", above " << run.backward_error_tolerance;
+      run.warnings.push_back(msg.str());
+    }
+  }
+}
+
+}  // namespace
+
 HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& m,
                          const System& s, const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -258,6 +287,7 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
     throw_singular(a.name, driver.failed_hz());
   }
   summarise(run, Y, h);
+  self_check(run, driver, sys, spin, F);
   for (double f : h.ods_hz) {
     Eigen::VectorXcd q;
     if (driver.solve_direct(f, F, q) != solver::HarmonicStatus::success) {

@@ -3,6 +3,7 @@
 /// frequency grid (solver::HarmonicDriver chooses the direct or the modal method), and
 /// the requested outputs.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "study/build/system.h"
@@ -45,6 +46,11 @@ struct HarmonicRun {
   std::vector<HarmonicChannel> channels;
   std::vector<OdsShape> ods;
   std::vector<DampedMode> damped_modes;  ///< when modes were computed (modal method or grid)
+  /// Self-check: the backward error of the method's solution (frequency_hz, value) at the
+  /// first, middle and last grid frequency, its tolerance and a warning per value above it.
+  std::vector<std::pair<double, double>> backward_errors;
+  double backward_error_tolerance = 0;
+  std::vector<std::string> warnings;
   double seconds = 0;
 };
 

@@ -5,7 +5,43 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/self_checks.h"
+
 namespace tmdfe::study {
+
+namespace {
+
+/// The self-checks of a solved modal run: every mode's residual and the M-orthonormality
+/// against their tolerances, and the Sturm count (a warning line each; the solver already
+/// fails far worse ones).
+void self_check(ModalRun& run, const System& s) {
+  const solver::ModalResult& r = run.result;
+  run.orthogonality_error = solver::mass_orthogonality_error(r.modes, s.M);
+  const auto text = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  for (Index i = 0; i < r.relative_residuals.size(); ++i) {
+    if (!(r.relative_residuals(i) <= kResidualTolerance)) {
+      run.warnings.push_back("mode " + std::to_string(i + 1) + " has relative residual " +
+                             text(r.relative_residuals(i)) + ", above " +
+                             text(kResidualTolerance));
+    }
+  }
+  if (!(run.orthogonality_error <= solver::kOrthogonalityTolerance)) {
+    run.warnings.push_back("the modes are M-orthonormal only to " + text(run.orthogonality_error) +
+                           " (max |phi_i' M phi_j - delta_ij|), above " +
+                           text(solver::kOrthogonalityTolerance));
+  }
+  if (r.sturm_count != r.sturm_expected) {
+    run.warnings.push_back("the Sturm count " + std::to_string(r.sturm_count) +
+                           " differs from the modes computed below its shift, " +
+                           std::to_string(r.sturm_expected));
+  }
+}
+
+}  // namespace
 
 ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log) {
   // A mode below this frequency (SI: 1e-4 Hz, a period of hours) has no elastic energy to
@@ -69,6 +105,7 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
       run.result.frequencies_hz(i) = 0.0;
     }
   }
+  self_check(run, s);
   run.modes_full = s.constraints.expand(r.modes);
   run.participation = solver::participation_factors(r.modes, s.M, Rr);
   run.effective_mass = run.participation.cwiseAbs2();

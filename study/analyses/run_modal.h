@@ -18,8 +18,15 @@ struct ModalRun {
   /// Per mode: a rigid-body mode (|f| below 1e-4 Hz, allowed by allow_rigid_modes), whose
   /// frequency is reported as exactly 0 (the solver's ±1e-5 Hz is rounding).
   std::vector<bool> rigid_body;
+  /// Self-checks: max |φᵢᵀMφⱼ − δᵢⱼ| and the warnings of every check above its tolerance
+  /// (residual, M-orthonormality, Sturm count).
+  double orthogonality_error = 0.0;
+  std::vector<std::string> warnings;
   double seconds = 0.0;
 };
+
+/// Relative residuals above this get a warning line (self-checks).
+inline constexpr double kResidualTolerance = 1e-6;
 
 /// Runs one modal analysis. Throws NumericalError (eigen not converged, missed modes) or
 /// InputError (a mechanism found while solving, named at its case position).

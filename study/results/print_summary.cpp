@@ -46,6 +46,7 @@ void print_modal(const ModalRun& run, const System& s) {
                 run.result.frequencies_hz(i), frac(0), frac(1), frac(2),
                 run.result.relative_residuals(i), rigid ? "   rigid-body mode" : "");
   }
+  for (const std::string& w : run.warnings) std::printf("    warning: %s\n", w.c_str());
 }
 
 void print_harmonic(const HarmonicRun& h) {
@@ -75,6 +76,7 @@ void print_harmonic(const HarmonicRun& h) {
     for (std::size_t k : at) std::printf("   %12.4e", std::abs(ch.values[k]));
     std::printf("\n");
   }
+  for (const std::string& w : h.warnings) std::printf("    warning: %s\n", w.c_str());
 }
 
 void print_static(const StaticRun& st) {

@@ -11,6 +11,7 @@
 
 #include "common/atomic_output.h"
 #include "mesh/vtu_writer.h"
+#include "solver/self_checks.h"
 #include "study/results/result_json.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
@@ -61,6 +62,13 @@ json modal_json(const ModalRun& run, const System& s) {
           {"modes", modes},
           {"effective_mass_sum", sums},
           {"effective_mass_sum_fraction", sum_frac},
+          {"self_checks",
+           {{"max_relative_residual",
+             r.relative_residuals.size() ? r.relative_residuals.maxCoeff() : 0.0},
+            {"residual_tolerance", kResidualTolerance},
+            {"max_mass_orthogonality_error", run.orthogonality_error},
+            {"orthogonality_tolerance", solver::kOrthogonalityTolerance},
+            {"warnings", run.warnings}}},
           {"sturm_check",
            {{"shift", r.sturm_shift},
             {"eigenvalues_below_shift", r.sturm_count},
@@ -164,6 +172,14 @@ std::string channel_label(const HarmonicChannel& ch) {
   return ch.point + "." + direction_name(ch.direction) + "." + quantity_name(ch.quantity);
 }
 
+json harmonic_checks_json(const HarmonicRun& run) {
+  json errors = json::array();
+  for (const auto& [f, v] : run.backward_errors) errors.push_back({{"frequency_hz", f}, {"value", v}});
+  return {{"backward_errors", errors},
+          {"backward_error_tolerance", run.backward_error_tolerance},
+          {"warnings", run.warnings}};
+}
+
 json harmonic_json(const HarmonicRun& run) {
   json channels = json::array();
   for (const HarmonicChannel& ch : run.channels) {
@@ -201,6 +217,7 @@ json harmonic_json(const HarmonicRun& run) {
           {"static_correction", run.static_correction},
           {"augmentation_vectors", run.augmentation_vectors},
           {"modal_check_error", run.modal_check_error},
+          {"self_checks", harmonic_checks_json(run)},
           {"spin_hz", run.spin_hz},
           {"seconds", run.seconds},
           {"frequencies_hz", run.frequencies_hz},

@@ -51,7 +51,9 @@ CmdResult check_and_run(const fs::path& dir, const fs::path& file) {
   const CmdResult run = tmdfe("run " + file.string() + " -o " + (dir / "out").string(), dir);
   EXPECT_EQ(check.code, run.code);
   EXPECT_EQ(check.err, run.err);
-  if (run.code != 0) EXPECT_FALSE(fs::exists(dir / "out"));
+  if (run.code != 0) {
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
   return run;
 }
 
@@ -340,6 +342,24 @@ TEST(Results, TwoRunsGiveByteIdenticalResultsJsonAndTimingsApart) {
     const auto t = nlohmann::json::parse(slurp(dir / "a" / "timings.json"));
     EXPECT_TRUE(t["model"]["assembly_seconds"].is_number()) << c;
   }
+}
+
+TEST(Results, SelfChecksAreReportedForModesAndHarmonicSolves) {
+  const auto dir = scratch("checks");
+  const CmdResult r =
+      tmdfe("run " + source("cases/pump_on_mounts.yaml") + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, Not(HasSubstr("warning:")));
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  const auto& modal = j["modal"]["self_checks"];
+  EXPECT_LT(modal["max_relative_residual"].get<double>(), modal["residual_tolerance"].get<double>());
+  EXPECT_LT(modal["max_mass_orthogonality_error"].get<double>(), 1e-12);
+  EXPECT_TRUE(modal["warnings"].empty());
+  const auto& frf = j["unbalance"]["self_checks"];
+  ASSERT_EQ(frf["backward_errors"].size(), 3u);
+  for (const auto& e : frf["backward_errors"]) EXPECT_LT(e["value"].get<double>(), 1e-14);
+  EXPECT_EQ(frf["backward_error_tolerance"].get<double>(), 1e-10);
+  EXPECT_TRUE(j["modal"]["sturm_check"]["passed"].get<bool>());
 }
 
 TEST(Results, ARerunWithFewerAnalysesLeavesNoStaleFile) {
