@@ -4,7 +4,7 @@ JOBS  ?= $(shell nproc)
 CASE  ?= cases/pump_rig.yaml
 OUT   ?= results/pump_rig
 
-.PHONY: run test deps configure build clean bench
+.PHONY: run test deps configure build clean bench fuzz sanitize
 
 deps:
 	@./scripts/install-deps.sh
@@ -28,5 +28,31 @@ bench: build
 	@./$(BUILD)/bench/shell_bench
 	@./$(BUILD)/bench/reduced_bench
 
+# libFuzzer targets (clang, own folder build-fuzz/): each reader fuzzed for FUZZ_TIME seconds
+# from the seeds in tests/fuzz/corpus/ (scripts/fuzz.sh). `make test` runs a short round.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TIME  ?= 300
+fuzz: deps
+	@JOBS=$(JOBS) ./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_TIME)
+
+# ASan + UBSan build (gcc, -O1, own folder build-asan/) running the test suite, or the subset
+# SANITIZE_TESTS (a ctest -R regex) after building SANITIZE_TARGETS only (default: all).
+# Every object gets the same flags, EIGEN_MALLOC_ALREADY_ALIGNED included, so Eigen's
+# aligned allocations match across them (mixed settings make ASan report false bad frees).
+SAN_BUILD      ?= build-asan
+SAN_FLAGS      := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer \
+                  -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1
+SANITIZE_TARGETS ?= all
+SANITIZE_TESTS   ?= .
+sanitize: deps
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=None -DTMDFE_FUZZ_SECONDS=0 \
+	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+	  > $(SAN_BUILD).configure.log 2>&1 || (cat $(SAN_BUILD).configure.log; exit 1)
+	@cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SANITIZE_TARGETS)
+	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -R '$(SANITIZE_TESTS)' -LE fuzz
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log $(FUZZ_BUILD) $(SAN_BUILD) $(SAN_BUILD).configure.log

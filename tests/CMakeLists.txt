@@ -11,6 +11,6 @@ function(tmdfe_add_test name)
 endfunction()
 
 # The suites mirror the source folders (model/: whole assembled models; app/: the CLI end to end).
-foreach(suite common mesh fem solver signal optimise inverse absorber study model app)
+foreach(suite common mesh fem solver signal optimise inverse absorber study model app fuzz)
   add_subdirectory(${suite})
 endforeach()
