@@ -26,6 +26,10 @@ std::string load_text(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path + ": cannot read the case file: it is a directory");
   }
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec)) {
+    // /dev/zero would be read without end.
+    throw InputError(path + ": cannot read the case file: it is a device");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open the case file (" + std::strerror(errno) + ")");

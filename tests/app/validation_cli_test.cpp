@@ -151,6 +151,18 @@ TEST(Validation, HugeHarmonicGridIsRefusedAndMaxMemoryRaisesTheLimit) {
   EXPECT_THAT(bad.err, HasSubstr("--max-memory"));
 }
 
+TEST(Validation, ADeviceAsTheCaseOrASpectrumFileIsRefusedNotReadForever) {
+  const auto dir = scratch("device");
+  CmdResult r = tmdfe("check /dev/zero", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("/dev/zero: cannot read the case file: it is a device"));
+  r = check_and_run(dir, write(dir, beam() +
+                                        "loads: {s: [{type: spectrum, at: B, file: /dev/zero}]}\n"
+                                        "analyses: [{type: modal}]\n"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("/dev/zero is not a regular file"));
+}
+
 TEST(Validation, CheckPrintsTheSizeEstimates) {
   const auto dir = scratch("estimate");
   const CmdResult r = tmdfe("check " + source("cases/cantilever_beam.yaml"), dir);
