@@ -71,6 +71,10 @@ std::string load_text(const std::string& path, const std::string& prefix, std::s
   if (fs::is_directory(path, ec)) {
     throw InputError(prefix + ": cannot read the " + std::string(what) + ": it is a directory");
   }
+  if (fs::is_character_file(path, ec) || fs::is_block_file(path, ec)) {
+    // /dev/zero would be read without end.
+    throw InputError(prefix + ": cannot read the " + std::string(what) + ": it is a device");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(prefix + ": cannot open the " + std::string(what) + " (" +
