@@ -40,15 +40,19 @@ FUZZ_TIME  ?= 300
 fuzz: deps
 	@JOBS=$(JOBS) ./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_TIME)
 
-# ASan + UBSan build (gcc, -O1, own folder build-asan/) running the test suite, or the subset
-# SANITIZE_TESTS (a ctest -R regex) after building SANITIZE_TARGETS only (default: all).
+# ASan + UBSan build (gcc, -O1, own folder build-asan/) running the test suite, or, with
+# SANITIZE_TARGETS="exe1 exe2 ...", building only those test executables (and what they link)
+# and running exactly their tests (each test is labelled with its executable: ctest -L).
 # Every object gets the same flags, EIGEN_MALLOC_ALREADY_ALIGNED included, so Eigen's
 # aligned allocations match across them (mixed settings make ASan report false bad frees).
+# The libFuzzer round (label fuzz_run) has its own clang build and is left out here.
 SAN_BUILD      ?= build-asan
 SAN_FLAGS      := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer \
                   -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1
 SANITIZE_TARGETS ?= all
-SANITIZE_TESTS   ?= .
+empty :=
+space := $(empty) $(empty)
+SAN_LABELS := $(if $(filter all,$(SANITIZE_TARGETS)),.,^($(subst $(space),|,$(strip $(SANITIZE_TARGETS))))$$)
 sanitize: deps
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=None -DTMDFE_FUZZ_SECONDS=0 \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
@@ -57,7 +61,7 @@ sanitize: deps
 	@cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SANITIZE_TARGETS)
 	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) -R '$(SANITIZE_TESTS)' -LE fuzz
+	  ctest --output-on-failure -j $(JOBS) -L '$(SAN_LABELS)' -LE '^fuzz_run$$'
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log $(FUZZ_BUILD) $(SAN_BUILD) $(SAN_BUILD).configure.log

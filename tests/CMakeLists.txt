@@ -7,7 +7,9 @@ function(tmdfe_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tmdfe_warnings)
   target_compile_definitions(${name} PRIVATE
     TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TMDFE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Each test is labelled with its executable, so a subset build (make sanitize
+  # SANITIZE_TARGETS=...) runs exactly the tests of the executables it built (ctest -L).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 # The suites mirror the source folders (model/: whole assembled models; app/: the CLI end to end).

@@ -11,6 +11,8 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 namespace tmdfe::study::detail {
 
 namespace fs = std::filesystem;
@@ -22,6 +24,68 @@ const std::vector<std::string>& case_only_keys() {
   static const std::vector<std::string> keys = {"format",       "title",  "members", "supports",
                                                 "point_masses", "mounts", "damping", "analyses"};
   return keys;
+}
+
+/// The start of every document of a YAML stream, read from the parser's events (no nodes are
+/// built). Written by hand because yaml-cpp 0.7 (Debian 12) loops without end, allocating
+/// without bound, in YAML::LoadAll on a stream such as "," (jbeder/yaml-cpp#1040, fixed upstream
+/// after 0.8 by #1319): its parser reports an empty document at the same token again and again.
+/// `stuck()` tells that the last document consumed no input. Found by tests/fuzz/fuzz_case.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { marks_.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+  bool stuck() const {
+    const auto n = marks_.size();
+    return n >= 2 && marks_[n - 1].pos <= marks_[n - 2].pos;
+  }
+  const std::vector<YAML::Mark>& marks() const { return marks_; }
+  /// Where document i's content begins (its first node; the document's start if it has none).
+  YAML::Mark content(std::size_t i) const { return i < first_.size() ? first_[i] : marks_[i]; }
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (first_.size() < marks_.size()) first_.push_back(m);
+  }
+  std::vector<YAML::Mark> marks_;
+  std::vector<YAML::Mark> first_;
+};
+
+/// Where each document's content begins; a token the parser cannot place (it would loop) is a
+/// syntax error.
+std::vector<YAML::Mark> document_starts(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (parser.HandleNextDocument(starts)) {
+    if (!starts.stuck()) continue;
+    const YAML::Mark m = starts.marks().back();
+    const std::string token =
+        m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size() ? text.substr(m.pos, 1) : "";
+    throw InputError(SourceLocation{path, m.line + 1, m.column + 1}.str() +
+                     ": YAML syntax error: unexpected '" + token +
+                     "' (a flow-collection character outside [ ] or { })");
+  }
+  std::vector<YAML::Mark> out;
+  for (std::size_t i = 0; i < starts.marks().size(); ++i) out.push_back(starts.content(i));
+  return out;
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -87,22 +151,21 @@ std::string load_text(const std::string& path, const std::string& prefix, std::s
 }
 
 YAML::Node load_document(const std::string& path, const std::string& text, std::string_view what) {
-  std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
+    const std::vector<YAML::Mark> starts = document_starts(path, text);
+    if (starts.empty()) return YAML::Node(YAML::NodeType::Null);
+    if (starts.size() > 1) {
+      const YAML::Mark& m = starts[1];
+      throw InputError(SourceLocation{path, m.line + 1, m.column + 1}.str() +
+                       ": a second YAML document ('---'); " + std::string(what) +
+                       " holds exactly one");
+    }
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     const SourceLocation where{path, e.mark.is_null() ? 0 : e.mark.line + 1,
                                e.mark.is_null() ? 0 : e.mark.column + 1};
     throw InputError(where.str() + ": YAML syntax error: " + e.msg);
   }
-  if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(SourceLocation{path, m.line + 1, m.column + 1}.str() +
-                     ": a second YAML document ('---'); " + std::string(what) +
-                     " holds exactly one");
-  }
-  return docs[0];
 }
 
 IncludedFiles::IncludedFiles(const MapField& top) {

@@ -13,6 +13,7 @@ foreach(target case time_history spectrum gmsh)
   add_test(NAME fuzz_corpus_${target}
            COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS fuzz_replay_${target})
 endforeach()
 
 find_program(TMDFE_CLANGXX clang++)
@@ -20,5 +21,5 @@ if(TMDFE_CLANGXX AND TMDFE_FUZZ_SECONDS GREATER 0)
   add_test(NAME fuzz_short
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${PROJECT_BINARY_DIR}/fuzz
                    ${TMDFE_FUZZ_SECONDS})
-  set_tests_properties(fuzz_short PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS fuzz)
+  set_tests_properties(fuzz_short PROPERTIES TIMEOUT 2400 PROCESSORS 2 LABELS fuzz_run)
 endif()

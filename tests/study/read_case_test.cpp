@@ -224,6 +224,18 @@ TEST_F(ReadCase, YamlSyntaxErrorHasPosition) {
   EXPECT_THAT(msg, HasSubstr("case.yaml:3:1: YAML syntax error: "));
 }
 
+// yaml-cpp 0.7's LoadAll loops without end on a stray ',' (found by fuzz_case; the reader
+// counts the documents itself): a syntax error at the comma, at once.
+TEST_F(ReadCase, StrayCommaIsASyntaxErrorNotAHang) {
+  EXPECT_THAT(error_of(","), HasSubstr("case.yaml:1:1: YAML syntax error: unexpected ','"));
+  EXPECT_THAT(error_of("title: a\n, 2.3\n"), HasSubstr("case.yaml:2:1: YAML syntax error: "));
+}
+
+TEST_F(ReadCase, SecondDocumentIsAnError) {
+  EXPECT_THAT(error_of("title: a\n---\ntitle: b\n"),
+              HasSubstr("case.yaml:3:1: a second YAML document ('---')"));
+}
+
 TEST_F(ReadCase, BadIndentationIsASyntaxError) {
   const std::string msg = error_of("nodes:\n  A: [0, 0, 0]\n   B: [1, 0, 0]\n");
   EXPECT_THAT(msg, HasSubstr("case.yaml:3:4: YAML syntax error: "));
