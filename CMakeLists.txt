@@ -14,6 +14,9 @@ if(TMDFE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TmdfeDependencies)
+include(GNUInstallDirs)
+# Installed headers: include/tmdfe/<folder>/<file>.h (cmake/TmdfeLibrary.cmake).
+set(TMDFE_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/tmdfe")
 
 add_library(tmdfe_warnings INTERFACE)
 target_compile_options(tmdfe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
@@ -32,6 +35,8 @@ add_subdirectory(absorber)
 add_subdirectory(study)
 add_subdirectory(app)
 add_subdirectory(bench)
+# cmake --install: libraries, headers, the tmdfe binary and find_package(tmdfe) (tmdfeConfig).
+include(TmdfePackage)
 
 include(CTest)
 if(BUILD_TESTING)

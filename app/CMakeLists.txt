@@ -1,3 +1,5 @@
 add_executable(tmdfe main.cpp)
 target_link_libraries(tmdfe PRIVATE tmdfe::study CLI11::CLI11 tmdfe_warnings)
 target_compile_definitions(tmdfe PRIVATE TMDFE_VERSION="${PROJECT_VERSION}")
+set_target_properties(tmdfe PROPERTIES EXPORT_NAME tmdfe)
+install(TARGETS tmdfe EXPORT tmdfeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,3 +1,7 @@
+# GoogleTest is needed only here (BUILD_TESTING on): a user building just the library and the
+# tmdfe binary (-DBUILD_TESTING=OFF) need not install it.
+find_package(GTest QUIET)
+tmdfe_require(GTest_FOUND "libgtest-dev googletest")
 include(GoogleTest)
 # tmdfe_add_test(<name> <source...> LIBS <targets...>): one GoogleTest executable, each TEST
 # registered with CTest on its own.
@@ -10,7 +14,8 @@ function(tmdfe_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# The suites mirror the source folders (model/: whole assembled models; app/: the CLI end to end).
-foreach(suite common mesh fem solver signal optimise inverse absorber study model app fuzz)
+# The suites mirror the source folders (model/: whole assembled models; app/: the CLI end to end;
+# package/: the installed CMake package used by examples/consumer/).
+foreach(suite common mesh fem solver signal optimise inverse absorber study model app fuzz package)
   add_subdirectory(${suite})
 endforeach()
