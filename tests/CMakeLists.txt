@@ -15,7 +15,7 @@ function(tmdfe_add_test name)
 endfunction()
 
 # The suites mirror the source folders (model/: whole assembled models; app/: the CLI end to end;
-# package/: the installed CMake package used by examples/consumer/).
-foreach(suite common mesh fem solver signal optimise inverse absorber study model app fuzz package)
+# package/: the installed CMake package used by examples/consumer/; schema/: the case schema).
+foreach(suite common mesh fem solver signal optimise inverse absorber study model app fuzz package schema)
   add_subdirectory(${suite})
 endforeach()

@@ -3,6 +3,7 @@
 /// reported is deterministic. Each key is read from the case file, then from the included
 /// files in include order (read_case_include.h).
 #include "study/case/case.h"
+#include "study/case/case_keys.h"
 #include "study/case/read_case_include.h"
 #include "study/case/read_case_parts.h"
 
@@ -13,10 +14,12 @@ namespace {
 using detail::Field;
 using detail::MapField;
 
-constexpr const char* kTopKeys =
-    "format, title, materials, sections, shell_sections, platforms, meshes, nodes, bodies, "
-    "node_sets, members, supports, point_masses, mounts, damping, absorbers, loads, "
-    "measurements, analyses, include";
+/// "format, title, materials, ...": the top-level keys (table "case").
+std::string top_keys() {
+  std::string out;
+  for (const std::string& k : keys::names("case")) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
 
 }  // namespace
 
@@ -32,19 +35,16 @@ Case parse_case(const std::string& text, const std::string& path) {
     throw InputError(path +
                      ":1:1: the case file is empty; expected a mapping with the "
                      "top-level keys " +
-                     std::string(kTopKeys));
+                     top_keys());
   }
   // Field keeps a pointer to the file name: c.file must not move while fields live.
   const Field root = Field::root(c.file, doc);
   if (!root.is_map()) {
     root.fail("the top level is " + (root.is_list() ? "a list" : root.shown()) +
-              "; expected a mapping with the top-level keys " + kTopKeys);
+              "; expected a mapping with the top-level keys " + top_keys());
   }
   const MapField top(root, "a mapping");
-  top.allow_only({"format", "title", "materials", "sections", "shell_sections", "platforms",
-                  "meshes", "nodes", "bodies", "node_sets", "members", "supports",
-                  "point_masses", "mounts", "damping", "absorbers", "loads", "measurements",
-                  "analyses", "include"});
+  top.allow_only(keys::names("case"));
   // Included files' fields point to names held here: it outlives every reader below.
   const detail::IncludedFiles included(top);
   included.check_unique_names();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -16,7 +17,7 @@ std::vector<int> read_directions(const Field& f) {
   if (items.empty()) f.fail("an empty list; expected " + rule);
   std::vector<int> out;
   for (const Field& item : items) {
-    const int d = static_cast<int>(choice(item, {"x", "y", "z"}, "a direction x, y or z"));
+    const int d = static_cast<int>(choice(item, keys::words("absorber.lumped", "directions"), "a direction x, y or z"));
     if (std::find(out.begin(), out.end(), d) != out.end()) {
       item.fail("'" + text(item, "") + "' is listed twice; expected each direction once");
     }
@@ -42,7 +43,7 @@ std::vector<double> per_direction(const Field& f, std::size_t n, bool strictly_p
 }
 
 void read_lumped(const MapField& m, AbsorberDef& d) {
-  m.allow_only({"type", "at", "mass", "directions", "k", "c", "form"});
+  m.allow_only(keys::names("absorber.lumped"));
   d.mass = positive(m.require("mass"), "mass", "kg");
   d.directions = read_directions(m.require("directions"));
   d.k = per_direction(m.require("k"), d.directions.size(), true, "k", "N/m");
@@ -53,13 +54,14 @@ void read_lumped(const MapField& m, AbsorberDef& d) {
   }
   if (auto ff = m.find("form")) {
     d.form = static_cast<AbsorberDef::Form>(
-        choice(*ff, {"shared", "per_direction"}, "an absorber form (shared or per_direction)"));
+        choice(*ff, keys::words("absorber.lumped", "form"),
+               "an absorber form (shared or per_direction)"));
   }
 }
 
 void read_section(const Field& f, AbsorberDef& d) {
   const MapField m(f, "a bar section {b: m, d: m} or {diameter: m}");
-  m.allow_only({"b", "d", "diameter"});
+  m.allow_only(keys::names("bar_section"));
   if (auto df = m.find("diameter")) {
     if (m.find("b") || m.find("d")) {
       df->fail("given together with b or d; expected {b, d} (rectangle) or {diameter} (round)");
@@ -74,7 +76,7 @@ void read_section(const Field& f, AbsorberDef& d) {
 
 void read_tip(const Field& f, AbsorberDef& d) {
   const MapField m(f, "a tip body {mass, inertia, offset} or {cylinder: {diameter, length}}");
-  m.allow_only({"mass", "inertia", "offset", "cylinder", "axis"});
+  m.allow_only(keys::names("tip"));
   if (auto of = m.find("offset")) d.tip_offset = non_negative(*of, "offset", "m");
   if (auto cf = m.find("cylinder")) {
     if (m.find("mass") || m.find("inertia")) {
@@ -83,13 +85,13 @@ void read_tip(const Field& f, AbsorberDef& d) {
           "follows from its size) or a mass with an inertia");
     }
     const MapField c(*cf, "a cylinder {diameter: m, length: m, density: kg/m^3}");
-    c.allow_only({"diameter", "length", "density"});
+    c.allow_only(keys::names("cylinder"));
     d.tip_cylinder = true;
     d.tip_diameter = positive(c.require("diameter"), "diameter", "m");
     d.tip_length = positive(c.require("length"), "length", "m");
     if (auto rf = c.find("density")) d.tip_density = positive(*rf, "density", "kg/m^3");
     if (auto af = m.find("axis")) {
-      d.tip_across = choice(*af, {"along", "across"}, "a cylinder axis (along or across)") == 1;
+      d.tip_across = choice(*af, keys::words("tip", "axis"), "a cylinder axis (along or across)") == 1;
     }
     return;
   }
@@ -109,15 +111,14 @@ void read_damper(const Field& f, AbsorberDef& d) {
     return;
   }
   const MapField m(f, "a damper {type: dashpot | elastomer_pad, c: N s/m}");
-  m.allow_only({"type", "c"});
-  static const std::vector<std::string> kinds = {"dashpot", "elastomer_pad"};
+  m.allow_only(keys::names("damper"));
+  const std::vector<std::string>& kinds = keys::words("damper", "type");
   d.damper_kind = kinds[choice(m.require("type"), kinds, "a damper type")];
   d.damper = non_negative(m.require("c"), "c", "N s/m");
 }
 
 void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
-  m.allow_only({"type", "at", "root", "axis", "y_reference", "section", "length", "tune",
-                "material", "elements", "tip", "loss_factor", "damper", "operating_amplitude"});
+  m.allow_only(keys::names("absorber.bar"));
   read_section(m.require("section"), d);
   d.material = reference(m.require("material"), r.material_names, "material");
   d.axis = direction(m.require("axis"), "the bar axis [x, y, z] (root to tip)").normalized();
@@ -134,12 +135,12 @@ void read_bar(const MapField& m, AbsorberDef& d, const CaseReader& r) {
   if (lf) d.length = positive(*lf, "length", "m");
   if (tf) {
     const MapField t(*tf, "a tuning {frequency_hz, plane: y | z, by: fe | formula}");
-    t.allow_only({"frequency_hz", "plane", "by"});
+    t.allow_only(keys::names("tuning"));
     d.tune_hz = positive(t.require("frequency_hz"), "frequency_hz", "Hz");
     if (auto pf = t.find("plane"))
-      d.tune_plane = 1 + static_cast<int>(choice(*pf, {"y", "z"}, "y or z"));
+      d.tune_plane = 1 + static_cast<int>(choice(*pf, keys::words("tuning", "plane"), "y or z"));
     if (auto bf = t.find("by"))
-      d.tune_by_formula = choice(*bf, {"fe", "formula"}, "fe or formula") == 1;
+      d.tune_by_formula = choice(*bf, keys::words("tuning", "by"), "fe or formula") == 1;
   }
   if (auto ef = m.find("elements")) {
     d.elements = integer(*ef);
@@ -165,7 +166,7 @@ void read_absorbers(const Field& f, CaseReader& r) {
     d.where = e.value.where();
     d.name = e.key;
     d.kind = static_cast<AbsorberDef::Kind>(
-        choice(m.require("type"), {"lumped", "bar"}, "an absorber type (lumped or bar)"));
+        choice(m.require("type"), keys::types("absorber"), "an absorber type (lumped or bar)"));
     const NameInfo* at = r.names.resolve(m.require("at"), RefUse::point_mass, d.at);
     const std::string path = "absorbers." + e.key;
     if (d.kind == AbsorberDef::Kind::lumped) {

@@ -4,42 +4,15 @@
 #include <utility>
 #include <variant>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
 
 namespace {
 
-const KeysByType& analysis_keys() {
-  static const KeysByType keys = {
-      {"modal", {"type", "name", "modes", "band_hz", "shift_hz", "allow_rigid_modes"}},
-      {"harmonic",
-       {"type", "name", "loads", "frequency_hz", "method", "modes", "modal_damping", "spin_hz",
-        "outputs", "rms_band_hz", "ods_hz"}},
-      {"static", {"type", "name", "loads", "gravity", "outputs"}},
-      {"identify",
-       {"type", "name", "measurement", "at", "directions", "band_hz", "method", "lambda",
-        "noise", "tone_threshold", "tone_relative_threshold"}},
-      {"evaluate",
-       {"type", "name", "before", "after", "band_hz", "order", "zero_phase", "running_hz",
-        "skip_s", "segment_length"}},
-      {"simulate",
-       {"type", "name", "measurement", "duration", "tones", "random", "noise", "seed"}},
-      {"optimise",
-       {"type", "name", "loads", "frequency_hz", "outputs", "objective", "variables", "method",
-        "constraints", "max_iterations", "size_bars", "reduction", "placement",
-        "placement_rule", "compare_rigid", "speed_hz", "no_amplification", "scenarios",
-        "starts", "refine_rounds"}},
-      {"sensitivity", {"type", "name", "modes", "parameters", "cluster_tolerance"}},
-      {"update",
-       {"type", "name", "modes", "parameters", "targets", "tolerance_percent", "max_iterations",
-        "min_mac"}},
-      {"campbell",
-       {"type", "name", "speed_hz", "speeds_hz", "modes", "band_hz", "rotor_body",
-        "excitation_orders", "modal_damping"}},
-  };
-  return keys;
-}
+/// The keys of each analysis type, in AnalysisType order (tables "analysis.<type>").
+const KeysByType& analysis_keys() { return keys::by_type("analysis"); }
 
 /// The top-level keys of the results file, which an analysis name must not shadow.
 const std::vector<std::string>& reserved_names() {
@@ -107,7 +80,7 @@ void read_modal(const MapField& m, ModalAnalysisDef& d) {
 
 void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
   const MapField m(f, "a frequency range {from: Hz, to: Hz, points, spacing, resonance_points}");
-  m.allow_only({"from", "to", "points", "spacing", "resonance_points", "include"});
+  m.allow_only(keys::names("frequency_range"));
   const Field from = m.require("from"), to = m.require("to");
   d.f_min_hz = non_negative(from, "from", "Hz");
   d.f_max_hz = number(to, "Hz");
@@ -117,7 +90,7 @@ void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
     if (d.points < 2) pf->fail_expected("an integer >= 2");
   }
   if (auto sf = m.find("spacing")) {
-    d.log_spacing = choice(*sf, {"linear", "log"}, "linear or log") == 1;
+    d.log_spacing = choice(*sf, keys::words("frequency_range", "spacing"), "linear or log") == 1;
     if (d.log_spacing && !(d.f_min_hz > 0)) from.fail_expected("from > 0 (Hz) for spacing: log");
   }
   if (auto rf = m.find("resonance_points")) {
@@ -131,11 +104,11 @@ void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
 OutputDef read_output(const Field& item, const CaseReader& r, double* weight = nullptr) {
   const MapField m(item, "an output {at: POINT, directions: [x, y, z], quantity: displacement}");
   if (weight) {
-    m.allow_only({"at", "directions", "quantity", "weight"});
+    m.allow_only(keys::names("weighted_output"));
     *weight = 1.0;
     if (auto wf = m.find("weight")) *weight = positive(*wf, "weight", "");
   } else {
-    m.allow_only({"at", "directions", "quantity"});
+    m.allow_only(keys::names("output"));
   }
   OutputDef o;
   o.where = item.where();
@@ -162,7 +135,7 @@ OutputDef read_output(const Field& item, const CaseReader& r, double* weight = n
   }
   if (auto qf = m.find("quantity")) {
     o.quantity = static_cast<OutputDef::Quantity>(
-        choice(*qf, {"displacement", "velocity", "acceleration"}, "a response quantity"));
+        choice(*qf, keys::words("output", "quantity"), "a response quantity"));
   }
   return o;
 }
@@ -226,7 +199,7 @@ void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& 
 
   using Method = HarmonicAnalysisDef::Method;
   if (auto mf = m.find("method")) {
-    d.method = static_cast<Method>(choice(*mf, {"auto", "direct", "modal"}, "a solution method"));
+    d.method = static_cast<Method>(choice(*mf, keys::words("analysis.harmonic", "method"), "a solution method"));
   }
   if (auto nf = m.find("modes")) {
     // The direct method uses modes only to place frequency_hz.resonance_points.
@@ -318,11 +291,8 @@ void read_analyses(const Field& f, CaseReader& r) {
         item, "an analysis {type: modal | harmonic | static | identify | evaluate | simulate | optimise | sensitivity | update | campbell, ...}");
     AnalysisDef a;
     a.where = item.where();
-    const std::size_t type = choice(
-        m.require("type"),
-        {"modal", "harmonic", "static", "identify", "evaluate", "simulate", "optimise",
-         "sensitivity", "update", "campbell"},
-        "an analysis type");
+    // keys::types("analysis") is in AnalysisType order (the index picks the AnalysisSpec).
+    const std::size_t type = choice(m.require("type"), keys::types("analysis"), "an analysis type");
     a.spec = spec_of_type(type);
     allow_only_for_type(m, analysis_keys()[type].first, analysis_keys());
     if (auto nf = m.find("name")) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -22,15 +23,15 @@ void read_section(const MapField& m, SectionDef& s) {
     return plausible(f, key, "m", kSectionSize);
   };
   if (shape == "rectangle") {
-    m.allow_only({"shape", "b", "h"});
+    m.allow_only(keys::names("section.rectangle"));
     s.shape = SectionShape::rectangle;
     s.b = dim("b"), s.h = dim("h");
   } else if (shape == "circle") {
-    m.allow_only({"shape", "d"});
+    m.allow_only(keys::names("section.circle"));
     s.shape = SectionShape::circle;
     s.d = dim("d");
   } else if (shape == "tube") {
-    m.allow_only({"shape", "d", "t"});
+    m.allow_only(keys::names("section.tube"));
     s.shape = SectionShape::tube;
     s.d = dim("d"), s.t = dim("t");
     if (!(s.t < s.d / 2)) {
@@ -38,7 +39,7 @@ void read_section(const MapField& m, SectionDef& s) {
                                    " m (for a solid bar use shape: circle)");
     }
   } else if (shape == "rect_hollow") {
-    m.allow_only({"shape", "b", "h", "t"});
+    m.allow_only(keys::names("section.rect_hollow"));
     s.shape = SectionShape::rect_hollow;
     s.b = dim("b"), s.h = dim("h"), s.t = dim("t");
     if (!(2 * s.t < std::min(s.b, s.h))) {
@@ -46,7 +47,7 @@ void read_section(const MapField& m, SectionDef& s) {
                                    " m (for a solid section use shape: rectangle)");
     }
   } else if (shape == "i_section") {
-    m.allow_only({"shape", "b", "h", "tw", "tf"});
+    m.allow_only(keys::names("section.i_section"));
     s.shape = SectionShape::i_section;
     s.b = dim("b"), s.h = dim("h"), s.tw = dim("tw"), s.tf = dim("tf");
     if (!(2 * s.tf < s.h)) {
@@ -55,7 +56,7 @@ void read_section(const MapField& m, SectionDef& s) {
     }
     if (!(s.tw <= s.b)) m.require("tw").fail_expected("tw <= b = " + fmt(s.b) + " m");
   } else if (shape == "general") {
-    m.allow_only({"shape", "A", "Iy", "Iz", "J", "Asy", "Asz", "depth"});
+    m.allow_only(keys::names("section.general"));
     s.shape = SectionShape::general;
     s.A = positive(m.require("A"), "A", "m^2");
     s.Iy = positive(m.require("Iy"), "Iy", "m^4");
@@ -67,8 +68,7 @@ void read_section(const MapField& m, SectionDef& s) {
       s.depth = plausible(*f, "depth", "m", kSectionSize);
     }
   } else {
-    const std::vector<std::string> shapes = {"rectangle",   "circle",    "tube",
-                                             "rect_hollow", "i_section", "general"};
+    const std::vector<std::string>& shapes = keys::types("section");
     shape_f.fail("'" + shape +
                  "'; expected one of: rectangle, circle, tube, rect_hollow, "
                  "i_section, general." +
@@ -83,7 +83,7 @@ void read_materials(const Field& f, CaseReader& r) {
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "material");
     const MapField m(e.value, "a material {E: Pa, nu: -, rho: kg/m^3, loss_factor: -}");
-    m.allow_only({"E", "nu", "rho", "loss_factor"});
+    m.allow_only(keys::names("material"));
     MaterialDef d;
     d.where = e.key_where;
     const Field ef = m.require("E");
@@ -120,7 +120,7 @@ void read_nodes(const Field& f, CaseReader& r) {
     if (e.value.is_map()) {
       // A name for the existing node nearest to a point (resolved by build_model).
       const MapField m(e.value, "{nearest: [x, y, z], max_distance: m}");
-      m.allow_only({"nearest", "max_distance"});
+      m.allow_only(keys::names("nearest_node"));
       NearestNodeDef d;
       d.where = e.key_where;
       d.point = vec3(m.require("nearest"), "the point [x, y, z]", "m");
@@ -183,7 +183,7 @@ void read_bodies(const Field& f, CaseReader& r) {
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "body");
     const MapField m(e.value, "a body {mass, cg, inertia, points, rotor}");
-    m.allow_only({"mass", "cg", "inertia", "points", "rotor"});
+    m.allow_only(keys::names("body"));
     BodyDef b;
     b.where = e.key_where;
     b.mass = positive(m.require("mass"), "mass", "kg");
@@ -201,7 +201,7 @@ void read_bodies(const Field& f, CaseReader& r) {
     }
     if (auto rf = m.find("rotor")) {
       const MapField rotor(*rf, "a rotor {polar_inertia: kg*m^2, axis: [x, y, z]}");
-      rotor.allow_only({"polar_inertia", "axis"});
+      rotor.allow_only(keys::names("rotor"));
       BodyDef::Rotor d;
       d.polar_inertia = positive(rotor.require("polar_inertia"), "polar_inertia", "kg*m^2");
       d.axis = direction(rotor.require("axis"), "the spin axis [x, y, z]").normalized();
@@ -213,7 +213,7 @@ void read_bodies(const Field& f, CaseReader& r) {
 
 RayleighDef read_rayleigh(const Field& f) {
   const MapField m(f, "Rayleigh damping {alpha: 1/s, beta: s} (C = alpha M + beta K)");
-  m.allow_only({"alpha", "beta"});
+  m.allow_only(keys::names("rayleigh"));
   RayleighDef d;
   if (auto af = m.find("alpha")) d.alpha = non_negative(*af, "alpha", "1/s");
   if (auto bf = m.find("beta")) {
@@ -224,7 +224,7 @@ RayleighDef read_rayleigh(const Field& f) {
 
 void read_damping(const Field& f, CaseReader& r) {
   const MapField m(f, "damping {rayleigh: {alpha: 1/s, beta: s}}", true);
-  m.allow_only({"rayleigh"});
+  m.allow_only(keys::names("damping"));
   if (auto rf = m.find("rayleigh")) r.c.rayleigh = read_rayleigh(*rf);
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -32,7 +33,7 @@ Vec6 six_values(const Field& f, const char* what, const char* units) {
 
 Mat3 read_frame(const Field& f) {
   const MapField m(f, "local axes {x: [..], z: [..]}");
-  m.allow_only({"x", "z"});
+  m.allow_only(keys::names("frame"));
   const Field xf = m.require("x"), zf = m.require("z");
   const Vec3 x = direction(xf, "the local x axis [x, y, z]").normalized();
   const Vec3 z = direction(zf, "the local z axis [x, y, z]").normalized();
@@ -54,7 +55,7 @@ Mat3 read_frame(const Field& f) {
 NodeSelectionDef read_selection(const Field& f) {
   const MapField m(f, "a node selection {box: {min, max, tolerance}} or "
                       "{plane: {point, normal, tolerance}}");
-  m.allow_only({"box", "plane"});
+  m.allow_only(keys::names("node_selection"));
   if (m.entries().size() != 1) {
     m.field().fail("expected exactly one of box: {min, max, tolerance} or "
                    "plane: {point, normal, tolerance}");
@@ -67,7 +68,7 @@ NodeSelectionDef read_selection(const Field& f) {
   };
   if (auto bf = m.find("box")) {
     const MapField b(*bf, "a box {min: [x, y, z], max: [x, y, z], tolerance: m}");
-    b.allow_only({"min", "max", "tolerance"});
+    b.allow_only(keys::names("box"));
     d.kind = NodeSelectionDef::Kind::box;
     d.min = vec3(b.require("min"), "the lower corner [x, y, z]", "m");
     const Field maxf = b.require("max");
@@ -80,7 +81,7 @@ NodeSelectionDef read_selection(const Field& f) {
   } else {
     const MapField p(*m.find("plane"),
                      "a plane {point: [x, y, z], normal: [x, y, z], tolerance: m}");
-    p.allow_only({"point", "normal", "tolerance"});
+    p.allow_only(keys::names("plane"));
     d.kind = NodeSelectionDef::Kind::plane;
     d.point = vec3(p.require("point"), "a point of the plane [x, y, z]", "m");
     d.normal = direction(p.require("normal"), "the plane normal [x, y, z]").normalized();
@@ -126,7 +127,7 @@ void read_members(const Field& f, CaseReader& r) {
   std::map<std::string, int> names;  // name → line
   for (const Field& item : f.items("a list of members [{from, to, section, material}, ...]")) {
     const MapField m(item, "a member {from, to, section, material, elements, up, name, rayleigh}");
-    m.allow_only({"from", "to", "section", "material", "elements", "up", "name", "rayleigh"});
+    m.allow_only(keys::names("member"));
     MemberDef d;
     d.where = item.where();
     if (auto nf = m.find("name")) {
@@ -197,7 +198,7 @@ void read_supports(const Field& f, CaseReader& r) {
   if (f.is_null()) return;
   for (const Field& item : f.items("a list of supports [{nodes: [..], fix: all}, ...]")) {
     const MapField m(item, "a support {nodes: [..], fix: all | [ux, uy, uz, rx, ry, rz]}");
-    m.allow_only({"nodes", "fix"});
+    m.allow_only(keys::names("support"));
     SupportDef d;
     d.where = item.where();
     const Field nf = m.require("nodes");
@@ -237,7 +238,7 @@ void read_point_masses(const Field& f, CaseReader& r) {
   if (f.is_null()) return;
   for (const Field& item : f.items("a list of point masses [{node, mass}, ...]")) {
     const MapField m(item, "a point mass {node, mass, inertia, offset}");
-    m.allow_only({"node", "mass", "inertia", "offset"});
+    m.allow_only(keys::names("point_mass"));
     PointMassDef d;
     d.where = item.where();
     r.names.resolve(m.require("node"), RefUse::point_mass, d.node);
@@ -252,7 +253,7 @@ void read_mounts(const Field& f, CaseReader& r) {
   if (f.is_null()) return;
   for (const Field& item : f.items("a list of mounts [{between: [a, b], k: [..]}, ...]")) {
     const MapField m(item, "a mount {between, k, c, loss_factor, frame, location}");
-    m.allow_only({"between", "k", "c", "loss_factor", "frame", "location"});
+    m.allow_only(keys::names("mount"));
     MountDef d;
     d.where = item.where();
     const Field bf = m.require("between");

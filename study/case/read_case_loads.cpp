@@ -2,21 +2,15 @@
 #include <algorithm>
 #include <utility>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
 
 namespace {
 
-const KeysByType& load_keys() {
-  static const KeysByType keys = {
-      {"force", {"type", "at", "force", "force_phase_deg", "moment", "moment_phase_deg"}},
-      {"unbalance", {"type", "at", "mass_eccentricity", "axis", "phase_deg"}},
-      {"spectrum", {"type", "at", "file"}},
-      {"pressure", {"type", "on", "pressure", "phase_deg"}},
-  };
-  return keys;
-}
+/// The keys of each load type (tables "load.<type>").
+const KeysByType& load_keys() { return keys::by_type("load"); }
 
 /// An amplitude vector and its optional phases (degrees); phases without amplitudes are an
 /// error.
@@ -59,7 +53,7 @@ LoadDef read_load(const Field& item, const CaseReader& r) {
   d.where = item.where();
   const Field type = m.require("type");
   const std::string t = text(type, "a load type");
-  const std::vector<std::string> types = {"force", "unbalance", "spectrum", "pressure"};
+  const std::vector<std::string>& types = keys::types("load");
   if (std::find(types.begin(), types.end(), t) == types.end()) {
     type.fail("'" + t + "'; expected one of: force, unbalance, spectrum, pressure." +
               did_you_mean(t, types));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -32,7 +33,7 @@ SensorDef read_channel(const Field& item, const CaseReader& r) {
   const MapField m(item,
                    "a channel {column: NAME, at: POINT, direction: x, quantity: acceleration, "
                    "scale: 1}");
-  m.allow_only({"column", "at", "direction", "quantity", "scale"});
+  m.allow_only(keys::names("channel"));
   SensorDef s;
   s.where = item.where();
   s.column = text(m.require("column"), "a CSV column name");
@@ -40,7 +41,7 @@ SensorDef read_channel(const Field& item, const CaseReader& r) {
   r.names.resolve(m.require("at"), RefUse::output, s.at);
   s.direction = static_cast<int>(choice(m.require("direction"), directions(), "a direction"));
   s.quantity = static_cast<OutputDef::Quantity>(choice(
-      m.require("quantity"), {"displacement", "velocity", "acceleration"}, "a response quantity"));
+      m.require("quantity"), keys::words("channel", "quantity"), "a response quantity"));
   if (auto sf = m.find("scale")) {
     s.scale = number(*sf, "");
     if (!(s.scale != 0)) sf->fail_expected("a non-zero factor from file units to SI");
@@ -86,7 +87,7 @@ void read_measurements(const Field& f, CaseReader& r) {
   for (const MapField::Entry& e : top.entries()) {
     check_name(top.key(e), e.key, "measurement");
     const MapField m(e.value, "a measurement {file, time_column | sample_rate, channels}");
-    m.allow_only({"file", "time_column", "sample_rate", "channels"});
+    m.allow_only(keys::names("measurement"));
     MeasurementDef d;
     d.where = e.value.where();
     const Field ff = m.require("file");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -331,7 +332,7 @@ OptimiseAnalysisDef::BarSizing read_size_bars(const Field& bf, const CaseReader&
 OptimiseAnalysisDef::PlacementRule read_placement_rule(const Field& rf,
                                                        const OptimiseAnalysisDef& d) {
   const auto rule = static_cast<OptimiseAnalysisDef::PlacementRule>(
-      choice(rf, {"rank", "enumerate", "objective"}, "a placement rule"));
+      choice(rf, keys::words("analysis.optimise", "placement_rule"), "a placement rule"));
   std::size_t combinations = 1;
   for (const auto& p : d.placement) combinations *= p.candidates.size();
   constexpr std::size_t kMaxCombinations = 64;
@@ -372,12 +373,12 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   read_outputs(m.require("outputs"), read_output, d);
   if (auto obf = m.find("objective")) {
     d.objective = static_cast<OptimiseAnalysisDef::Objective>(
-        choice(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
+        choice(*obf, keys::words("analysis.optimise", "objective"), "an objective (rms, peak or h2)"));
   }
   const bool lumped = read_variables(m.require("variables"), c, d);
   if (auto mf = m.find("method")) {
     d.method = static_cast<OptimiseAnalysisDef::Method>(
-        choice(*mf, {"ipopt", "nelder_mead", "both"}, "an optimisation method"));
+        choice(*mf, keys::words("analysis.optimise", "method"), "an optimisation method"));
   }
   if (auto cf = m.find("constraints")) {
     read_constraints(*cf, d, c);

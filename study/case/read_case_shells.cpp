@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -171,9 +172,7 @@ void read_points(const Field& f, mesh::PlatformParams& p) {
 }
 
 void read_platform(const std::string& name, const MapField& m, CaseReader& r, PlatformDef& d) {
-  m.allow_only({"length", "width", "origin", "shell", "element_size", "divisions", "node_plane",
-                "edge_beams", "stiffeners", "cross_beams", "braces", "root", "points",
-                "triangles"});
+  m.allow_only(keys::names("platform"));
   mesh::PlatformParams& p = d.params;
   p.where = d.where;
   p.key = "platforms." + name;
@@ -221,7 +220,7 @@ MeshGroupCheck group_check(const std::string& mesh, bool members, std::size_t in
 }
 
 void read_mesh(const std::string& name, const MapField& m, CaseReader& r, MeshDef& d) {
-  m.allow_only({"file", "shells", "members"});
+  m.allow_only(keys::names("mesh"));
   const Field ff = m.require("file");
   const std::string given = text(ff, "a .msh file path");
   const std::filesystem::path path = std::filesystem::path(given).is_absolute()
@@ -301,7 +300,7 @@ void read_shell_sections(const Field& f, CaseReader& r) {
   for (const auto& e : all.entries()) {
     check_name(all.key(e), e.key, "shell section");
     const MapField m(e.value, "a shell section {thickness: m, material, offset: m, rayleigh}");
-    m.allow_only({"thickness", "material", "offset", "rayleigh"});
+    m.allow_only(keys::names("shell_section"));
     ShellSectionDef s;
     s.where = e.key_where;
     const Field tf = m.require("thickness");

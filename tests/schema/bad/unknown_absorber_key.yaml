@@ -1,0 +1,16 @@
+# Bad key (tests/schema/): masss in a lumped absorber
+materials:
+  steel: {E: 210e9, nu: 0.3, rho: 7850}
+sections:
+  flat: {shape: rectangle, b: 0.010, h: 0.020}
+nodes:
+  root: [0, 0, 0]
+  tip: [1.0, 0, 0]
+members:
+  - {from: root, to: tip, section: flat, material: steel, elements: 20}
+supports:
+  - {nodes: [root], fix: all}
+absorbers:
+  tmd: {type: lumped, at: tip, masss: 1, directions: [z], k: [1.0e4]}
+analyses:
+  - {type: modal, modes: 8}
