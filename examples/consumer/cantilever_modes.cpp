@@ -50,7 +50,8 @@ int main() {
     if (uy > 10 * uz) weak.push_back(res.frequencies_hz(m));
   }
   const double beta[] = {1.8751040687, 4.6940911330, 7.8547574382};
-  const double scale = std::sqrt(steel.E * s.Iz / (steel.rho * s.A)) / (2 * std::numbers::pi * L * L);
+  const double scale =
+      std::sqrt(steel.E * s.Iz / (steel.rho * s.A)) / (2 * std::numbers::pi * L * L);
   if (weak.size() < 3) {
     std::fprintf(stderr, "found %zu weak-plane bending modes, expected 3\n", weak.size());
     return 1;

@@ -3,9 +3,10 @@
 /// docs/case-format.md.
 ///
 /// Fallbacks: a key whose value form is `any` is described (name, unit, description) but its
-/// value is checked by the reader only; the deeper mappings of the platforms, meshes and of
-/// the optimise / sensitivity / update / campbell analyses keep their key lists in their
-/// read_* functions for now (the schema leaves their content open).
+/// value is checked by the reader only (the scalar keys of identify / evaluate / simulate);
+/// the mappings inside platforms and meshes (edge_beams, stiffeners, cross_beams, braces,
+/// root, mesh shells and members) keep their key lists in read_case_shells.cpp for now, and
+/// the schema leaves their content open.
 #include "study/case/case_keys.h"
 
 #include <map>
@@ -22,6 +23,8 @@ const std::vector<std::string_view> kDirections = {"x", "y", "z", "rx", "ry", "r
 Key type(std::string_view t) { return {"type", "word", "", "analysis type", req, {t}}; }
 const Key kName{"name", "text", "", "analysis name (default: its type)"};
 
+// The tables are data, laid out one key per line by hand.
+// clang-format off
 std::vector<Table> top_level() {
   return {
       {"case", "A tmdfe case file (docs/case-format.md), format version 1.",
@@ -344,8 +347,8 @@ std::vector<Table> measurement_analyses() {
        {type("simulate"), kName,
         {"measurement", "any", "", "the measurement to write"},
         {"duration", "any", "s", "record length"},
-        {"tones", "any", "", "tonal loads [{loads, frequency_hz}]"},
-        {"random", "any", "", "random forces [{at, band_hz, psd}]"},
+        {"tones", "[{tone}]", "", "tonal loads"},
+        {"random", "[{random_force}]", "", "random forces"},
         {"noise", "any", "", "sensor noise"},
         {"seed", "any", "", "random seed"}},
        "type"},
@@ -356,25 +359,26 @@ std::vector<Table> design_analyses() {
   return {
       {"analysis.optimise", "Absorber design by optimisation.",
        {type("optimise"), kName,
-        {"loads", "any", "", "load sets"},
-        {"frequency_hz", "any", "Hz", "{tones: [..]} or {from, to, points}"},
+        {"loads", "[text] | text", "", "load sets"},
+        {"frequency_hz", "{design_frequencies}", "Hz", "tones, or a band"},
         {"outputs", "[{weighted_output}]", "", "outputs of the objective"},
         {"objective", "word", "", "objective", opt, {"rms", "peak", "h2"}},
-        {"variables", "any", "", "design variables [{absorber, parameter, lower, upper}]"},
+        {"variables", "[{design_variable}]", "", "design variables"},
         {"method", "word", "", "optimiser", opt, {"ipopt", "nelder_mead", "both"}},
-        {"constraints", "any", "", "design constraints"},
+        {"constraints", "{constraints}", "", "design constraints"},
         {"max_iterations", "integer", "", "iteration limit"},
-        {"size_bars", "any", "", "bar sizing {section, material, tip_mass}"},
-        {"reduction", "any", "", "Craig-Bampton reduction"},
-        {"placement", "any", "", "candidate mounting points per bar"},
+        {"size_bars", "{bar_sizing}", "", "bars sized for the designed lumped absorbers"},
+        {"reduction", "{reduction}", "", "Craig-Bampton reduction"},
+        {"placement", "name->[text]", "", "candidate mounting POINTs per bar"},
         {"placement_rule", "word", "", "placement search", opt,
          {"rank", "enumerate", "objective"}},
         {"compare_rigid", "boolean", "", "compare with a rigid frame"},
-        {"speed_hz", "any", "Hz", "machine speed range"},
-        {"no_amplification", "any", "", "never amplify the untreated response"},
-        {"scenarios", "any", "", "mount-stiffness scenarios"},
-        {"starts", "any", "", "multi-start settings"},
-        {"refine_rounds", "any", "", "refinement rounds"}},
+        {"speed_hz", "{speed_band}", "Hz", "machine speed range"},
+        {"no_amplification", "boolean | word", "",
+         "never amplify the untreated response (true, or per_output)", opt, {"per_output"}},
+        {"scenarios", "{scenarios}", "", "mount-stiffness scenarios"},
+        {"starts", "{starts}", "", "multi-start settings"},
+        {"refine_rounds", "integer", "", "refinement rounds (0 to 10)"}},
        "type"},
   };
 }
@@ -384,21 +388,21 @@ std::vector<Table> model_analyses() {
       {"analysis.sensitivity", "Sensitivities of the modes to parameters.",
        {type("sensitivity"), kName,
         {"modes", "integer", "", "number of modes"},
-        {"parameters", "any", "", "parameters [{region | section | ...: NAME, property}]"},
+        {"parameters", "[{parameter}]", "", "parameters"},
         {"cluster_tolerance", "number", "", "relative gap of repeated eigenvalues"}},
        "type"},
       {"analysis.update", "Model updating to measured frequencies.",
        {type("update"), kName,
         {"modes", "integer", "", "number of modes"},
-        {"parameters", "any", "", "parameters with bounds"},
-        {"targets", "any", "", "measured frequencies"},
+        {"parameters", "[{bounded_parameter}]", "", "parameters with bounds"},
+        {"targets", "[{target}]", "", "measured frequencies"},
         {"tolerance_percent", "number", "%", "accepted frequency error"},
         {"max_iterations", "integer", "", "iteration limit"},
         {"min_mac", "number", "", "smallest accepted MAC"}},
        "type"},
       {"analysis.campbell", "Campbell diagram over a rotor's speed.",
        {type("campbell"), kName,
-        {"speed_hz", "any", "Hz", "speed range {from, to, points}"},
+        {"speed_hz", "{speed_range}", "Hz", "speed range"},
         {"speeds_hz", "[number]", "Hz", "speeds"},
         {"modes", "integer", "", "number of modes"},
         {"band_hz", "[number]", "Hz", "band [f1, f2]"},
@@ -427,6 +431,95 @@ std::vector<Table> model_analyses() {
   };
 }
 
+std::vector<Table> design_parts() {
+  return {
+      {"design_frequencies", "Design frequencies: tones, or a band {from, to, points}.",
+       {{"tones", "[number]", "Hz", "frequencies"},
+        {"from", "number", "Hz", "lowest frequency"},
+        {"to", "number", "Hz", "highest frequency"},
+        {"points", "integer", "", "number of points (default 50)"}}},
+      {"design_variable", "A design variable.",
+       {{"absorber", "text", "", "an absorber name", req},
+        {"parameter", "text", "", "k_x, c_x, ... (lumped) or length, b, d, ... (bar)", req},
+        {"lower", "number", "", "lower bound", req},
+        {"upper", "number", "", "upper bound", req}}},
+      {"constraints", "Design constraints.",
+       {{"space", "name->number", "m", "available length per bar absorber"},
+        {"min_section", "number", "m", "smallest section dimension"},
+        {"allowable_stress", "number", "Pa", "allowable bending stress"},
+        {"safety_factor", "number", "", "on the allowable stress (>= 1)"},
+        {"tip_clearance", "number", "m", "largest tip amplitude"},
+        {"mass_budget", "number", "kg", "largest total absorber mass"}}},
+      {"speed_band",
+       "A speed range {nominal, range_percent, points} or {from, to, nominal, points}.",
+       {{"nominal", "number", "Hz", "nominal speed"},
+        {"range_percent", "number", "%", "half-width around nominal"},
+        {"from", "number", "Hz", "lowest speed"},
+        {"to", "number", "Hz", "highest speed"},
+        {"points", "integer", "", "number of speeds (default 9)"}}},
+      {"starts", "Multi-start settings.",
+       {{"case", "boolean", "", "start from the case's values"},
+        {"tuned", "boolean", "", "start from the classical tuning"},
+        {"space_filling", "integer", "", "space-filling starts (0 to 64)"},
+        {"seed", "integer", "", "random seed"}}},
+      {"scenarios", "Mount-stiffness scenarios (worst case).",
+       {{"mount_stiffness_percent", "number", "%", "spread of the mount rates", req}}},
+      {"reduction", "A Craig-Bampton reduction of the frame.",
+       {{"method", "word", "", "reduction method", req, {"craig_bampton"}},
+        {"cutoff_hz", "number", "Hz", "fixed-interface modes up to (or modes)"},
+        {"modes", "integer", "", "number of fixed-interface modes (or cutoff_hz)"},
+        {"band_hz", "[number]", "Hz", "band of the full-model check"}}},
+      {"bar_sizing", "Bars sized for designed lumped absorbers.",
+       {{"section", "{bar_sizing_section}", "", "bar section", req},
+        {"material", "text", "", "a material name", req},
+        {"tip_mass", "number", "kg", "tip mass", req}}},
+      {"bar_sizing_section", "A rectangular bar section.",
+       {{"b", "number", "m", "width", req}, {"d", "number", "m", "depth", req}}},
+  };
+}
+
+std::vector<Table> analysis_parts() {
+  return {
+      {"tone", "A tonal load of a simulated record.",
+       {{"loads", "[text]", "", "load sets", req},
+        {"frequency_hz", "number", "Hz", "tone frequency", req}}},
+      {"random_force", "A random force of a simulated record.",
+       {{"at", "text", "", "POINT", req},
+        {"band_hz", "[number]", "Hz", "band [f1, f2]", req},
+        {"psd", "vec3", "N^2/Hz", "force PSDs [Sx, Sy, Sz]", req}}},
+      {"parameter", "A model parameter: one target key and its property.",
+       {{"region", "text", "", "a platform, mesh or member group"},
+        {"section", "text", "", "a section name"},
+        {"mounts", "text | [text]", "", "mounts"},
+        {"body", "text", "", "a body name"},
+        {"absorber", "text", "", "an absorber name"},
+        {"property", "text", "", "E, rho, thickness, h, k_z, mass, Izz, length, ...", req}}},
+      {"bounded_parameter", "A model parameter with bounds.",
+       {{"region", "text", "", "a platform, mesh or member group"},
+        {"section", "text", "", "a section name"},
+        {"mounts", "text | [text]", "", "mounts"},
+        {"body", "text", "", "a body name"},
+        {"absorber", "text", "", "an absorber name"},
+        {"property", "text", "", "E, rho, thickness, h, k_z, mass, Izz, length, ...", req},
+        {"lower", "number", "", "lower bound"},
+        {"upper", "number", "", "upper bound"}}},
+      {"target", "A measured frequency, paired by direction or by shape.",
+       {{"frequency_hz", "number", "Hz", "measured frequency", req},
+        {"direction", "word", "", "dominant direction", opt, {"x", "y", "z"}},
+        {"order", "integer", "", "order among the modes of that direction"},
+        {"weight", "number", "", "weight (default 1)"},
+        {"shape", "[{measured_value}]", "", "measured shape"}}},
+      {"measured_value", "One measured shape value.",
+       {{"at", "text", "", "POINT", req},
+        {"direction", "word", "", "direction", req, {"x", "y", "z"}},
+        {"value", "number", "", "shape value", req}}},
+      {"speed_range", "A speed range.",
+       {{"from", "number", "Hz", "lowest speed", req},
+        {"to", "number", "Hz", "highest speed", req},
+        {"points", "integer", "", "number of speeds"}}},
+  };
+}
+
 std::vector<Table> shells_and_meshes() {
   return {
       {"platform", "A generated cantilevered platform (deck, beams, braces).",
@@ -451,6 +544,8 @@ std::vector<Table> shells_and_meshes() {
   };
 }
 
+// clang-format on
+
 /// Built once; tables are looked up by id.
 struct Registry {
   std::vector<Table> all;
@@ -462,9 +557,10 @@ struct Registry {
   Registry() {
     // Table order: the typed tables of one kind in the order of their type's index (the
     // analyses: AnalysisType order).
-    for (auto part : {top_level, definitions, bodies_and_damping, links, absorbers,
-                      loads_and_measurements, response_analyses, measurement_analyses,
-                      design_analyses, model_analyses, shells_and_meshes}) {
+    for (auto part :
+         {top_level, definitions, bodies_and_damping, links, absorbers, loads_and_measurements,
+          response_analyses, measurement_analyses, design_analyses, model_analyses, design_parts,
+          analysis_parts, shells_and_meshes}) {
       for (Table& t : part()) all.push_back(std::move(t));
     }
     for (std::size_t i = 0; i < all.size(); ++i) {

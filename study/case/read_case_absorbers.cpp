@@ -17,7 +17,8 @@ std::vector<int> read_directions(const Field& f) {
   if (items.empty()) f.fail("an empty list; expected " + rule);
   std::vector<int> out;
   for (const Field& item : items) {
-    const int d = static_cast<int>(choice(item, keys::words("absorber.lumped", "directions"), "a direction x, y or z"));
+    const int d = static_cast<int>(
+        choice(item, keys::words("absorber.lumped", "directions"), "a direction x, y or z"));
     if (std::find(out.begin(), out.end(), d) != out.end()) {
       item.fail("'" + text(item, "") + "' is listed twice; expected each direction once");
     }
@@ -53,9 +54,8 @@ void read_lumped(const MapField& m, AbsorberDef& d) {
     d.c.assign(d.directions.size(), 0.0);
   }
   if (auto ff = m.find("form")) {
-    d.form = static_cast<AbsorberDef::Form>(
-        choice(*ff, keys::words("absorber.lumped", "form"),
-               "an absorber form (shared or per_direction)"));
+    d.form = static_cast<AbsorberDef::Form>(choice(*ff, keys::words("absorber.lumped", "form"),
+                                                   "an absorber form (shared or per_direction)"));
   }
 }
 
@@ -91,7 +91,8 @@ void read_tip(const Field& f, AbsorberDef& d) {
     d.tip_length = positive(c.require("length"), "length", "m");
     if (auto rf = c.find("density")) d.tip_density = positive(*rf, "density", "kg/m^3");
     if (auto af = m.find("axis")) {
-      d.tip_across = choice(*af, keys::words("tip", "axis"), "a cylinder axis (along or across)") == 1;
+      d.tip_across =
+          choice(*af, keys::words("tip", "axis"), "a cylinder axis (along or across)") == 1;
     }
     return;
   }

@@ -199,7 +199,8 @@ void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& 
 
   using Method = HarmonicAnalysisDef::Method;
   if (auto mf = m.find("method")) {
-    d.method = static_cast<Method>(choice(*mf, keys::words("analysis.harmonic", "method"), "a solution method"));
+    d.method = static_cast<Method>(
+        choice(*mf, keys::words("analysis.harmonic", "method"), "a solution method"));
   }
   if (auto nf = m.find("modes")) {
     // The direct method uses modes only to place frequency_hz.resonance_points.

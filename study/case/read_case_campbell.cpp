@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/format.h"
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -14,7 +15,7 @@ namespace {
 /// `speed_hz: {from, to, points}`: `points` speeds evenly spaced over [from, to].
 std::vector<double> read_speed_range(const Field& f) {
   const MapField m(f, "a speed range {from: Hz, to: Hz, points}");
-  m.allow_only({"from", "to", "points"});
+  m.allow_only(keys::names("speed_range"));
   const Field from = m.require("from"), to = m.require("to");
   const double f0 = non_negative(from, "from", "Hz");
   const double f1 = number(to, "Hz");

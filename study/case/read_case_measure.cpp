@@ -40,8 +40,8 @@ SensorDef read_channel(const Field& item, const CaseReader& r) {
   if (s.column.empty()) m.require("column").fail_expected("a non-empty CSV column name");
   r.names.resolve(m.require("at"), RefUse::output, s.at);
   s.direction = static_cast<int>(choice(m.require("direction"), directions(), "a direction"));
-  s.quantity = static_cast<OutputDef::Quantity>(choice(
-      m.require("quantity"), keys::words("channel", "quantity"), "a response quantity"));
+  s.quantity = static_cast<OutputDef::Quantity>(
+      choice(m.require("quantity"), keys::words("channel", "quantity"), "a response quantity"));
   if (auto sf = m.find("scale")) {
     s.scale = number(*sf, "");
     if (!(s.scale != 0)) sf->fail_expected("a non-zero factor from file units to SI");
@@ -226,7 +226,7 @@ void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& 
   if (auto tf = m.find("tones")) {
     for (const Field& item : tf->items("a list of tones [{loads: [SET], frequency_hz: 47}]")) {
       const MapField t(item, "a tone {loads: [SET, ...], frequency_hz}");
-      t.allow_only({"loads", "frequency_hz"});
+      t.allow_only(keys::names("tone"));
       SimulateAnalysisDef::ToneDef tone;
       for (const Field& s : t.require("loads").items("a list of load set names")) {
         tone.loads.push_back(reference(s, r.load_set_names, "load set"));
@@ -243,7 +243,7 @@ void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& 
   if (auto rf = m.find("random")) {
     for (const Field& item : rf->items("a list [{at: POINT, band_hz: [f1, f2], psd: [x, y, z]}]")) {
       const MapField t(item, "a random force {at: POINT, band_hz: [f1, f2], psd: [Sx, Sy, Sz]}");
-      t.allow_only({"at", "band_hz", "psd"});
+      t.allow_only(keys::names("random_force"));
       SimulateAnalysisDef::RandomDef rd;
       r.names.resolve(t.require("at"), RefUse::load, rd.at);
       const auto b = band(t.require("band_hz"));

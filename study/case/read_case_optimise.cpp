@@ -18,7 +18,7 @@ const std::vector<std::string>& bar_parameters() {
 
 std::vector<double> read_frequencies(const Field& f) {
   const MapField m(f, "frequencies {tones: [Hz, ...]} or {from: Hz, to: Hz, points}");
-  m.allow_only({"tones", "from", "to", "points"});
+  m.allow_only(keys::names("design_frequencies"));
   std::vector<double> out;
   if (auto tf = m.find("tones")) {
     if (m.find("from") || m.find("to") || m.find("points")) {
@@ -43,7 +43,7 @@ std::vector<double> read_frequencies(const Field& f) {
 
 DesignVariableDef read_variable(const Field& item, const Case& c) {
   const MapField m(item, "a design variable {absorber, parameter, lower, upper}");
-  m.allow_only({"absorber", "parameter", "lower", "upper"});
+  m.allow_only(keys::names("design_variable"));
   DesignVariableDef v;
   v.where = item.where();
   std::vector<std::string> names;
@@ -90,8 +90,7 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
   const MapField m(f,
                    "constraints {space, min_section, allowable_stress, safety_factor, "
                    "tip_clearance, mass_budget}");
-  m.allow_only({"space", "min_section", "allowable_stress", "safety_factor", "tip_clearance",
-                "mass_budget"});
+  m.allow_only(keys::names("constraints"));
   if (auto sf = m.find("space")) {
     const MapField s(*sf, "a mapping of bar absorber names to available lengths (m)");
     for (const auto& e : s.entries()) {
@@ -126,7 +125,7 @@ void read_constraints(const Field& f, OptimiseAnalysisDef& d, const Case& c) {
 OptimiseAnalysisDef::SpeedRange read_speed(const Field& f) {
   const MapField m(f, "a speed range {nominal: Hz, range_percent: %, points} or {from: Hz, to: "
                       "Hz, nominal, points}");
-  m.allow_only({"nominal", "range_percent", "from", "to", "points"});
+  m.allow_only(keys::names("speed_band"));
   OptimiseAnalysisDef::SpeedRange s;
   const auto nf = m.find("nominal"), rf = m.find("range_percent");
   const auto ff = m.find("from"), tf = m.find("to");
@@ -158,7 +157,7 @@ OptimiseAnalysisDef::SpeedRange read_speed(const Field& f) {
 
 OptimiseAnalysisDef::Starts read_starts(const Field& f) {
   const MapField m(f, "starts {case: bool, tuned: bool, space_filling: N, seed: N}");
-  m.allow_only({"case", "tuned", "space_filling", "seed"});
+  m.allow_only(keys::names("starts"));
   OptimiseAnalysisDef::Starts s;
   if (auto cf = m.find("case")) s.case_values = boolean(*cf);
   if (auto tf = m.find("tuned")) s.tuned = boolean(*tf);
@@ -178,7 +177,7 @@ OptimiseAnalysisDef::Starts read_starts(const Field& f) {
 
 double read_scenarios(const Field& f) {
   const MapField m(f, "scenarios {mount_stiffness_percent: %}");
-  m.allow_only({"mount_stiffness_percent"});
+  m.allow_only(keys::names("scenarios"));
   const Field pf = m.require("mount_stiffness_percent");
   const double pct = positive(pf, "mount_stiffness_percent", "%");
   if (!(pct < 90)) pf.fail_expected("a spread below 90 %");
@@ -187,11 +186,11 @@ double read_scenarios(const Field& f) {
 
 OptimiseAnalysisDef::Reduction read_reduction(const Field& f) {
   const MapField m(f, "a reduction {method: craig_bampton, cutoff_hz: Hz | modes: N, band_hz}");
-  m.allow_only({"method", "cutoff_hz", "modes", "band_hz"});
+  m.allow_only(keys::names("reduction"));
   OptimiseAnalysisDef::Reduction red;
   red.where = f.where();
   red.key_path = f.path();
-  choice(m.require("method"), {"craig_bampton"}, "a reduction method");
+  choice(m.require("method"), keys::words("reduction", "method"), "a reduction method");
   const auto cf = m.find("cutoff_hz");
   const auto nf = m.find("modes");
   if (cf && nf) nf->fail("given together with cutoff_hz; expected cutoff_hz or modes, not both");
@@ -317,10 +316,10 @@ bool read_variables(const Field& vf, const Case& c, OptimiseAnalysisDef& d) {
 
 OptimiseAnalysisDef::BarSizing read_size_bars(const Field& bf, const CaseReader& r) {
   const MapField s(bf, "a bar sizing {section: {b, d}, material, tip_mass}");
-  s.allow_only({"section", "material", "tip_mass"});
+  s.allow_only(keys::names("bar_sizing"));
   OptimiseAnalysisDef::BarSizing z;
   const MapField sec(s.require("section"), "a bar section {b: m, d: m}");
-  sec.allow_only({"b", "d"});
+  sec.allow_only(keys::names("bar_sizing_section"));
   z.b = positive(sec.require("b"), "b", "m");
   z.d = positive(sec.require("d"), "d", "m");
   z.material = reference(s.require("material"), r.material_names, "material");
@@ -372,8 +371,8 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
   }
   read_outputs(m.require("outputs"), read_output, d);
   if (auto obf = m.find("objective")) {
-    d.objective = static_cast<OptimiseAnalysisDef::Objective>(
-        choice(*obf, keys::words("analysis.optimise", "objective"), "an objective (rms, peak or h2)"));
+    d.objective = static_cast<OptimiseAnalysisDef::Objective>(choice(
+        *obf, keys::words("analysis.optimise", "objective"), "an objective (rms, peak or h2)"));
   }
   const bool lumped = read_variables(m.require("variables"), c, d);
   if (auto mf = m.find("method")) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -188,9 +189,9 @@ ParameterDef read_parameter(const Field& item, const CaseReader& r, ParameterBou
                    "a parameter {region | section | mounts | body | absorber: NAME, property: "
                    "P, lower, upper}");
   if (bounds == ParameterBounds::forbidden) {
-    m.allow_only({"region", "section", "mounts", "body", "absorber", "property"});
+    m.allow_only(keys::names("parameter"));
   } else {
-    m.allow_only({"region", "section", "mounts", "body", "absorber", "property", "lower", "upper"});
+    m.allow_only(keys::names("bounded_parameter"));
   }
   ParameterDef d;
   d.where = item.where();

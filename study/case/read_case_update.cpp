@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "study/case/case_keys.h"
 #include "study/case/read_case_parts.h"
 
 namespace tmdfe::study::detail {
@@ -14,7 +15,7 @@ UpdateAnalysisDef::Target read_target(const Field& item, const CaseReader& r) {
   const MapField m(item,
                    "a target {frequency_hz, direction: x | y | z, order, weight} or "
                    "{frequency_hz, shape: [{at, direction, value}, ...], weight}");
-  m.allow_only({"frequency_hz", "direction", "order", "weight", "shape"});
+  m.allow_only(keys::names("target"));
   UpdateAnalysisDef::Target t;
   t.where = item.where();
   t.frequency_hz = positive(m.require("frequency_hz"), "frequency_hz", "Hz");
@@ -39,11 +40,12 @@ UpdateAnalysisDef::Target read_target(const Field& item, const CaseReader& r) {
     bool nonzero = false;
     for (const Field& p : points) {
       const MapField pm(p, "a measured value {at: POINT, direction: x | y | z, value}");
-      pm.allow_only({"at", "direction", "value"});
+      pm.allow_only(keys::names("measured_value"));
       PointRef at;
       r.names.resolve(pm.require("at"), RefUse::output, at);
       const Field dirf = pm.require("direction");
-      const int dir = static_cast<int>(choice(dirf, {"x", "y", "z"}, "a measured direction"));
+      const int dir = static_cast<int>(
+          choice(dirf, keys::words("measured_value", "direction"), "a measured direction"));
       if (!seen.insert({at.name, dir}).second) {
         dirf.fail("'" + at.name + "' " + "xyz"[dir] +
                   " is listed twice in this shape; expected each point and direction once");
@@ -61,7 +63,7 @@ UpdateAnalysisDef::Target read_target(const Field& item, const CaseReader& r) {
         "a target without direction or shape; expected direction: x | y | z (the order-th mode "
         "whose largest effective mass is along it) or shape: [{at, direction, value}, ...]");
   }
-  t.direction = static_cast<int>(choice(*df, {"x", "y", "z"}, "a direction"));
+  t.direction = static_cast<int>(choice(*df, keys::words("target", "direction"), "a direction"));
   if (of) {
     t.order = integer(*of);
     if (t.order < 1) of->fail_expected("an integer >= 1 (1 = the lowest such mode)");
