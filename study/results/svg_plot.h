@@ -53,7 +53,7 @@ struct LinePlot {
   Axis x{}, y{};
   std::vector<Curve> curves{};
   std::vector<Band> bands{};
-  int width = 760, height = 360;
+  int width = 960, height = 380;
 };
 
 struct BarGroup {
@@ -69,7 +69,7 @@ struct BarChart {
   std::vector<BarGroup> groups{};
   Axis y{};  ///< linear only
   std::string x_label{};
-  int width = 760, height = 320;
+  int width = 960, height = 340;
 };
 
 /// The SVG element (with xmlns, so the same text is a standalone file after an XML prolog).

@@ -17,6 +17,7 @@
 #include "study/results/result_json.h"
 #include "study/results/write_measure.h"
 #include "study/results/write_optimise.h"
+#include "study/results/write_report.h"
 #include "study/results/write_sensitivity.h"
 #include "study/results/write_update.h"
 
@@ -428,6 +429,7 @@ std::vector<std::string> write_all(const Case& c, const BuiltModel& m, const Sys
   detail::write_campbell_results(r.campbell, out, j, list, names);
   j["analyses"] = list;
   detail::check_finite(j);
+  detail::write_report(c, m, s, r, out, names);
   const json timings = detail::split_timings(j);
   write_json(out.path("results.json"), j);
   write_json(out.path("timings.json"), timings);

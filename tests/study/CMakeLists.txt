@@ -16,3 +16,15 @@ tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cp
   LIBS tmdfe::study)
 tmdfe_add_test(study_loop_tests study_loop_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_validation_tests validation_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
+tmdfe_add_test(study_report_tests svg_plot_test.cpp LIBS tmdfe::study)
+# report.html in headless Chromium (report_browser_test.py: DOM curve/point counts against
+# results.json, no console message, standalone SVG files, byte-identical reruns, a screenshot
+# report_<case>.png kept here). Skipped (exit 77) only when no chromium is installed.
+find_program(TMDFE_PYTHON3 python3 HINTS /usr/bin)
+foreach(report_case tests/cases/report_small.yaml cases/rotor_campbell.yaml)
+  get_filename_component(stem ${report_case} NAME_WE)
+  add_test(NAME study_report_browser_${stem}
+    COMMAND ${TMDFE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+            $<TARGET_FILE:tmdfe> ${PROJECT_SOURCE_DIR}/${report_case} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(study_report_browser_${stem} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
