@@ -108,7 +108,11 @@ void ReportPage::plot(const svg::BarChart& b, const std::string& caption) {
 }
 
 void ReportPage::warning(const std::string& analysis, const std::string& text) {
-  warnings_.push_back(analysis.empty() ? text : analysis + ": " + text);
+  // The analyses' lines often start "NAME: warning: " already (as tmdfe run prints them).
+  std::string t = text;
+  for (const std::string& prefix : {analysis + ": ", std::string("warning: ")})
+    if (!prefix.empty() && t.rfind(prefix, 0) == 0) t.erase(0, prefix.size());
+  warnings_.push_back(analysis.empty() ? t : analysis + ": " + t);
 }
 
 std::string ReportPage::html(const std::string& title, const std::string& subtitle) const {

@@ -16,7 +16,7 @@ tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cp
   LIBS tmdfe::study)
 tmdfe_add_test(study_loop_tests study_loop_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_validation_tests validation_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
-tmdfe_add_test(study_report_tests svg_plot_test.cpp LIBS tmdfe::study)
+tmdfe_add_test(study_report_tests svg_plot_test.cpp report_page_test.cpp LIBS tmdfe::study)
 # report.html in headless Chromium (report_browser_test.py: DOM curve/point counts against
 # results.json, no console message, standalone SVG files, byte-identical reruns, a screenshot
 # report_<case>.png kept here). Skipped (exit 77) only when no chromium is installed.
