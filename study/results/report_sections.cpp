@@ -263,22 +263,41 @@ void report_measure(const RunResults& r, ReportPage& page) {
   }
   for (const EvaluateRun& e : r.evaluations) {
     page.section(e.name, "Before / after: " + e.name, "evaluate");
-    svg::LinePlot p{.name = e.name + "_spectra", .title = "Band-passed spectra, before and after",
-                    .x = {.label = "frequency (Hz)"}, .y = {.label = "amplitude (SI)", .scale = svg::Scale::log}};
-    p.bands.push_back({e.f_low_hz, e.f_high_hz, "band-pass"});
+    // One plot per measured point (its directions before and after), over the pass band and
+    // a little beyond, down to 1e-5 of the largest amplitude: the rest is noise.
+    std::vector<std::string> points;
     std::vector<std::vector<std::string>> rows;
     for (std::size_t c = 0; c < e.labels.size(); ++c) {
       const Index k = static_cast<Index>(c);
-      curve_spectrum(p, e.spectrum_before.frequency, e.spectrum_before.values, k, e.labels[c] + " before",
-                     static_cast<int>(c), true);
-      curve_spectrum(p, e.spectrum_after.frequency, e.spectrum_after.values, k, e.labels[c] + " after",
-                     static_cast<int>(c), false);
-      rows.push_back({e.labels[c], e.units[c], num(e.rms_before(k)), num(e.rms_after(k)),
+      const std::string& l = e.labels[c];
+      const std::string point = l.substr(0, l.rfind('.', l.rfind('.') - 1));
+      if (std::ranges::find(points, point) == points.end()) points.push_back(point);
+      rows.push_back({l, e.units[c], num(e.rms_before(k)), num(e.rms_after(k)),
                       pct(e.rms_reduction_percent(k)), num(e.tone_before(k)), num(e.tone_after(k)),
                       pct(e.tone_reduction_percent(k))});
     }
-    page.plot(p, "Welch amplitude spectra of " + e.before + " (dashed) and " + e.after +
-                     " (solid) after the band-pass " + num(e.f_low_hz) + "–" + num(e.f_high_hz) + " Hz.");
+    const double top = std::max(e.spectrum_before.values.maxCoeff(), e.spectrum_after.values.maxCoeff());
+    for (const std::string& point : points) {
+      svg::LinePlot p{.name = e.name + "_spectra_" + point, .title = "Band-passed spectra at " + point,
+                      .x = {.label = "frequency (Hz)", .scale = svg::Scale::linear, .min = 0,
+                            .max = std::min(e.spectrum_before.frequency.maxCoeff(), 2.5 * e.f_high_hz)},
+                      .y = {.label = "amplitude (SI)", .scale = svg::Scale::log, .min = 1e-5 * top}};
+      p.height = 300;
+      p.bands.push_back({e.f_low_hz, e.f_high_hz, "pass band"});
+      int colour = -1;
+      for (std::size_t c = 0; c < e.labels.size(); ++c) {
+        if (e.labels[c].rfind(point + ".", 0) != 0) continue;
+        const std::string label = e.labels[c].substr(point.size() + 1);
+        ++colour;
+        curve_spectrum(p, e.spectrum_before.frequency, e.spectrum_before.values, static_cast<Index>(c),
+                       label + " before", colour, true);
+        curve_spectrum(p, e.spectrum_after.frequency, e.spectrum_after.values, static_cast<Index>(c),
+                       label + " after", colour, false);
+      }
+      page.plot(p, "Welch amplitude spectra of " + e.before + " (dashed) and " + e.after +
+                       " (solid) at " + point + " after the band-pass " + num(e.f_low_hz) + "–" +
+                       num(e.f_high_hz) + " Hz.");
+    }
     page.table({"channel", "unit", "band RMS before", "after", "reduction %", "tone before", "after",
                 "reduction %"},
                rows, "Band RMS and the running-speed tone (" + num(e.running_hz) + " Hz)");

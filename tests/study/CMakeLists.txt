@@ -21,7 +21,8 @@ tmdfe_add_test(study_report_tests svg_plot_test.cpp report_page_test.cpp LIBS tm
 # results.json, no console message, standalone SVG files, byte-identical reruns, a screenshot
 # report_<case>.png kept here). Skipped (exit 77) only when no chromium is installed.
 find_program(TMDFE_PYTHON3 python3 HINTS /usr/bin)
-foreach(report_case tests/cases/report_small.yaml cases/rotor_campbell.yaml)
+foreach(report_case tests/cases/report_small.yaml cases/rotor_campbell.yaml
+                    cases/study_rig/evaluate.yaml cases/study_rig/identify.yaml)
   get_filename_component(stem ${report_case} NAME_WE)
   add_test(NAME study_report_browser_${stem}
     COMMAND ${TMDFE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py

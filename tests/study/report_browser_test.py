@@ -95,7 +95,11 @@ def expected_plots(res):
             exp[name + "_campbell"] = (len(e["curves"]) + len(e["excitation_orders"]) + 1,
                                        {"mode ": len(e["speeds_hz"]),
                                         "critical": len(e["critical_speeds"])})
-    return {"plot-" + re.sub(r"[^A-Za-z0-9_-]", "_", k): v for k, v in exp.items()}
+        elif kind == "evaluate":  # before and after per channel, in a plot per point
+            exp[name + "_spectra_*"] = (2 * len(e["channels"]), None)
+        elif kind == "identify":  # one spectrum per identified component, a point per line
+            exp[name + "_loads"] = (len(e["components"]), e["lines"])
+    return {"plot-" + re.sub(r"[^A-Za-z0-9_*-]", "_", k): v for k, v in exp.items()}
 
 
 def chromium():
@@ -127,6 +131,12 @@ def run_case(tmdfe, case, out):
 def check_plots(dom, res, folder):
     exp = expected_plots(res)
     for pid, (n_curves, n_points) in exp.items():
+        if pid.endswith("*"):  # a family of plots: their curves together
+            family = [p for k, p in dom.plots.items() if k.startswith(pid[:-1])]
+            if not family or sum(len(p["list"]) for p in family) != n_curves:
+                fail(f"{pid}: {len(family)} plots with {sum(len(p['list']) for p in family)} "
+                     f"curves, expected {n_curves} curves")
+            continue
         if pid not in dom.plots:
             fail(f"plot {pid} missing from the report (plots: {sorted(dom.plots)})")
         got = dom.plots[pid]["list"]
