@@ -2,6 +2,7 @@
 /// analyses.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "common/format.h"
 #include "study/results/write_report.h"
@@ -143,6 +144,7 @@ void curve_spectrum(svg::LinePlot& p, const Vector& f, const Matrix& v, Index co
 void report_optimise(const RunResults& r, ReportPage& page) {
   const std::vector<svg::Band> bands = design_bands(r);
   for (const OptimiseRun& o : r.optimise) {
+    if (o.runs.empty()) continue;  // no design: the run stopped with a NumericalError
     page.section(o.name, "Absorber design: " + o.name, "optimise");
     for (const auto& w : o.warnings) page.warning(o.name, w);
     for (const auto& m : o.runs)
@@ -214,8 +216,10 @@ void report_campbell(const RunResults& r, ReportPage& page) {
                           .dashed = !fw});
     }
     double top = 0;
-    for (const auto& k : c.curves) top = std::max(top, *std::ranges::max_element(k.frequency_hz));
+    for (const auto& k : c.curves)
+      for (double f : k.frequency_hz) top = std::max(top, f);
     for (double order : c.orders) {
+      if (c.speeds_hz.empty()) break;
       svg::Curve line{.name = num(order) + "× speed", .x = {}, .y = {}, .style = svg::Style::line, .colour = 8,
                       .dashed = true};
       for (double v : {c.speeds_hz.front(), c.speeds_hz.back()}) line.x.push_back(v), line.y.push_back(order * v);
@@ -238,70 +242,82 @@ void report_campbell(const RunResults& r, ReportPage& page) {
   }
 }
 
+namespace {
+
+void report_identify(const IdentifyRun& id, ReportPage& page) {
+  page.section(id.name, "Force identification: " + id.name, "identify");
+  svg::LinePlot p{.name = id.name + "_loads", .title = "Identified load spectrum at " + id.point,
+                  .x = {.label = "frequency (Hz)"}, .y = {.label = "|F| (N, N·m)", .scale = svg::Scale::log}};
+  static const char* fn[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  for (Index i = 0; i < id.spectrum.n_inputs(); ++i) {
+    svg::Curve c{.name = fn[id.directions[static_cast<std::size_t>(i)]], .x = id.spectrum.frequency_hz, .y = {}};
+    for (Index k = 0; k < id.spectrum.n_lines(); ++k) c.y.push_back(std::abs(id.spectrum.inputs(i, k)));
+    p.curves.push_back(std::move(c));
+  }
+  page.plot(p, "Flat-top amplitude spectra of the identified loads (" + id.method + " regularisation).");
+  std::vector<std::vector<std::string>> rows;
+  for (const inverse::Tone& t : id.tones)
+    rows.push_back({fn[id.directions[static_cast<std::size_t>(t.input)]], num(t.frequency_hz, 5),
+                    num(t.amplitude), num(t.phase * 180 / std::numbers::pi, 4)});
+  page.table({"input", "frequency (Hz)", "amplitude", "phase (°)"}, rows, "Dominant tones");
+}
+
+/// One plot per measured point (its directions before and after), over the pass band and a
+/// little beyond, down to 1e-5 of the largest amplitude: the rest is noise.
+void evaluate_plots(const EvaluateRun& e, const std::vector<std::string>& points, ReportPage& page) {
+  if (e.spectrum_before.values.size() == 0 || e.spectrum_after.values.size() == 0) return;
+  const double top = std::max(e.spectrum_before.values.maxCoeff(), e.spectrum_after.values.maxCoeff());
+  for (const std::string& point : points) {
+    svg::LinePlot p{.name = e.name + "_spectra_" + point, .title = "Band-passed spectra at " + point,
+                    .x = {.label = "frequency (Hz)", .scale = svg::Scale::linear, .min = 0,
+                          .max = std::min(e.spectrum_before.frequency.maxCoeff(), 2.5 * e.f_high_hz)},
+                    .y = {.label = "amplitude (SI)", .scale = svg::Scale::log, .min = 1e-5 * top}};
+    p.height = 300;
+    p.bands.push_back({e.f_low_hz, e.f_high_hz, "pass band"});
+    int colour = -1;
+    for (std::size_t c = 0; c < e.labels.size(); ++c) {
+      if (e.labels[c].rfind(point + ".", 0) != 0) continue;
+      const std::string label = e.labels[c].substr(point.size() + 1);
+      ++colour;
+      curve_spectrum(p, e.spectrum_before.frequency, e.spectrum_before.values, static_cast<Index>(c),
+                     label + " before", colour, true);
+      curve_spectrum(p, e.spectrum_after.frequency, e.spectrum_after.values, static_cast<Index>(c),
+                     label + " after", colour, false);
+    }
+    page.plot(p, "Welch amplitude spectra of " + e.before + " (dashed) and " + e.after + " (solid) at " +
+                     point + " after the band-pass " + num(e.f_low_hz) + "–" + num(e.f_high_hz) + " Hz.");
+  }
+}
+
+void report_evaluate(const EvaluateRun& e, ReportPage& page) {
+  page.section(e.name, "Before / after: " + e.name, "evaluate");
+  std::vector<std::string> points;  // "<point>" of the labels "<point>.<direction>.<quantity>"
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t c = 0; c < e.labels.size(); ++c) {
+    const Index k = static_cast<Index>(c);
+    const std::string& l = e.labels[c];
+    const std::size_t q = l.rfind('.');
+    const std::string point = q == std::string::npos || q == 0 ? l : l.substr(0, l.rfind('.', q - 1));
+    if (std::ranges::find(points, point) == points.end()) points.push_back(point);
+    rows.push_back({l, e.units[c], num(e.rms_before(k)), num(e.rms_after(k)), pct(e.rms_reduction_percent(k)),
+                    num(e.tone_before(k)), num(e.tone_after(k)), pct(e.tone_reduction_percent(k))});
+  }
+  evaluate_plots(e, points, page);
+  page.table({"channel", "unit", "band RMS before", "after", "reduction %", "tone before", "after",
+              "reduction %"},
+             rows, "Band RMS and the running-speed tone (" + num(e.running_hz) + " Hz)");
+}
+
+}  // namespace
+
 void report_measure(const RunResults& r, ReportPage& page) {
   for (const SimulateRun& s : r.simulations) {
     page.section(s.name, "Simulated record: " + s.name, "simulate");
     page.paragraph("Record " + esc(s.measurement) + " (" + std::to_string(s.record.n_samples()) +
                    " samples) written to " + esc(s.file) + ".");
   }
-  for (const IdentifyRun& id : r.identifications) {
-    page.section(id.name, "Force identification: " + id.name, "identify");
-    svg::LinePlot p{.name = id.name + "_loads", .title = "Identified load spectrum at " + id.point,
-                    .x = {.label = "frequency (Hz)"}, .y = {.label = "|F| (N, N·m)", .scale = svg::Scale::log}};
-    static const char* fn[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
-    for (Index i = 0; i < id.spectrum.n_inputs(); ++i) {
-      svg::Curve c{.name = fn[id.directions[static_cast<std::size_t>(i)]], .x = id.spectrum.frequency_hz, .y = {}};
-      for (Index k = 0; k < id.spectrum.n_lines(); ++k) c.y.push_back(std::abs(id.spectrum.inputs(i, k)));
-      p.curves.push_back(std::move(c));
-    }
-    page.plot(p, "Flat-top amplitude spectra of the identified loads (" + id.method + " regularisation).");
-    std::vector<std::vector<std::string>> rows;
-    for (const inverse::Tone& t : id.tones)
-      rows.push_back({fn[id.directions[static_cast<std::size_t>(t.input)]], num(t.frequency_hz, 5),
-                      num(t.amplitude), num(t.phase * 180 / 3.141592653589793, 4)});
-    page.table({"input", "frequency (Hz)", "amplitude", "phase (°)"}, rows, "Dominant tones");
-  }
-  for (const EvaluateRun& e : r.evaluations) {
-    page.section(e.name, "Before / after: " + e.name, "evaluate");
-    // One plot per measured point (its directions before and after), over the pass band and
-    // a little beyond, down to 1e-5 of the largest amplitude: the rest is noise.
-    std::vector<std::string> points;
-    std::vector<std::vector<std::string>> rows;
-    for (std::size_t c = 0; c < e.labels.size(); ++c) {
-      const Index k = static_cast<Index>(c);
-      const std::string& l = e.labels[c];
-      const std::string point = l.substr(0, l.rfind('.', l.rfind('.') - 1));
-      if (std::ranges::find(points, point) == points.end()) points.push_back(point);
-      rows.push_back({l, e.units[c], num(e.rms_before(k)), num(e.rms_after(k)),
-                      pct(e.rms_reduction_percent(k)), num(e.tone_before(k)), num(e.tone_after(k)),
-                      pct(e.tone_reduction_percent(k))});
-    }
-    const double top = std::max(e.spectrum_before.values.maxCoeff(), e.spectrum_after.values.maxCoeff());
-    for (const std::string& point : points) {
-      svg::LinePlot p{.name = e.name + "_spectra_" + point, .title = "Band-passed spectra at " + point,
-                      .x = {.label = "frequency (Hz)", .scale = svg::Scale::linear, .min = 0,
-                            .max = std::min(e.spectrum_before.frequency.maxCoeff(), 2.5 * e.f_high_hz)},
-                      .y = {.label = "amplitude (SI)", .scale = svg::Scale::log, .min = 1e-5 * top}};
-      p.height = 300;
-      p.bands.push_back({e.f_low_hz, e.f_high_hz, "pass band"});
-      int colour = -1;
-      for (std::size_t c = 0; c < e.labels.size(); ++c) {
-        if (e.labels[c].rfind(point + ".", 0) != 0) continue;
-        const std::string label = e.labels[c].substr(point.size() + 1);
-        ++colour;
-        curve_spectrum(p, e.spectrum_before.frequency, e.spectrum_before.values, static_cast<Index>(c),
-                       label + " before", colour, true);
-        curve_spectrum(p, e.spectrum_after.frequency, e.spectrum_after.values, static_cast<Index>(c),
-                       label + " after", colour, false);
-      }
-      page.plot(p, "Welch amplitude spectra of " + e.before + " (dashed) and " + e.after +
-                       " (solid) at " + point + " after the band-pass " + num(e.f_low_hz) + "–" +
-                       num(e.f_high_hz) + " Hz.");
-    }
-    page.table({"channel", "unit", "band RMS before", "after", "reduction %", "tone before", "after",
-                "reduction %"},
-               rows, "Band RMS and the running-speed tone (" + num(e.running_hz) + " Hz)");
-  }
+  for (const IdentifyRun& id : r.identifications) report_identify(id, page);
+  for (const EvaluateRun& e : r.evaluations) report_evaluate(e, page);
 }
 
 }  // namespace tmdfe::study::detail

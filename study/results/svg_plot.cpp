@@ -96,7 +96,7 @@ int legend_rows(const std::vector<LegendEntry>& e, double width) {
   int rows = e.empty() ? 0 : 1;
   double x = kLeft;
   for (const auto& le : e) {
-    const double w = 34 + 6.6 * static_cast<double>(le.name.size());
+    const double w = 40 + 7.3 * static_cast<double>(le.name.size());
     if (x + w > width - kRight && x > kLeft) ++rows, x = kLeft;
     x += w;
   }
@@ -106,7 +106,7 @@ std::string legend(const std::vector<LegendEntry>& e, double width) {
   std::string s = "<g class=\"legend\">\n";
   double x = kLeft, y = kTop + 4;
   for (const auto& le : e) {
-    const double w = 34 + 6.6 * static_cast<double>(le.name.size());
+    const double w = 40 + 7.3 * static_cast<double>(le.name.size());
     if (x + w > width - kRight && x > kLeft) x = kLeft, y += kLegendRow;
     const std::string c = colour(le.colour);
     if (le.box) {
@@ -288,7 +288,7 @@ std::string render(const LinePlot& plot) {
     s += "<rect class=\"band\" data-from=\"" + tick_label(b.from) + "\" data-to=\"" +
          tick_label(b.to) + "\" x=\"" + px(a) + "\" y=\"" + px(f.y0) + "\" width=\"" +
          px(std::max(e - a, 1.0)) + "\" height=\"" + px(f.h) + "\" fill=\"#f2c14e\" fill-opacity=\"0.25\"/>\n";
-    s += text((a + e) / 2, f.y0 + 13, xml_escape(b.label), "middle", " fill=\"#8a6d1c\" font-size=\"11\"");
+    s += text((a + e) / 2, f.y0 + 13, xml_escape(b.label), "middle", " fill=\"#7a5f12\" font-size=\"11\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\"");
   }
   s += axis_svg(mx, f, true, plot.x.label) + axis_svg(my, f, false, plot.y.label);
   s += "<g clip-path=\"url(#" + clip + ")\">\n";

@@ -95,6 +95,7 @@ void report_modal(const RunResults& r, const System& s, ReportPage& page) {
 void report_harmonic(const RunResults& r, ReportPage& page) {
   const std::vector<svg::Band> bands = design_bands(r);
   for (const HarmonicRun& run : r.harmonic) {
+    if (run.frequencies_hz.empty()) continue;
     page.section(run.name, "Frequency response: " + run.name, "harmonic");
     for (const auto& w : run.warnings) page.warning(run.name, w);
     page.paragraph("Method " + esc(run.method) + " (" + esc(run.method_reason) + "); " +
