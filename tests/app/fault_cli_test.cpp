@@ -59,14 +59,14 @@ int wait_for(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-/// The files of a results folder and their contents (timings.json only by name: its times
-/// differ run to run).
+/// The files of a results folder (with those of plots/) and their contents (timings.json only
+/// by name: its times differ run to run).
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
   if (!fs::exists(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    out[name] = name == "timings.json" ? "" : slurp(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {  // plots/ too
+    const std::string name = fs::relative(e.path(), dir).string();
+    out[name] = name == "timings.json" || e.is_directory() ? "" : slurp(e.path());
   }
   return out;
 }
@@ -87,7 +87,7 @@ TEST(Fault, SigkillAtRandomMomentsLeavesTheOldOrTheCompleteNewFolder) {
   const fs::path out = dir / "results" / "out", reference = dir / "reference";
   ASSERT_EQ(wait_for(spawn({"run", "-q", old_case, "-o", out.string()}, dir)), 0);
   const auto old_files = snapshot(out);
-  fs::copy(out, dir / "old_copy");
+  fs::copy(out, dir / "old_copy", fs::copy_options::recursive);
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(wait_for(spawn({"run", "-q", new_case, "-o", reference.string()}, dir)), 0);
   const double run_seconds =
@@ -110,7 +110,7 @@ TEST(Fault, SigkillAtRandomMomentsLeavesTheOldOrTheCompleteNewFolder) {
     n_old += is_old;
     n_new += is_new;
     fs::remove_all(out);
-    fs::copy(dir / "old_copy", out);
+    fs::copy(dir / "old_copy", out, fs::copy_options::recursive);
   }
   std::printf("run %.2f s; after 12 kills: %d old folders, %d complete new ones\n", run_seconds,
               n_old, n_new);
