@@ -10,6 +10,7 @@ packages=(
   libfftw3-dev libnlopt-cxx-dev libmumps-seq-dev libgtest-dev googletest
   ccache
   python3-jsonschema python3-yaml  # the case-schema test (tests/schema/, /usr/bin/python3)
+  chromium  # the report's browser test (tests/study/report_browser_test.py)
 )
 
 missing=()
