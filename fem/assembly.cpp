@@ -121,7 +121,10 @@ void add_shell(const Model& model, const Shell& s, Scatter& sc) {
     x[i] = model.mesh.x(s.nodes[i]);
   }
   Mat ke, me, ce, he;
-  if constexpr (N == 4) {
+  if constexpr (N == 9) {
+    shell_quad9_stiffness(x, s.thickness, s.material, s.offset, ke);
+    shell_quad9_mass(x, s.thickness, s.material, s.offset, me);
+  } else if constexpr (N == 4) {
     shell_quad_stiffness(x, s.thickness, s.material, s.offset, ke);
     shell_quad_mass(x, s.thickness, s.material, s.offset, me);
   } else {
@@ -159,10 +162,11 @@ GlobalMatrices assemble(const Model& model) {
                               e.loss_factor != 0 ? &he : nullptr, nullptr});
   }
   for (const Shell& s : model.shells) {
-    if (s.is_triangle()) {
-      add_shell<3>(model, s, sc);
-    } else {
-      add_shell<4>(model, s, sc);
+    switch (s.n_nodes()) {
+      case 3: add_shell<3>(model, s, sc); break;
+      case 4: add_shell<4>(model, s, sc); break;
+      case 9: add_shell<9>(model, s, sc); break;
+      default: TMDFE_ASSERT(false && "shell node count not 3, 4 or 9");
     }
   }
   for (const PointMass& p : model.masses) {

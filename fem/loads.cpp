@@ -53,11 +53,17 @@ Vector pressure_load(const Model& model, const std::vector<double>& pressure) {
   for (std::size_t e = 0; e < model.shells.size(); ++e) {
     const Shell& s = model.shells[e];
     const int n = s.n_nodes();
-    Eigen::Matrix<double, 24, 1> fe = Eigen::Matrix<double, 24, 1>::Zero();
-    if (n == 4) {
+    Vec54 fe = Vec54::Zero();
+    if (n == 9) {
+      std::array<Vec3, 9> x;
+      for (int i = 0; i < 9; ++i) x[i] = model.mesh.x(s.nodes[i]);
+      shell_quad9_pressure(x, pressure[e], s.offset, fe);
+    } else if (n == 4) {
       std::array<Vec3, 4> x;
       for (int i = 0; i < 4; ++i) x[i] = model.mesh.x(s.nodes[i]);
-      shell_quad_pressure(x, pressure[e], s.offset, fe);
+      Vec24 f24;
+      shell_quad_pressure(x, pressure[e], s.offset, f24);
+      fe.head<24>() = f24;
     } else {
       std::array<Vec3, 3> x;
       for (int i = 0; i < 3; ++i) x[i] = model.mesh.x(s.nodes[i]);

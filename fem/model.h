@@ -2,10 +2,13 @@
 /// \file The finite-element model: mesh plus element lists, rigid links and supports.
 /// Plain data; fem::assemble and fem::Constraints turn it into matrices. 6 DOF per node
 /// (ux uy uz rx ry rz); global DOF of (node, c) is 6·node + c.
+#include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "common/types.h"
 #include "fem/material.h"
 #include "fem/section.h"
@@ -33,11 +36,46 @@ struct Beam {
   Vec3 offset2 = Vec3::Zero();
 };
 
+/// Up to nine shell node indices; entries past the element's node count are −1. Assigning a
+/// shorter list ({a, b, c} or a std::array<Index, 4> with [3] = −1) fills the rest with −1,
+/// so a 3- or 4-node shell cannot pick up stray zero indices.
+class ShellNodes {
+ public:
+  ShellNodes() { v_.fill(-1); }
+  ShellNodes(std::initializer_list<Index> l) {
+    TMDFE_ASSERT(l.size() <= 9);
+    v_.fill(-1);
+    std::copy(l.begin(), l.end(), v_.begin());
+  }
+  template <std::size_t K>
+  ShellNodes(const std::array<Index, K>& a) {  // NOLINT(google-explicit-constructor)
+    static_assert(K <= 9);
+    v_.fill(-1);
+    std::copy(a.begin(), a.end(), v_.begin());
+  }
+  Index& operator[](int i) { return v_[i]; }
+  Index operator[](int i) const { return v_[i]; }
+  const Index* data() const { return v_.data(); }
+  const std::array<Index, 9>& array() const { return v_; }
+  /// Number of leading entries ≥ 0: 3, 4 or 9.
+  int size() const {
+    int n = 0;
+    while (n < 9 && v_[n] >= 0) ++n;
+    return n;
+  }
+  bool operator==(const ShellNodes& o) const { return v_ == o.v_; }
+
+ private:
+  std::array<Index, 9> v_;
+};
+
 /// Flat shell element, 6 DOF per node so it joins beams directly: a 4-node quadrilateral
-/// (MITC4 bending and transverse shear, membrane with drilling rotation) or, when
-/// nodes[3] < 0, a 3-node triangle. Nodes counter-clockwise about the element normal.
+/// (MITC4 bending and transverse shear, membrane with drilling rotation), a 3-node triangle
+/// (MITC3) or a 9-node quadrilateral (MITC9; corners, mid-sides 12 23 34 41, centre: Gmsh
+/// order). The node count is the number of leading entries ≥ 0; unused entries are −1.
+/// Corners counter-clockwise about the element normal.
 struct Shell {
-  std::array<Index, 4> nodes{-1, -1, -1, -1};
+  ShellNodes nodes;
   double thickness = 0;  ///< m
   Material material;
   /// Mid-surface offset along the element normal from the nodes' plane (m): a deck whose
@@ -47,8 +85,8 @@ struct Shell {
   double loss_factor = 0;     ///< hysteretic η: adds η·Kₑ to K_h
   double rayleigh_alpha = 0;  ///< element Rayleigh damping: adds α·Mₑ + β·Kₑ to C
   double rayleigh_beta = 0;
-  bool is_triangle() const { return nodes[3] < 0; }
-  int n_nodes() const { return is_triangle() ? 3 : 4; }
+  int n_nodes() const { return nodes.size(); }
+  bool is_triangle() const { return n_nodes() == 3; }
 };
 
 /// Rigid mass at a node, CG offset from it (a rigid body's own mass sits on its reference

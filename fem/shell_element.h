@@ -14,6 +14,11 @@
 ///   tangential shear along each edge (the lowest-order rotated Raviart–Thomas field), with
 ///   the triangle's shear rigidity stabilised by t²/(t² + 0.1 h²) (Lyly, Stenberg & Vihinen
 ///   1993), h its longest edge: without it the triangle still locks partly when thin;
+/// - MITC9 (Bucalem & Bathe 1993; Bathe, Lee & Ko 2000): biquadratic Lagrange u, v, w, θ;
+///   the covariant in-plane strains AND transverse shear strains are tied: e_ξξ, γ_ξ at
+///   ξ ∈ {±a} × η ∈ {−b, 0, b}; e_ηη, γ_η at ξ ∈ {−b, 0, b} × η ∈ {±a}; e_ξη at {±a} × {±a}
+///   (a = 1/√3, b = √(3/5)), interpolated by the Lagrange polynomials through those points;
+///   curvatures from the displacement interpolation; all terms on the 3×3 Gauss rule;
 /// - warped quads: the element is built flat on the mean plane (normal (x₃−x₁)×(x₄−x₂)) and
 ///   each node is joined to its projection by a rigid link of length −zᵢ along n, so rigid
 ///   motions of the warped element stay stress-free (MacNeal's rigid-link warping correction);
@@ -33,6 +38,8 @@ using Mat18 = Eigen::Matrix<double, 18, 18>;
 using Mat24 = Eigen::Matrix<double, 24, 24>;
 using Vec18 = Eigen::Matrix<double, 18, 1>;
 using Vec24 = Eigen::Matrix<double, 24, 1>;
+using Mat54 = Eigen::Matrix<double, 54, 54>;
+using Vec54 = Eigen::Matrix<double, 54, 1>;
 
 struct ShellOptions {
   /// MITC shear interpolation; false takes the shear strains straight from the displacement
@@ -44,7 +51,7 @@ struct ShellOptions {
 
 /// Element frame, rows = e1, e2, n in global coordinates: n the mean-plane normal (quad:
 /// (x₃−x₁)×(x₄−x₂); triangle (x₂−x₁)×(x₃−x₁)), e1 along x₂−x₁ projected onto the plane.
-/// `n` = 3 or 4 nodes. Precondition: a non-degenerate element.
+/// `n` = 3 or 4 nodes (the corners). Precondition: a non-degenerate element.
 Mat3 shell_frame(const Vec3* x, int n);
 
 /// Area (m²) of the flat element on the mean plane.
@@ -70,6 +77,16 @@ void shell_tri_mass(const std::array<Vec3, 3>& x, double t, const Material& mat,
                     Mat18& M);
 void shell_tri_pressure(const std::array<Vec3, 3>& x, double p, double offset, Vec18& f);
 
+/// Global 54×54 stiffness of the MITC9 quadrilateral (nodes in Gmsh order; frame and warping
+/// correction from the four corners). With opts.mitc_shear = false neither the in-plane nor
+/// the transverse shear strains are tied (the element then locks).
+void shell_quad9_stiffness(const std::array<Vec3, 9>& x, double t, const Material& mat,
+                           double offset, Mat54& K, const ShellOptions& opts = {});
+/// Global 54×54 consistent mass (3×3 Gauss), as shell_quad_mass with biquadratic functions.
+void shell_quad9_mass(const std::array<Vec3, 9>& x, double t, const Material& mat,
+                      double offset, Mat54& M);
+void shell_quad9_pressure(const std::array<Vec3, 9>& x, double p, double offset, Vec54& f);
+
 /// Stress resultants at the element centre, element frame, on the mid-surface.
 struct ShellResultants {
   Mat3 frame;             ///< rows e1, e2, n (global)
@@ -82,5 +99,7 @@ ShellResultants shell_quad_resultants(const std::array<Vec3, 4>& x, double t,
                                       const Material& mat, double offset, const Vec24& u);
 ShellResultants shell_tri_resultants(const std::array<Vec3, 3>& x, double t,
                                      const Material& mat, double offset, const Vec18& u);
+ShellResultants shell_quad9_resultants(const std::array<Vec3, 9>& x, double t,
+                                       const Material& mat, double offset, const Vec54& u);
 
 }  // namespace tmdfe::fem

@@ -208,10 +208,10 @@ class Builder {
         const Index a = out_.deck_node(i, j), b = out_.deck_node(i + 1, j);
         const Index c = out_.deck_node(i + 1, j + 1), d = out_.deck_node(i, j + 1);
         if (p_.triangles) {
-          out_.deck.push_back({a, b, c, -1});
-          out_.deck.push_back({a, c, d, -1});
+          out_.deck.push_back({a, b, c, -1, -1, -1, -1, -1, -1});
+          out_.deck.push_back({a, c, d, -1, -1, -1, -1, -1, -1});
         } else {
-          out_.deck.push_back({a, b, c, d});
+          out_.deck.push_back({a, b, c, d, -1, -1, -1, -1, -1});
         }
       }
     }

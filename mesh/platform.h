@@ -100,8 +100,9 @@ struct Platform {
   /// "root" (nodes to clamp), "deck", one per beam and brace member (its nodes), "brace_feet"
   /// (wall ends of the braces, when there are braces), one per requested point (its node).
   Mesh mesh;
-  /// Deck elements, counter-clockwise about +z; triangles have [3] = −1.
-  std::vector<std::array<Index, 4>> deck;
+  /// Deck elements, counter-clockwise about +z, unused entries −1: quads [a, b, c, d],
+  /// triangles [a, b, c], 9-node quads corners, mid-sides 12 23 34 41, centre (Gmsh order).
+  std::vector<std::array<Index, 9>> deck;
   double shell_offset = 0;  ///< m, fem::Shell::offset for the deck elements
   std::vector<BeamMember> beams;
   std::vector<BraceMember> braces;

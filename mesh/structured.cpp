@@ -34,12 +34,16 @@ double unit_uniform(std::mt19937& gen) { return 2.0 * (gen() / 4294967295.0) - 1
 StructuredGrid rectangular_plate(Mesh& mesh, const Vec3& origin_in, const Vec3& edge_a,
                                  const Vec3& edge_b, int nx, int ny, const PlateOptions& opts) {
   TMDFE_ASSERT(nx >= 1 && ny >= 1);
+  TMDFE_ASSERT(!(opts.quadratic && opts.triangles));
   const Vec3 origin = origin_in;  // may refer to a mesh coordinate (see beam_line)
   StructuredGrid g;
   g.nx = nx;
   g.ny = ny;
+  g.order = opts.quadratic ? 2 : 1;
   std::mt19937 gen(opts.seed);
   const Vec3 da = edge_a / nx, db = edge_b / ny;
+  // Corner positions first (the random sequence is the same for either order).
+  std::vector<Vec3> corner;
   for (int j = 0; j <= ny; ++j) {
     for (int i = 0; i <= nx; ++i) {
       Vec3 x = origin + i * da + j * db;
@@ -47,10 +51,30 @@ StructuredGrid rectangular_plate(Mesh& mesh, const Vec3& origin_in, const Vec3& 
         const double s = unit_uniform(gen), t = unit_uniform(gen);
         x += opts.distortion * (s * da + t * db);
       }
-      g.nodes.push_back(mesh.add_node(x));
+      corner.push_back(x);
     }
   }
-  add_cells(g, opts.triangles);
+  auto c = [&](int i, int j) -> const Vec3& { return corner[j * (nx + 1) + i]; };
+  const int o = g.order;
+  for (int j = 0; j <= o * ny; ++j) {
+    for (int i = 0; i <= o * nx; ++i) {
+      const int i0 = i / o, j0 = j / o, i1 = (i + o - 1) / o, j1 = (j + o - 1) / o;
+      // Order 2: the mean of the corners around a mid-side (2) or centre (4) node.
+      g.nodes.push_back(mesh.add_node(0.25 * (c(i0, j0) + c(i1, j0) + c(i0, j1) + c(i1, j1))));
+    }
+  }
+  if (o == 1) {
+    add_cells(g, opts.triangles);
+    return g;
+  }
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const int a = 2 * i, b = 2 * j;
+      g.quads9.push_back({g.node(a, b), g.node(a + 2, b), g.node(a + 2, b + 2), g.node(a, b + 2),
+                          g.node(a + 1, b), g.node(a + 2, b + 1), g.node(a + 1, b + 2),
+                          g.node(a, b + 1), g.node(a + 1, b + 1)});
+    }
+  }
   return g;
 }
 

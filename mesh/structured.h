@@ -12,17 +12,25 @@
 
 namespace tmdfe::mesh {
 
-/// Nodes of an (nx+1) × (ny+1) grid and its cells.
+/// Nodes of an (order·nx+1) × (order·ny+1) grid and its nx × ny cells.
 struct StructuredGrid {
   int nx = 0, ny = 0;
-  std::vector<Index> nodes;                    ///< node(i, j) = nodes[j·(nx+1) + i]
-  std::vector<std::array<Index, 4>> quads;     ///< empty when triangles were asked for
+  int order = 1;  ///< 2: 9-node cells, node lines at the cell mid-sides too
+  std::vector<Index> nodes;                    ///< node(i, j) = nodes[j·(order·nx+1) + i]
+  std::vector<std::array<Index, 4>> quads;     ///< empty when triangles or order 2 were asked
   std::vector<std::array<Index, 3>> triangles; ///< two per cell, split along (i,j)–(i+1,j+1)
-  Index node(int i, int j) const { return nodes[static_cast<std::size_t>(j) * (nx + 1) + i]; }
+  /// Order 2: corners (counter-clockwise), mid-sides 12 23 34 41, centre (Gmsh order).
+  std::vector<std::array<Index, 9>> quads9;
+  Index node(int i, int j) const {
+    return nodes[static_cast<std::size_t>(j) * (order * nx + 1) + i];
+  }
 };
 
 struct PlateOptions {
   bool triangles = false;
+  /// 9-node cells (quads9; not with triangles). Distortion moves the cell corners; mid-side
+  /// nodes stay at the midpoints of the straight edges and the centre at the corners' mean.
+  bool quadratic = false;
   /// Interior nodes moved in the plane by up to distortion·(cell size) along each edge
   /// direction (uniform, from `seed`; deterministic). 0: regular grid. Keep < 0.5.
   double distortion = 0.0;

@@ -18,9 +18,9 @@ fem::Material material_of(const Case& c, const std::string& name) {
   return {d.E, d.nu, d.rho};
 }
 
-/// A shell of section `s` on `nodes` (nodes[3] < 0: triangle), `extra_offset` (m) added to
-/// the section's own offset.
-fem::Shell make_shell(const Case& c, const ShellSectionDef& s, const std::array<Index, 4>& nodes,
+/// A shell of section `s` on `nodes` (fem::Shell::nodes: unused entries −1), `extra_offset`
+/// (m) added to the section's own offset.
+fem::Shell make_shell(const Case& c, const ShellSectionDef& s, const std::array<Index, 9>& nodes,
                       double extra_offset, Index group) {
   fem::Shell sh;
   sh.nodes = nodes;
@@ -68,7 +68,8 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
   const ShellSectionDef& s = c.shell_sections.at(d.shell);
   std::vector<Index>& region = out.shell_regions[name];
   for (const auto& q : p.deck) {
-    std::array<Index, 4> n{base + q[0], base + q[1], base + q[2], q[3] < 0 ? -1 : base + q[3]};
+    std::array<Index, 9> n;
+    for (std::size_t k = 0; k < n.size(); ++k) n[k] = q[k] < 0 ? -1 : base + q[k];
     region.push_back(static_cast<Index>(model.shells.size()));
     model.shells.push_back(make_shell(c, s, n, p.shell_offset, group));
   }
@@ -129,7 +130,8 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
       if (el.type != mesh::GmshElementType::triangle && el.type != mesh::GmshElementType::quad) {
         continue;
       }
-      std::array<Index, 4> n{-1, -1, -1, -1};
+      std::array<Index, 9> n;
+      n.fill(-1);
       for (std::size_t k = 0; k < el.nodes.size(); ++k) n[k] = base + el.nodes[k];
       region.push_back(static_cast<Index>(model.shells.size()));
       model.shells.push_back(make_shell(c, s, n, 0.0, group));

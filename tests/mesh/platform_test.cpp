@@ -31,7 +31,7 @@ PlatformParams full() {
   return p;
 }
 
-double signed_area_z(const Mesh& m, const std::array<Index, 4>& e) {
+double signed_area_z(const Mesh& m, const std::array<Index, 9>& e) {
   const int n = e[3] < 0 ? 3 : 4;
   double a = 0;
   for (int k = 0; k < n; ++k) {
