@@ -26,6 +26,7 @@ bench: build
 	@./$(BUILD)/bench/harmonic_bench
 	@./$(BUILD)/bench/absorber_bench
 	@./$(BUILD)/bench/shell_bench
+	@./$(BUILD)/bench/shell_accuracy_bench
 	@./$(BUILD)/bench/reduced_bench
 	@./$(BUILD)/bench/optimiser_bench
 

@@ -12,3 +12,5 @@ target_compile_definitions(reduced_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOU
 add_executable(optimiser_bench optimiser_bench.cpp)
 target_link_libraries(optimiser_bench PRIVATE tmdfe::study tmdfe_warnings)
 target_compile_definitions(optimiser_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(shell_accuracy_bench shell_accuracy_bench.cpp)
+target_link_libraries(shell_accuracy_bench PRIVATE tmdfe::fem tmdfe::meshgen tmdfe::solver tmdfe_warnings)

@@ -208,6 +208,7 @@ int type_dim(GmshElementType type) {
     case GmshElementType::point:
       return 0;
     case GmshElementType::line:
+    case GmshElementType::line3:
       return 1;
     default:
       return 2;
@@ -454,7 +455,8 @@ class Reader {
       const Token type_at = lex_.next(key, "an element type");
       const long long type = parse_count(type_at, key);
       const long long n = lex_.integer_in(key, "the number of elements in the block", 0, 1 << 30);
-      const bool supported = type == 1 || type == 2 || type == 3 || type == 15;
+      const bool supported =
+          type == 1 || type == 2 || type == 3 || type == 8 || type == 10 || type == 15;
       for (long long i = 0; i < n; ++i, ++seen) {
         const Token t = lex_.next(key, "an element tag");
         const long long tag = parse_count(t, key);
@@ -468,7 +470,8 @@ class Reader {
             lex_.fail(t, key,
                       msg +
                           " is not supported; expected 1 (2-node line), 2 (3-node "
-                          "triangle), 3 (4-node quadrangle) or 15 (point)");
+                          "triangle), 3 (4-node quadrangle), 8 (3-node second-order line), "
+                          "10 (9-node second-order quadrangle) or 15 (point)");
           }
           warnings_.push_back(lex_.where(t).str() + ": " + msg + " skipped");
           lex_.skip_line();
@@ -582,11 +585,13 @@ void Reader::check_geometry() const {
         }
       }
     }
-    auto x = [&](std::size_t i) -> const Vec3& { return coords_[e.nodes[i % n]]; };
+    // Shape checks on the corners (second-order nodes: only distinctness, above).
+    const std::size_t nc = static_cast<std::size_t>(n_corner_nodes(e.type));
+    auto x = [&](std::size_t i) -> const Vec3& { return coords_[e.nodes[i % nc]]; };
     double longest2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < nc; ++i)
       longest2 = std::max(longest2, (x(i + 1) - x(i)).squaredNorm());
-    if (e.type == GmshElementType::line) {
+    if (e.type == GmshElementType::line || e.type == GmshElementType::line3) {
       if (std::sqrt(longest2) <= tol * diag) {
         element_error(e, "zero-length line (nodes " + node_tag(e.nodes[0]) + " and " +
                              node_tag(e.nodes[1]) + " coincide)");
@@ -594,7 +599,7 @@ void Reader::check_geometry() const {
     } else if (e.type == GmshElementType::triangle) {
       const Vec3 a = (x(1) - x(0)).cross(x(2) - x(0));
       if (a.norm() <= 2.0 * tol * longest2) element_error(e, "zero-area triangle");
-    } else if (e.type == GmshElementType::quad) {
+    } else if (e.type == GmshElementType::quad || e.type == GmshElementType::quad9) {
       // Area of a (possibly warped) bilinear quad = ½|d₁ × d₂| with the diagonals d₁, d₂;
       // its direction is the quad's mean normal.
       const Vec3 a = (x(2) - x(0)).cross(x(3) - x(1));
@@ -638,8 +643,9 @@ void Reader::check_orientation() const {
   std::map<std::pair<Index, Index>, std::vector<std::pair<Index, int>>> edges;
   for (Index s = 0; s < static_cast<Index>(surface.size()); ++s) {
     const auto& nodes = elements_[surface[s]].nodes;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const Index a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+    const std::size_t nc = static_cast<std::size_t>(n_corner_nodes(elements_[surface[s]].type));
+    for (std::size_t k = 0; k < nc; ++k) {
+      const Index a = nodes[k], b = nodes[(k + 1) % nc];
       edges[{std::min(a, b), std::max(a, b)}].push_back({s, a < b ? 1 : -1});
     }
   }
@@ -745,10 +751,25 @@ int n_element_nodes(GmshElementType type) {
       return 3;
     case GmshElementType::quad:
       return 4;
+    case GmshElementType::line3:
+      return 3;
+    case GmshElementType::quad9:
+      return 9;
     case GmshElementType::point:
       return 1;
   }
   return 0;
+}
+
+int n_corner_nodes(GmshElementType type) {
+  switch (type) {
+    case GmshElementType::line3:
+      return 2;
+    case GmshElementType::quad9:
+      return 4;
+    default:
+      return n_element_nodes(type);
+  }
 }
 
 GmshMesh parse_gmsh(std::istream& in, const std::string& file, const GmshReadOptions& options) {

@@ -1,5 +1,7 @@
 #pragma once
-/// \file Gmsh MSH 4.1 ASCII import: nodes, first-order line/triangle/quad/point elements,
+/// \file Gmsh MSH 4.1 ASCII import: nodes, line/triangle/quad/point elements, also the
+/// second-order 3-node line and 9-node quadrangle (Mesh.ElementOrder = 2,
+/// Mesh.SecondOrderIncomplete = 0),
 /// physical groups as named node sets and element groups. The mesh layer knows no fem types,
 /// so elements come back as plain connectivity for the caller to turn into beams or shells.
 ///
@@ -19,15 +21,19 @@
 namespace tmdfe::mesh {
 
 /// The Gmsh element types tmdfe imports (Gmsh type numbers).
-enum class GmshElementType { line = 1, triangle = 2, quad = 3, point = 15 };
+enum class GmshElementType { line = 1, triangle = 2, quad = 3, line3 = 8, quad9 = 10, point = 15 };
 
-/// Number of nodes of a supported element type (2, 3, 4 or 1).
+/// Number of nodes of a supported element type (2, 3, 4, 3, 9 or 1).
 int n_element_nodes(GmshElementType type);
+/// Number of corner (vertex) nodes, which come first in Gmsh order: 2 for lines, 3 for
+/// triangles, 4 for quadrangles, 1 for a point.
+int n_corner_nodes(GmshElementType type);
 
 struct GmshElement {
   GmshElementType type = GmshElementType::point;
   /// Node indices into GmshMesh::mesh, in Gmsh order (triangles and quads counter-clockwise
-  /// about the element normal).
+  /// about the element normal; line3: the two ends, then the middle; quad9: corners,
+  /// mid-sides 12 23 34 41, centre).
   std::vector<Index> nodes;
   long long tag = 0;   ///< Gmsh element tag
   int entity_dim = 0;  ///< dimension of the geometric entity it is classified on

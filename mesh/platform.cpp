@@ -18,6 +18,10 @@ class Builder {
     validate();
     out_.x_lines = grid_lines(forced_x_, 0.0, p_.length, hx_);
     out_.y_lines = grid_lines(forced_y_, -0.5 * p_.width, 0.5 * p_.width, hy_);
+    if (p_.quadratic) {
+      out_.x_lines = with_mid_lines(out_.x_lines);
+      out_.y_lines = with_mid_lines(out_.y_lines);
+    }
     const int nxl = static_cast<int>(out_.x_lines.size());
     const int nyl = static_cast<int>(out_.y_lines.size());
     for (int j = 0; j < nyl; ++j) {
@@ -75,6 +79,10 @@ class Builder {
     positive("width", p_.width);
     positive("thickness", p_.thickness);
     tol_ = 1e-9 * std::max(p_.length, p_.width);
+    if (p_.quadratic && p_.triangles) {
+      throw input_error(p_.where, p_.key + ".element",
+                        "9-node quads with triangles; expected one deck element type");
+    }
     if (p_.element_size != 0.0) {
       positive("element_size", p_.element_size);
       if (p_.nx != 0 || p_.ny != 0) fail("nx", p_.nx, "0 when element_size is given");
@@ -199,10 +207,23 @@ class Builder {
     return static_cast<int>(it - lines.begin());
   }
 
+  static std::vector<double> with_mid_lines(const std::vector<double>& lines) {
+    std::vector<double> out;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      if (k > 0) out.push_back(0.5 * (lines[k - 1] + lines[k]));
+      out.push_back(lines[k]);
+    }
+    return out;
+  }
+
   void make_deck(int nxl, int nyl) {
     std::vector<Index> all(out_.mesh.n_nodes());
     for (Index i = 0; i < out_.mesh.n_nodes(); ++i) all[i] = i;
     out_.mesh.add_set("deck", std::move(all));
+    if (p_.quadratic) {
+      make_deck9(nxl, nyl);
+      return;
+    }
     for (int j = 0; j + 1 < nyl; ++j) {
       for (int i = 0; i + 1 < nxl; ++i) {
         const Index a = out_.deck_node(i, j), b = out_.deck_node(i + 1, j);
@@ -213,6 +234,18 @@ class Builder {
         } else {
           out_.deck.push_back({a, b, c, d, -1, -1, -1, -1, -1});
         }
+      }
+    }
+    out_.shell_offset = p_.node_plane == DeckNodePlane::underside ? 0.5 * p_.thickness : 0.0;
+  }
+
+  /// 9-node cells on the even lines: corners, mid-sides 12 23 34 41, centre.
+  void make_deck9(int nxl, int nyl) {
+    for (int j = 0; j + 2 < nyl; j += 2) {
+      for (int i = 0; i + 2 < nxl; i += 2) {
+        auto n = [&](int di, int dj) { return out_.deck_node(i + di, j + dj); };
+        out_.deck.push_back(
+            {n(0, 0), n(2, 0), n(2, 2), n(0, 2), n(1, 0), n(2, 1), n(1, 2), n(0, 1), n(1, 1)});
       }
     }
     out_.shell_offset = p_.node_plane == DeckNodePlane::underside ? 0.5 * p_.thickness : 0.0;

@@ -68,6 +68,10 @@ struct PlatformParams {
   std::vector<double> root_points;
   std::vector<PlatformPoint> points;
   bool triangles = false;  ///< split each grid cell into two triangles along (i,j)–(i+1,j+1)
+  /// 9-node quads (MITC9): grid lines also at every cell's mid-lines, so beams along the
+  /// deck run through the cells' corner and mid-side nodes (two beam elements per cell side).
+  /// Not with triangles.
+  bool quadratic = false;
   DeckNodePlane node_plane = DeckNodePlane::mid_surface;
   /// Where the parameters came from and their key path, for error messages.
   SourceLocation where;
@@ -106,7 +110,9 @@ struct Platform {
   double shell_offset = 0;  ///< m, fem::Shell::offset for the deck elements
   std::vector<BeamMember> beams;
   std::vector<BraceMember> braces;
-  std::vector<double> x_lines, y_lines;  ///< grid line coordinates, ascending (m)
+  /// Node line coordinates, ascending (m); with `quadratic`, the cells' mid-lines too (cell
+  /// corners on the even lines).
+  std::vector<double> x_lines, y_lines;
   Index deck_node(int i, int j) const { return j * static_cast<Index>(x_lines.size()) + i; }
 };
 

@@ -9,8 +9,16 @@
 
 namespace tmdfe::mesh {
 
-/// VTK cell type codes used by tmdfe.
-enum class VtkCell : int { vertex = 1, line = 3, triangle = 5, quad = 9 };
+/// VTK cell type codes used by tmdfe. The second-order cells take their nodes in Gmsh
+/// order (corners, mid-sides, centre), which is VTK's order for them too.
+enum class VtkCell : int {
+  vertex = 1,
+  line = 3,
+  triangle = 5,
+  quad = 9,
+  quadratic_triangle = 22,  ///< VTK_QUADRATIC_TRIANGLE, 6 nodes
+  biquadratic_quad = 28     ///< VTK_BIQUADRATIC_QUAD, 9 nodes
+};
 
 struct VtuCell {
   VtkCell type;

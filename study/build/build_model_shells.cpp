@@ -127,7 +127,8 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
     const ShellSectionDef& s = c.shell_sections.at(sd.section);
     for (Index e : g.element_groups.at(sd.group)) {
       const mesh::GmshElement& el = g.elements[e];
-      if (el.type != mesh::GmshElementType::triangle && el.type != mesh::GmshElementType::quad) {
+      if (el.type != mesh::GmshElementType::triangle && el.type != mesh::GmshElementType::quad &&
+          el.type != mesh::GmshElementType::quad9) {
         continue;
       }
       std::array<Index, 9> n;
@@ -141,12 +142,21 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
     std::vector<Index>& elements = out.beam_regions[name + "." + md.group];
     for (Index e : g.element_groups.at(md.group)) {
       const mesh::GmshElement& el = g.elements[e];
-      if (el.type != mesh::GmshElementType::line) continue;
-      fem::Beam b = make_beam(c, md.section, md.material, base + el.nodes[0], base + el.nodes[1],
-                              md.up, static_cast<Index>(c.members.size()) + group);
-      b.offset1 = b.offset2 = md.offset;
-      elements.push_back(static_cast<Index>(model.beams.size()));
-      model.beams.push_back(b);
+      // A second-order line (ends, then middle) is two beams through its middle node, so a
+      // beam shares the corner and mid-side nodes of the 9-node shells along it.
+      std::vector<std::array<Index, 2>> segments;
+      if (el.type == mesh::GmshElementType::line) segments.push_back({el.nodes[0], el.nodes[1]});
+      if (el.type == mesh::GmshElementType::line3) {
+        segments.push_back({el.nodes[0], el.nodes[2]});
+        segments.push_back({el.nodes[2], el.nodes[1]});
+      }
+      for (const auto& [a, b] : segments) {
+        fem::Beam beam = make_beam(c, md.section, md.material, base + a, base + b, md.up,
+                                   static_cast<Index>(c.members.size()) + group);
+        beam.offset1 = beam.offset2 = md.offset;
+        elements.push_back(static_cast<Index>(model.beams.size()));
+        model.beams.push_back(beam);
+      }
     }
   }
   for (const auto& [set, nodes] : g.mesh.sets()) {

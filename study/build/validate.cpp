@@ -60,7 +60,9 @@ void count_case(const Case& c, double& elements, double& nodes, Contribution& to
     const mesh::PlatformParams& p = d.params;
     const double nx = p.element_size > 0 ? std::ceil(p.length / p.element_size) : p.nx;
     const double ny = p.element_size > 0 ? std::ceil(p.width / p.element_size) : p.ny;
-    add(nx * ny * (p.triangles ? 2 : 1), (nx + 1) * (ny + 1), d.where, "platforms." + name);
+    const double o = p.quadratic ? 2 : 1;  // 9-node quads: mid-side and centre nodes too
+    add(nx * ny * (p.triangles ? 2 : 1), (o * nx + 1) * (o * ny + 1), d.where,
+        "platforms." + name);
   }
   for (const AbsorberDef& a : c.absorbers) {
     add(a.kind == AbsorberDef::Kind::bar ? a.elements + 1 : 2, a.elements + 2.0, a.where,

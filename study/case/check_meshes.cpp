@@ -46,7 +46,9 @@ void check_group(const MeshGroupCheck& check, const MeshDef& d, const mesh::Gmsh
   const MeshDef::Members& md = d.members[check.index];
   for (Index e : g.element_groups.at(md.group)) {
     const mesh::GmshElement& el = g.elements[e];
-    if (el.type != mesh::GmshElementType::line) continue;
+    if (el.type != mesh::GmshElementType::line && el.type != mesh::GmshElementType::line3) {
+      continue;
+    }
     const Vec3 axis = (g.mesh.x(el.nodes[1]) - g.mesh.x(el.nodes[0])).normalized();
     if (md.up.cross(axis).norm() < kParallelSine) {
       throw InputError(check.up_where, check.up_path,

@@ -75,6 +75,21 @@ mesh::DeckNodePlane read_node_plane(const Field& f) {
   return mesh::DeckNodePlane::underside;
 }
 
+/// `element: mitc4 | mitc3 | mitc9` into p (mitc3 is `triangles: true`). `triangles` (read
+/// before) may only agree with it.
+void read_deck_element(const Field& f, mesh::PlatformParams& p) {
+  const std::string s = text(f, "mitc4, mitc3 or mitc9");
+  if (s != "mitc4" && s != "mitc3" && s != "mitc9") {
+    f.fail("'" + s + "'; expected mitc4, mitc3 or mitc9." +
+           did_you_mean(s, {"mitc4", "mitc3", "mitc9"}));
+  }
+  if (p.triangles && s != "mitc3") {
+    f.fail("'" + s + "' with triangles: true; expected mitc3 (or leave out triangles)");
+  }
+  p.triangles = s == "mitc3";
+  p.quadratic = s == "mitc9";
+}
+
 /// Stiffeners (`coord` y) or cross beams (`coord` x) under `key`, at a coordinate in
 /// [lo, hi]; their sections into d.beam_sections (names unique within the platform).
 void read_platform_beams(const MapField& m, const char* key, const char* coord, double lo,
@@ -173,7 +188,7 @@ void read_points(const Field& f, mesh::PlatformParams& p) {
 void read_platform(const std::string& name, const MapField& m, CaseReader& r, PlatformDef& d) {
   m.allow_only({"length", "width", "origin", "shell", "element_size", "divisions", "node_plane",
                 "edge_beams", "stiffeners", "cross_beams", "braces", "root", "points",
-                "triangles"});
+                "triangles", "element"});
   mesh::PlatformParams& p = d.params;
   p.where = d.where;
   p.key = "platforms." + name;
@@ -189,6 +204,7 @@ void read_platform(const std::string& name, const MapField& m, CaseReader& r, Pl
   read_platform_size(m, p);
   if (auto f = m.find("node_plane")) p.node_plane = read_node_plane(*f);
   if (auto f = m.find("triangles")) p.triangles = boolean(*f);
+  if (auto f = m.find("element")) read_deck_element(*f, p);
 
   if (auto f = m.find("edge_beams")) {
     const MapField e(*f, "edge beams {section, material}");

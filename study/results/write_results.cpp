@@ -120,8 +120,13 @@ mesh::VtuData model_geometry(const fem::Model& model) {
   }
   for (const auto& p : model.masses) add(mesh::VtkCell::vertex, {p.node}, 3);
   for (const auto& sh : model.shells) {
-    if (sh.is_triangle()) add(mesh::VtkCell::triangle, {sh.nodes[0], sh.nodes[1], sh.nodes[2]}, 4);
-    else add(mesh::VtkCell::quad, {sh.nodes[0], sh.nodes[1], sh.nodes[2], sh.nodes[3]}, 4);
+    if (sh.n_nodes() == 9) {
+      add(mesh::VtkCell::biquadratic_quad, {sh.nodes.data(), sh.nodes.data() + 9}, 4);
+    } else if (sh.is_triangle()) {
+      add(mesh::VtkCell::triangle, {sh.nodes[0], sh.nodes[1], sh.nodes[2]}, 4);
+    } else {
+      add(mesh::VtkCell::quad, {sh.nodes[0], sh.nodes[1], sh.nodes[2], sh.nodes[3]}, 4);
+    }
   }
   v.cell_data.push_back(std::move(kind));
   return v;

@@ -4,3 +4,5 @@ tmdfe_add_test(fem_element_tests
   LIBS tmdfe::fem)
 tmdfe_add_test(fem_shell_tests shell_element_test.cpp shell_patch_test.cpp shell_mitc9_test.cpp
   LIBS tmdfe::fem)
+tmdfe_add_test(fem_shell_convergence_tests shell_mitc9_convergence_test.cpp
+  LIBS tmdfe::fem tmdfe::solver)

@@ -314,5 +314,49 @@ TEST(GmshReader, MissingFileIsAnInputError) {
   EXPECT_THROW(read_gmsh("/nonexistent/x.msh"), InputError);
 }
 
+// Second order (Mesh.ElementOrder = 2, Mesh.SecondOrderIncomplete = 0): two 9-node quads
+// side by side on 0 ≤ x ≤ 2, 0 ≤ y ≤ 1 (surface 1, "deck"), the root edge x = 0 as one 3-node
+// line (curve 4, "root"). Node (i, j) at (0.5 i, 0.5 j) has tag 5 j + i + 1.
+std::string second_order_mesh(const std::string& second_quad) {
+  std::vector<std::string> l = {"$MeshFormat", "4.1 0 8", "$EndMeshFormat", "$PhysicalNames",
+                                "2", "1 2 \"root\"", "2 1 \"deck\"", "$EndPhysicalNames",
+                                "$Entities", "0 1 1 0", "4 0 0 0 0 1 0 1 2 0",
+                                "1 0 0 0 2 1 0 1 1 0", "$EndEntities", "$Nodes", "1 15 1 15",
+                                "2 1 0 15"};
+  for (int k = 1; k <= 15; ++k) l.push_back(std::to_string(k));
+  for (int j = 0; j <= 2; ++j) {
+    for (int i = 0; i <= 4; ++i) l.push_back(std::to_string(0.5 * i) + " " + std::to_string(0.5 * j) + " 0");
+  }
+  l.insert(l.end(), {"$EndNodes", "$Elements", "2 3 1 3", "1 4 8 1", "1 1 11 6", "2 1 10 2",
+                     "2 1 3 13 11 2 8 12 6 7", second_quad, "$EndElements"});
+  return join(l);
+}
+
+TEST(GmshReader, SecondOrderQuadsAndLinesKeepAllTheirNodes) {
+  const GmshMesh g = parse(second_order_mesh("3 3 5 15 13 4 10 14 8 9"));
+  ASSERT_EQ(g.elements.size(), 3u);
+  EXPECT_EQ(g.elements[0].type, GmshElementType::line3);
+  EXPECT_EQ(g.elements[1].type, GmshElementType::quad9);
+  EXPECT_EQ(n_element_nodes(GmshElementType::quad9), 9);
+  EXPECT_EQ(n_corner_nodes(GmshElementType::quad9), 4);
+  EXPECT_EQ(n_corner_nodes(GmshElementType::line3), 2);
+  const auto& q = g.elements[2].nodes;
+  ASSERT_EQ(q.size(), 9u);
+  // Corners counter-clockwise, mid-sides at the side midpoints, centre at the middle.
+  EXPECT_EQ(g.mesh.x(q[0]), Vec3(1, 0, 0));
+  EXPECT_EQ(g.mesh.x(q[5]), Vec3(2, 0.5, 0));
+  EXPECT_EQ(g.mesh.x(q[8]), Vec3(1.5, 0.5, 0));
+  EXPECT_EQ(g.mesh.find_set("root")->size(), 3u);  // both ends and the middle node
+  EXPECT_EQ(g.mesh.find_set("deck")->size(), 15u);
+  EXPECT_EQ(g.element_groups.at("deck").size(), 2u);
+}
+
+TEST(GmshReader, SecondOrderQuadsAreCheckedOnTheirCorners) {
+  // Corners clockwise: the second quad is inverted relative to the first.
+  expect_error(second_order_mesh("3 13 15 5 3 14 10 4 8 9"), {"t.msh:", "element 3"});
+  // A repeated node among the nine.
+  expect_error(second_order_mesh("3 3 5 15 13 4 10 14 8 8"), {"element 3", "appears twice"});
+}
+
 }  // namespace
 }  // namespace tmdfe::mesh

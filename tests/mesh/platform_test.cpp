@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesh/select.h"
@@ -290,6 +291,45 @@ TEST(Platform, InvalidParametersNameTheirKey) {
   p = plain();
   p.root_points = {1.2};
   expect_input_error(p, "platform.root_points[0]");
+}
+
+// element: mitc9 — 9-node cells on the corner lines, the mid-lines in between; every cell
+// is a convex 9-node quad (Gmsh order) with its mid-side nodes at the side midpoints; the
+// deck beams run through the corner and mid-side nodes (two beam elements per cell side).
+TEST(Platform, QuadraticDeckHasNineNodeCellsAndBeamsThroughMidSideNodes) {
+  PlatformParams p = full();
+  const Platform lin = make_platform(p);
+  p.quadratic = true;
+  const Platform pf = make_platform(p);
+  EXPECT_EQ(pf.x_lines.size(), 2 * lin.x_lines.size() - 1);
+  EXPECT_EQ(pf.y_lines.size(), 2 * lin.y_lines.size() - 1);
+  ASSERT_EQ(pf.deck.size(), lin.deck.size());
+  double area = 0;
+  for (const auto& e : pf.deck) {
+    for (int k = 0; k < 9; ++k) ASSERT_GE(e[k], 0);
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 mid = 0.5 * (pf.mesh.x(e[k]) + pf.mesh.x(e[(k + 1) % 4]));
+      EXPECT_LT((pf.mesh.x(e[4 + k]) - mid).norm(), 1e-12);
+    }
+    const double a = signed_area_z(pf.mesh, e);  // corners only
+    EXPECT_GT(a, 0.0);
+    area += a;
+  }
+  EXPECT_NEAR(area, p.length * p.width, 1e-12);
+  // Same members, twice the elements, every deck node of the line used.
+  ASSERT_EQ(pf.beams.size(), lin.beams.size());
+  for (std::size_t b = 0; b < pf.beams.size(); ++b) {
+    EXPECT_EQ(pf.beams[b].elements.size(), 2 * lin.beams[b].elements.size()) << pf.beams[b].name;
+  }
+  // Requested points and brace tops stay on cell corners (even lines).
+  for (const auto& br : pf.braces) {
+    const Vec3 top = pf.mesh.x(br.deck_node);
+    const auto ix = std::find(pf.x_lines.begin(), pf.x_lines.end(), top.x()) - pf.x_lines.begin();
+    EXPECT_EQ(ix % 2, 0);
+  }
+  EXPECT_EQ(pf.mesh.find_set("root")->size(), pf.y_lines.size());
+  p.triangles = true;
+  expect_input_error(p, "platform.element");
 }
 
 }  // namespace

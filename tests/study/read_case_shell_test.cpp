@@ -3,6 +3,7 @@
 // every error path with its file:line:col, key, value and rule.
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "fem/assembly.h"
 #include "mesh/platform.h"
@@ -278,6 +279,34 @@ TEST_F(ReadCase, PlatformRootPointsAndTriangles) {
   }
   // Beams hang half a deck thickness plus half their depth below mid-surface nodes.
   EXPECT_EQ(m.model.beams.front().offset1, Vec3(0, 0, -(0.004 + 0.05)));
+}
+
+TEST_F(ReadCase, PlatformElementMitc9GivesNineNodeShellsAndBeamsThroughMidSideNodes) {
+  std::string text = kShellBase + kPlatform + kModal;
+  text.replace(text.find("    node_plane: underside\n"), 25,
+               "    node_plane: underside\n    element: mitc9\n");
+  const Case c = read_case(write(text));
+  EXPECT_TRUE(c.platforms[0].second.params.quadratic);
+  const BuiltModel m = build_model(c);
+  EXPECT_EQ(m.model.shells.size(), 8u * 4);
+  for (const auto& s : m.model.shells) EXPECT_EQ(s.n_nodes(), 9);
+  // Every beam node is a deck node of some shell (corner or mid-side).
+  std::set<Index> shell_nodes;
+  for (const auto& s : m.model.shells) {
+    for (int k = 0; k < 9; ++k) shell_nodes.insert(s.nodes[k]);
+  }
+  for (const auto& b : m.model.beams) {
+    if (b.offset1 != b.offset2) continue;  // brace elements run off the deck
+    EXPECT_TRUE(shell_nodes.count(b.n1) && shell_nodes.count(b.n2));
+  }
+  for (const char* bad : {"mitc8", "triangles"}) {
+    std::string t = kShellBase + kPlatform + kModal;
+    const std::string value = std::string(bad) == "triangles" ? "mitc9\n    triangles: true"
+                                                              : std::string(bad);
+    t.replace(t.find("    node_plane: underside\n"), 25,
+              "    node_plane: underside\n    element: " + value + "\n");
+    EXPECT_THAT(error_of(t), HasSubstr("platforms.deck.element"));
+  }
 }
 
 TEST_F(ReadCase, GmshMemberGroupBecomesOffsetBeams) {
