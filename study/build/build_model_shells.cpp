@@ -18,9 +18,9 @@ fem::Material material_of(const Case& c, const std::string& name) {
   return {d.E, d.nu, d.rho};
 }
 
-/// A shell of section `s` on `nodes` (nodes[3] < 0: triangle), `extra_offset` (m) added to
-/// the section's own offset.
-fem::Shell make_shell(const Case& c, const ShellSectionDef& s, const std::array<Index, 4>& nodes,
+/// A shell of section `s` on `nodes` (fem::Shell::nodes: unused entries −1), `extra_offset`
+/// (m) added to the section's own offset.
+fem::Shell make_shell(const Case& c, const ShellSectionDef& s, const std::array<Index, 9>& nodes,
                       double extra_offset, Index group) {
   fem::Shell sh;
   sh.nodes = nodes;
@@ -68,7 +68,8 @@ void add_platform(const Case& c, const std::string& name, const PlatformDef& d, 
   const ShellSectionDef& s = c.shell_sections.at(d.shell);
   std::vector<Index>& region = out.shell_regions[name];
   for (const auto& q : p.deck) {
-    std::array<Index, 4> n{base + q[0], base + q[1], base + q[2], q[3] < 0 ? -1 : base + q[3]};
+    std::array<Index, 9> n;
+    for (std::size_t k = 0; k < n.size(); ++k) n[k] = q[k] < 0 ? -1 : base + q[k];
     region.push_back(static_cast<Index>(model.shells.size()));
     model.shells.push_back(make_shell(c, s, n, p.shell_offset, group));
   }
@@ -126,10 +127,12 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
     const ShellSectionDef& s = c.shell_sections.at(sd.section);
     for (Index e : g.element_groups.at(sd.group)) {
       const mesh::GmshElement& el = g.elements[e];
-      if (el.type != mesh::GmshElementType::triangle && el.type != mesh::GmshElementType::quad) {
+      if (el.type != mesh::GmshElementType::triangle && el.type != mesh::GmshElementType::quad &&
+          el.type != mesh::GmshElementType::quad9) {
         continue;
       }
-      std::array<Index, 4> n{-1, -1, -1, -1};
+      std::array<Index, 9> n;
+      n.fill(-1);
       for (std::size_t k = 0; k < el.nodes.size(); ++k) n[k] = base + el.nodes[k];
       region.push_back(static_cast<Index>(model.shells.size()));
       model.shells.push_back(make_shell(c, s, n, 0.0, group));
@@ -139,12 +142,21 @@ void add_mesh(const Case& c, const std::string& name, const MeshDef& d, Index gr
     std::vector<Index>& elements = out.beam_regions[name + "." + md.group];
     for (Index e : g.element_groups.at(md.group)) {
       const mesh::GmshElement& el = g.elements[e];
-      if (el.type != mesh::GmshElementType::line) continue;
-      fem::Beam b = make_beam(c, md.section, md.material, base + el.nodes[0], base + el.nodes[1],
-                              md.up, static_cast<Index>(c.members.size()) + group);
-      b.offset1 = b.offset2 = md.offset;
-      elements.push_back(static_cast<Index>(model.beams.size()));
-      model.beams.push_back(b);
+      // A second-order line (ends, then middle) is two beams through its middle node, so a
+      // beam shares the corner and mid-side nodes of the 9-node shells along it.
+      std::vector<std::array<Index, 2>> segments;
+      if (el.type == mesh::GmshElementType::line) segments.push_back({el.nodes[0], el.nodes[1]});
+      if (el.type == mesh::GmshElementType::line3) {
+        segments.push_back({el.nodes[0], el.nodes[2]});
+        segments.push_back({el.nodes[2], el.nodes[1]});
+      }
+      for (const auto& [a, b] : segments) {
+        fem::Beam beam = make_beam(c, md.section, md.material, base + a, base + b, md.up,
+                                   static_cast<Index>(c.members.size()) + group);
+        beam.offset1 = beam.offset2 = md.offset;
+        elements.push_back(static_cast<Index>(model.beams.size()));
+        model.beams.push_back(beam);
+      }
     }
   }
   for (const auto& [set, nodes] : g.mesh.sets()) {
