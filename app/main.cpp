@@ -11,6 +11,8 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/progress.h"
+#include "dry_run.h"
 #include "study/analyses/run_case.h"
 #include "study/build/build_model.h"
 #include "study/build/parameters.h"
@@ -24,7 +26,47 @@ namespace {
 
 using namespace tmdfe;
 
-void log_line(const std::string& s) { std::cerr << "tmdfe: " << s << std::endl; }
+void log_line(const std::string& s) { progress::message(s); }
+
+/// -q / -v of every subcommand (the same two flags, excluding each other).
+struct Verbosity {
+  bool quiet = false, verbose = false;
+  void add_to(CLI::App* sub) {
+    auto* q = sub->add_flag("-q,--quiet", quiet, "no progress messages");
+    auto* v = sub->add_flag("-v,--verbose", verbose,
+                            "more detail: per-step timings, solver statistics");
+    q->excludes(v);
+  }
+  /// The progress level on stderr (common/progress.h).
+  void apply() const {
+    progress::Settings s;
+    s.level = quiet ? progress::Level::quiet
+                    : verbose ? progress::Level::verbose : progress::Level::normal;
+    progress::configure(s);
+  }
+};
+
+/// A usage error (CLI11's parse errors: unknown option, missing argument, bad value) as one
+/// line with the --help hint; exit code 1 like any bad input (CLI11's own codes are 100+).
+int usage_error(const CLI::App& app, const CLI::ParseError& e) {
+  std::string text = e.what();
+  for (char& ch : text) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  std::string command = "tmdfe";
+  for (const CLI::App* sub : app.get_subcommands()) command += " " + sub->get_name();
+  std::cerr << "tmdfe: usage error: " << text << "; run '" << command
+            << " --help' for usage" << std::endl;
+  return 1;
+}
+
+/// `body`'s value, timed as a progress task `name` (shown when long; timed with -v).
+template <class F>
+auto step(const std::string& name, F&& body) {
+  progress::Task task(name, 0, progress::Timing::always);
+  return body();
+}
 
 int run_guarded(const std::function<void()>& body) {
   try {
@@ -36,6 +78,12 @@ int run_guarded(const std::function<void()>& body) {
   } catch (const NumericalError& e) {
     std::cerr << "numerical failure: " << e.what() << std::endl;
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Writing an output file or folder failed (disk full, permission, a file in the way):
+    // the user's environment, so exit 1 like bad input, naming the path and the reason.
+    std::cerr << "cannot write " << e.path1().string() << ": " << e.code().message()
+              << std::endl;
+    return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "out of memory: the run needs more memory than the machine has (tmdfe check "
                  "prints the size estimates)"
@@ -65,11 +113,16 @@ struct Prepared {
   std::vector<study::SizeEstimate> estimates;
 
   Prepared(const std::string& path, const study::Limits& limits, bool load_records)
-      : c(read_sized(path, limits)),
-        m(study::build_model(c)),
-        records(load_records ? study::load_measurements(c) : study::MeasurementRecords{}),
-        s(study::build_system(c, m)),
-        estimates(study::validate_model(c, m, s, limits)) {}
+      : c(step("reading the case", [&] { return read_sized(path, limits); })),
+        m(step("building the model", [&] { return study::build_model(c); })),
+        records(step("reading the measurements",
+                     [&] {
+                       return load_records ? study::load_measurements(c)
+                                           : study::MeasurementRecords{};
+                     })),
+        s(step("assembling K and M", [&] { return study::build_system(c, m); })),
+        estimates(step("validating the model",
+                       [&] { return study::validate_model(c, m, s, limits); })) {}
 };
 
 std::unique_ptr<Prepared> prepare(const std::string& path, const study::Limits& limits,
@@ -123,43 +176,65 @@ int main(int argc, char** argv) {
          },
          "memory limit for the size estimates (default: the machine's memory), e.g. 8G")
       ->type_name("SIZE");
+  Verbosity verbosity;
 
   std::string case_path, out_dir;
-  bool quiet = false;
+  bool dry_run = false;
   auto* run = app.add_subcommand("run", "Run every analysis of a case file and write results");
   run->add_option("CASE", case_path, "case file (YAML, format v1: docs/case-format.md)")
       ->required();
   run->add_option("-o,--output", out_dir, "output folder (default: results/<case name>)");
-  run->add_flag("-q,--quiet", quiet, "no progress messages");
+  run->add_flag("-n,--dry-run", dry_run,
+                "validate, print the model size and the analyses that would run with their "
+                "size estimates; solve and write nothing");
+  study::ResultOptions result_options;
+  run->add_option_function<std::string>(
+         "--vtu",
+         [&](const std::string& v) {
+           if (!mesh::parse_vtu_format(v, result_options.vtu.format)) {
+             throw CLI::ValidationError("--vtu", "'" + v + "': expected ascii, binary or zlib");
+           }
+         },
+         "format of the ParaView .vtu files: binary (default; appended raw), zlib (binary, "
+         "compressed) or ascii (text, for debugging)")
+      ->type_name("FORMAT");
+  verbosity.add_to(run);
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "Validate a case file and its model, solve nothing");
   check->add_option("CASE", check_path, "case file")->required();
+  verbosity.add_to(check);
 
   std::string sim_path, sim_dir;
-  bool sim_quiet = false;
   auto* simulate = app.add_subcommand(
       "simulate", "Run the simulate analyses of a case and write their records (CSV)");
   simulate->add_option("CASE", sim_path, "case file")->required();
   simulate->add_option("-o,--output", sim_dir,
                        "folder for the records (default: each measurement's file, relative to "
                        "the case file)");
-  simulate->add_flag("-q,--quiet", sim_quiet, "no progress messages");
+  verbosity.add_to(simulate);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return usage_error(app, e);
+  }
+  verbosity.apply();
 
   if (*simulate) {
     return run_guarded([&] {
+      if (!sim_dir.empty()) cli::check_record_folder(sim_dir);
       const auto p = prepare(sim_path, limits, false);
       study::Log log;
-      if (!sim_quiet) log = log_line;
+      if (!verbosity.quiet) log = log_line;
       const auto runs = study::run_simulations(p->c, p->m, p->s, log);
       if (runs.empty()) {
         throw InputError(sim_path +
                          ": no analysis of type simulate; expected at least one "
                          "for tmdfe simulate");
       }
-      const auto files = study::write_records(runs, sim_dir);
+      const auto files = step("writing the records", [&] { return study::write_records(runs, sim_dir); });
       study::print_simulate_summary(p->c, runs, files);
     });
   }
@@ -176,10 +251,16 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) out_dir = "results/" + std::filesystem::path(case_path).stem().string();
     check_output_folder(out_dir);  // before any work: a bad -o is an input error
     const auto p = prepare(case_path, limits, true);
+    if (dry_run) {
+      cli::print_dry_run(p->c, p->m, p->s, p->estimates, limits, out_dir);
+      return;
+    }
     study::Log log;
-    if (!quiet) log = log_line;
+    if (!verbosity.quiet) log = log_line;
     const study::RunResults r = study::run_analyses(p->c, p->records, p->m, p->s, log);
-    const auto files = study::write_results(p->c, p->m, p->s, r, out_dir);
+    const auto files = step("writing the results", [&] {
+      return study::write_results(p->c, p->m, p->s, r, out_dir, result_options);
+    });
     study::print_summary(p->c, p->m, p->s, r);
     study::print_files_written(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_dir,

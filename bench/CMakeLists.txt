@@ -12,3 +12,5 @@ target_compile_definitions(reduced_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOU
 add_executable(optimiser_bench optimiser_bench.cpp)
 target_link_libraries(optimiser_bench PRIVATE tmdfe::study tmdfe_warnings)
 target_compile_definitions(optimiser_bench PRIVATE TMDFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(vtu_bench vtu_bench.cpp)
+target_link_libraries(vtu_bench PRIVATE tmdfe::mesh tmdfe_warnings)

@@ -18,6 +18,7 @@
 /// \f$ \nabla f + J^T \lambda - z_L + z_U = 0 \f$ with \f$ \lambda_i = \hat\lambda_i f_{typ} /
 /// g_{typ,i} \f$ and \f$ z_i = \hat z_i f_{typ} / d_i \f$ (Ipopt's own gradient-based scaling is
 /// undone by Ipopt before finalize_solution).
+#include <functional>
 #include <optional>
 
 #include "optimise/design_result.h"
@@ -98,6 +99,11 @@ struct IpoptOptions {
   std::optional<double> bound_push;
   std::optional<double> bound_frac;
   std::optional<double> mu_init;
+  /// Called after every Ipopt iteration with its number, the objective (problem units) and
+  /// Ipopt's primal infeasibility inf_pr (of the problem as Ipopt sees it, scaled): progress
+  /// reports (study passes a plain function; no Ipopt type crosses). An exception from it is
+  /// stored like a callback's and rethrown after the solve.
+  std::function<void(int iteration, double objective, double infeasibility)> on_iteration;
 };
 
 /// Solves the problem with Ipopt (MUMPS) from problem.start(). Never returns a design worse

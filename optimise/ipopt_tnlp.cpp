@@ -24,6 +24,7 @@ IpoptTnlp::IpoptTnlp(Problem& problem, const IpoptOptions& options, const Vector
       result_(result),
       exact_hessian_(options.hessian == IpoptHessian::exact),
       map_(problem, options.scaling != IpoptScaling::none),
+      on_iteration_(options.on_iteration),
       start_(start) {
   TMDFE_ASSERT(!exact_hessian_ || problem.has_hessian());
   TMDFE_ASSERT(start.size() == problem.n_variables());
@@ -149,6 +150,9 @@ bool IpoptTnlp::intermediate_callback(Ipopt::AlgorithmMode, IpIndex iter, Number
   result_.history.push_back({iter, obj_value * sf_, inf_pr});
   // Never a request to stop: an error stored here fails the next evaluation instead.
   guarded([&] { problem_.iterate_accepted(); });
+  if (on_iteration_) {
+    guarded([&] { on_iteration_(static_cast<int>(iter), obj_value * sf_, inf_pr); });
+  }
   return true;
 }
 

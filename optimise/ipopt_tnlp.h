@@ -78,6 +78,7 @@ class IpoptTnlp : public Ipopt::TNLP {
   VariableMap map_;
   Vector sg_;
   double sf_ = 1;
+  std::function<void(int, double, double)> on_iteration_;
   Vector start_, start_z_;
   // The point being evaluated: f and g as far as known.
   Vector pending_z_;

@@ -9,6 +9,7 @@ packages=(
   coinor-libipopt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libfftw3-dev libnlopt-cxx-dev libmumps-seq-dev libgtest-dev googletest
   ccache
+  zlib1g-dev python3-meshio
 )
 
 missing=()

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/format.h"
+#include "common/progress.h"
 
 namespace tmdfe::solver {
 
@@ -251,7 +253,13 @@ FactorStatus CholmodSolver::factorize(const SparseMatrix& A, double sigma, const
   if (!finite || !std::isfinite(sigma)) return status_ = FactorStatus::failed;
 
   s.common.final_ll = 0;
-  cholmod_factorize(s.upper, s.factor, &s.common);
+  {
+    progress::Task task(std::string("CHOLMOD ") +
+                        (kind_ == FactorKind::supernodal_llt ? "LLT" : "LDLT") +
+                        " factorisation, " + std::to_string(n_) + " DOF, nnz(L) " +
+                        format_number(s.lnz, 3));
+    cholmod_factorize(s.upper, s.factor, &s.common);
+  }
   const auto n = static_cast<size_t>(n_);
   if (s.common.status == CHOLMOD_OUT_OF_MEMORY) return status_ = FactorStatus::out_of_memory;
   if (s.common.status < CHOLMOD_OK) return status_ = FactorStatus::failed;

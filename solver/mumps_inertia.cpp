@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/progress.h"
+
 namespace tmdfe::solver {
 
 namespace {
@@ -98,7 +100,11 @@ InertiaStatus MumpsInertia::factorize(const SparseMatrix& K, double sigma, const
   if (M) add(*M, -sigma);
   s.id.a = s.a.data();
   s.id.job = kJobFactorise;
-  dmumps_c(&s.id);
+  {
+    progress::Task task("MUMPS LDLT factorisation (Sturm count), " + std::to_string(s.id.n) +
+                        " DOF");
+    dmumps_c(&s.id);
+  }
   const int info1 = s.id.infog[0];
   if (info1 < 0) {
     message_ = "MUMPS factorisation failed, INFOG(1) = " + std::to_string(info1) +

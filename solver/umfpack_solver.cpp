@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/progress.h"
 
 namespace tmdfe::solver {
 
@@ -135,6 +136,7 @@ HarmonicStatus UmfpackSolver::factorize(const ComplexSparse& A) {
     return status_;
   }
 
+  progress::Task task("UMFPACK LU factorisation, " + std::to_string(n_) + " DOF");
   umfpack_status_ = umfpack_zi_numeric(s.col_ptr.data(), s.row_ind.data(), packed(s.values.data()),
                                        nullptr, s.symbolic, &s.numeric, s.control, s.info);
   ++n_numeric_;

@@ -2,6 +2,7 @@
 
 #include <variant>
 
+#include "common/progress.h"
 #include "study/build/parameters.h"
 
 namespace tmdfe::study {
@@ -56,6 +57,7 @@ RunResults run_analyses(const Case& c, const MeasurementRecords& records, const 
   check_parameters(c, m);  // every parameter definition valid before the first solve
 
   for (const AnalysisDef& a : c.analyses) {
+    progress::Task task(a.name, 0, progress::Timing::always);
     std::visit(AnalysisRunner{c, a, records, m, s, log, out}, a.spec);
   }
   return out;
@@ -65,7 +67,9 @@ std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, con
                                          const Log& log) {
   std::vector<SimulateRun> out;
   for (const AnalysisDef& a : c.analyses) {
-    if (a.type() == AnalysisType::simulate) out.push_back(run_simulate(c, a, m, s, log));
+    if (a.type() != AnalysisType::simulate) continue;
+    progress::Task task(a.name, 0, progress::Timing::always);
+    out.push_back(run_simulate(c, a, m, s, log));
   }
   return out;
 }

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/format.h"
+#include "common/progress.h"
 #include "solver/complex_modes.h"
 #include "solver/frequency_grid.h"
 #include "solver/harmonic_driver.h"
@@ -244,7 +246,11 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
       log(a.name + ": computing modes for the " +
           (driver.modal_wanted() ? "modal method" : "grid"));
     }
-    const solver::ModalResult& modes = driver.compute_modes();
+    const solver::ModalResult& modes = [&]() -> const solver::ModalResult& {
+      progress::Task task(std::string("eigen solve for the ") +
+                          (driver.modal_wanted() ? "modal method" : "grid"));
+      return driver.compute_modes();
+    }();
     if (modes.status != solver::ModalStatus::success) {
       throw NumericalError(a.name + ": modal solve failed: " + modes.message);
     }
@@ -274,17 +280,16 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
   run.augmentation_vectors = driver.augmentation_vectors();
 
   const std::size_t nf = run.frequencies_hz.size();
-  std::size_t next_report = nf / 10;
-  const auto progress = [&](std::size_t done, std::size_t total) {
-    if (log && total >= 200 && done >= next_report) {
-      log(a.name + ": " + std::to_string(100 * done / total) + " % of " + std::to_string(total) +
-          " frequencies");
-      next_report += total / 10;
-    }
-  };
   solver::ComplexMatrix Y;
-  if (driver.sweep(run.frequencies_hz, S, F, Y, progress) != solver::HarmonicStatus::success) {
-    throw_singular(a.name, driver.failed_hz());
+  {
+    progress::Task sweep(run.method + " sweep, frequency", static_cast<Index>(nf));
+    const auto step = [&](std::size_t done, std::size_t) {
+      sweep.update(static_cast<Index>(done),
+                   format_number(run.frequencies_hz[done - 1], 4) + " Hz");
+    };
+    if (driver.sweep(run.frequencies_hz, S, F, Y, step) != solver::HarmonicStatus::success) {
+      throw_singular(a.name, driver.failed_hz());
+    }
   }
   summarise(run, Y, h);
   self_check(run, driver, sys, spin, F);

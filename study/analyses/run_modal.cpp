@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/progress.h"
 #include "solver/self_checks.h"
 
 namespace tmdfe::study {
@@ -75,7 +76,13 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
   }
   ModalRun run;
   run.name = a.name;
-  run.result = solver::solve_modes(s.K, s.M, opt);
+  {
+    progress::Task task("eigen solve, " + std::to_string(s.K.rows()) + " free DOF");
+    run.result = solver::solve_modes(s.K, s.M, opt);
+  }
+  progress::detail(a.name + ": " + run.result.method + ", " +
+                   std::to_string(run.result.n_factorizations) + " factorisations, Sturm count " +
+                   std::to_string(run.result.sturm_count));
   const solver::ModalResult& r = run.result;
   switch (r.status) {
     case solver::ModalStatus::success: break;

@@ -10,7 +10,6 @@
 #include <numbers>
 
 #include "common/atomic_output.h"
-#include "mesh/vtu_writer.h"
 #include "solver/self_checks.h"
 #include "study/results/write_campbell.h"
 #include "study/results/write_designed.h"
@@ -19,6 +18,7 @@
 #include "study/results/write_optimise.h"
 #include "study/results/write_sensitivity.h"
 #include "study/results/write_update.h"
+#include "study/results/write_vtu.h"
 
 namespace tmdfe::study {
 
@@ -99,56 +99,6 @@ void write_modes_csv(const std::filesystem::path& path, const ModalRun& run) {
   }
   out.close();  // the last buffer is written here: a full disk shows only now
   if (!out) throw std::runtime_error("error writing " + path.string());
-}
-
-/// Geometry for ParaView: beams and rigid links as lines, springs as lines (or a vertex
-/// for springs to ground), masses as vertices. cell_data "kind": 0 beam, 1 rigid link,
-/// 2 spring, 3 mass, 4 shell.
-mesh::VtuData model_geometry(const fem::Model& model) {
-  mesh::VtuData v;
-  v.points = model.mesh.coordinates();
-  mesh::VtuArray kind{"kind", 1, {}};
-  auto add = [&](mesh::VtkCell t, std::vector<Index> nodes, double k) {
-    v.cells.push_back({t, std::move(nodes)});
-    kind.values.push_back(k);
-  };
-  for (const auto& b : model.beams) add(mesh::VtkCell::line, {b.n1, b.n2}, 0);
-  for (const auto& l : model.links) add(mesh::VtkCell::line, {l.master, l.slave}, 1);
-  for (const auto& s : model.springs) {
-    if (s.n2 >= 0) add(mesh::VtkCell::line, {s.n1, s.n2}, 2);
-    else add(mesh::VtkCell::vertex, {s.n1}, 2);
-  }
-  for (const auto& p : model.masses) add(mesh::VtkCell::vertex, {p.node}, 3);
-  for (const auto& sh : model.shells) {
-    if (sh.is_triangle()) add(mesh::VtkCell::triangle, {sh.nodes[0], sh.nodes[1], sh.nodes[2]}, 4);
-    else add(mesh::VtkCell::quad, {sh.nodes[0], sh.nodes[1], sh.nodes[2], sh.nodes[3]}, 4);
-  }
-  v.cell_data.push_back(std::move(kind));
-  return v;
-}
-
-void write_modes_vtu(const std::filesystem::path& path, const fem::Model& model,
-                     const ModalRun& run) {
-  mesh::VtuData v = model_geometry(model);
-  const Index n = model.mesh.n_nodes();
-  for (Index i = 0; i < run.modes_full.cols(); ++i) {
-    char label[64];
-    std::snprintf(label, sizeof label, "mode %02d (%.4g Hz)", static_cast<int>(i + 1),
-                  run.result.frequencies_hz(i));
-    mesh::VtuArray u{std::string(label) + " displacement", 3, {}};
-    mesh::VtuArray th{std::string(label) + " rotation", 3, {}};
-    u.values.reserve(3 * n);
-    th.values.reserve(3 * n);
-    for (Index k = 0; k < n; ++k) {
-      for (int c = 0; c < 3; ++c) {
-        u.values.push_back(run.modes_full(fem::dof_index(k, c), i));
-        th.values.push_back(run.modes_full(fem::dof_index(k, 3 + c), i));
-      }
-    }
-    v.point_data.push_back(std::move(u));
-    v.point_data.push_back(std::move(th));
-  }
-  mesh::write_vtu(path, v);
 }
 
 const char* quantity_name(OutputDef::Quantity q) {
@@ -250,27 +200,6 @@ void write_frf_csv(const std::filesystem::path& path, const HarmonicRun& run) {
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
-void write_ods_vtu(const std::filesystem::path& path, const fem::Model& model,
-                   const HarmonicRun& run) {
-  mesh::VtuData v = model_geometry(model);
-  const Index n = model.mesh.n_nodes();
-  for (const OdsShape& o : run.ods) {
-    char label[64];
-    std::snprintf(label, sizeof label, "ODS %.4g Hz", o.frequency_hz);
-    for (int part = 0; part < 2; ++part) {
-      mesh::VtuArray u{std::string(label) + (part ? " imag" : " real") + " displacement", 3, {}};
-      for (Index k = 0; k < n; ++k) {
-        for (int c = 0; c < 3; ++c) {
-          const Complex z = o.u_full(fem::dof_index(k, c));
-          u.values.push_back(part ? z.imag() : z.real());
-        }
-      }
-      v.point_data.push_back(std::move(u));
-    }
-  }
-  mesh::write_vtu(path, v);
-}
-
 json static_json(const StaticRun& run) {
   json outputs = json::array();
   for (const StaticOutput& o : run.outputs) {
@@ -312,21 +241,6 @@ void write_static_csv(const std::filesystem::path& path, const fem::Model& model
   if (!out) throw std::runtime_error("error writing " + path.string());
 }
 
-void write_static_vtu(const std::filesystem::path& path, const fem::Model& model,
-                      const StaticRun& run) {
-  mesh::VtuData v = model_geometry(model);
-  mesh::VtuArray u{"displacement", 3, {}}, th{"rotation", 3, {}};
-  for (Index k = 0; k < model.mesh.n_nodes(); ++k) {
-    for (int c = 0; c < 3; ++c) {
-      u.values.push_back(run.u_full(fem::dof_index(k, c)));
-      th.values.push_back(run.u_full(fem::dof_index(k, 3 + c)));
-    }
-  }
-  v.point_data.push_back(std::move(u));
-  v.point_data.push_back(std::move(th));
-  mesh::write_vtu(path, v);
-}
-
 json model_json(const Case& c, const BuiltModel& m, const System& s) {
   json j;
   j["tmdfe_version"] = TMDFE_VERSION;
@@ -359,18 +273,21 @@ void require_finite(bool finite, const std::string& analysis, const std::string&
 
 /// The modal, harmonic and static entries and files.
 void write_fe_results(const BuiltModel& m, const System& s, const RunResults& r,
-                      AtomicOutput& out, json& j, json& list, std::vector<std::string>& names) {
+                      AtomicOutput& out, json& j, json& list, std::vector<std::string>& names,
+                      const mesh::VtuOptions& vtu_options) {
   for (const ModalRun& run : r.modal) {
     require_finite(run.modes_full.allFinite(), run.name, "mode shapes");
     j[run.name] = modal_json(run, s);
     const std::string csv = modes_csv_name(run.name);
-    const std::string vtu = run.name + ".vtu";
-    j[run.name]["files"] = {{"modes_csv", csv}, {"mode_shapes_vtu", vtu}};
     list.push_back({{"name", run.name}, {"type", "modal"}});
     write_modes_csv(out.path(csv), run);
-    write_modes_vtu(out.path(vtu), m.model, run);
     names.push_back(csv);
-    names.push_back(vtu);
+    const detail::VtuFiles vtu = detail::write_mode_shape_files(out, m.model, run, vtu_options);
+    j[run.name]["files"] = {{"modes_csv", csv},
+                            {"mode_shapes_vtu", vtu.vtu},
+                            {"mode_shapes_pvd", vtu.pvd}};
+    names.push_back(vtu.vtu);
+    names.push_back(vtu.pvd);
   }
   for (const HarmonicRun& run : r.harmonic) {
     for (const OdsShape& o : run.ods) {
@@ -382,10 +299,11 @@ void write_fe_results(const BuiltModel& m, const System& s, const RunResults& r,
     names.push_back(csv);
     j[run.name]["files"] = {{"frf_csv", csv}};
     if (!run.ods.empty()) {
-      const std::string vtu = run.name + "_ods.vtu";
-      write_ods_vtu(out.path(vtu), m.model, run);
-      names.push_back(vtu);
-      j[run.name]["files"]["ods_vtu"] = vtu;
+      const detail::VtuFiles vtu = detail::write_ods_files(out, m.model, run, vtu_options);
+      names.push_back(vtu.vtu);
+      names.push_back(vtu.pvd);
+      j[run.name]["files"]["ods_vtu"] = vtu.vtu;
+      j[run.name]["files"]["ods_pvd"] = vtu.pvd;
     }
     list.push_back({{"name", run.name}, {"type", "harmonic"}});
   }
@@ -393,9 +311,8 @@ void write_fe_results(const BuiltModel& m, const System& s, const RunResults& r,
     require_finite(run.u_full.allFinite(), run.name, "displacements");
     j[run.name] = static_json(run);
     const std::string csv = run.name + "_displacements.csv";
-    const std::string vtu = run.name + ".vtu";
     write_static_csv(out.path(csv), m.model, run);
-    write_static_vtu(out.path(vtu), m.model, run);
+    const std::string vtu = detail::write_static_files(out, m.model, run, vtu_options).vtu;
     names.push_back(csv);
     names.push_back(vtu);
     j[run.name]["files"] = {{"displacements_csv", csv}, {"displacements_vtu", vtu}};
@@ -412,11 +329,12 @@ void write_json(const std::filesystem::path& path, const json& j) {
 
 /// Every file into the staging folder of `out`; returns the names written.
 std::vector<std::string> write_all(const Case& c, const BuiltModel& m, const System& s,
-                                   const RunResults& r, AtomicOutput& out) {
+                                   const RunResults& r, AtomicOutput& out,
+                                   const ResultOptions& options) {
   std::vector<std::string> names;
   json j = model_json(c, m, s);
   json list = json::array();
-  write_fe_results(m, s, r, out, j, list, names);
+  write_fe_results(m, s, r, out, j, list, names, options.vtu);
   detail::write_measure_results(r, out, j, list, names);
   detail::write_optimise_results(r, j, list);
   for (const std::string& n : detail::write_optimise_files(
@@ -455,12 +373,13 @@ std::string modes_csv_name(const std::string& analysis_name) {
 
 std::vector<std::filesystem::path> write_results(const Case& c, const BuiltModel& m,
                                                  const System& s, const RunResults& r,
-                                                 const std::filesystem::path& dir) {
+                                                 const std::filesystem::path& dir,
+                                                 const ResultOptions& options) {
   AtomicOutput out(dir);
   std::vector<std::string> names;
   try {
     errno = 0;
-    names = write_all(c, m, s, r, out);
+    names = write_all(c, m, s, r, out, options);
   } catch (const InputError&) {
     throw;
   } catch (const NumericalError&) {

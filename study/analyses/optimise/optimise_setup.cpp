@@ -14,6 +14,7 @@
 #include "fem/spring_element.h"
 #include "study/analyses/run_harmonic.h"
 #include "common/format.h"
+#include "common/progress.h"
 #include "study/build/parameters.h"
 
 namespace tmdfe::study::detail {
@@ -446,6 +447,13 @@ std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
     std::optional<optimise::DesignResult> best;
     std::size_t first = outcomes.size(), chosen = 0;
     for (std::size_t i = 0; i < starts.size(); ++i) {
+      progress::Task task(name + ": Ipopt start " + std::to_string(i + 1) + " of " +
+                          std::to_string(starts.size()) + " (" + starts[i].label + ")");
+      opt.on_iteration = [&task](int iteration, double objective, double infeasibility) {
+        task.set_detail("iteration " + std::to_string(iteration) + ", objective " +
+                        format_number(objective) + ", infeasibility " +
+                        format_number(infeasibility));
+      };
       optimise::MultiStartResult ms = optimise::solve_multistart(problem, {starts[i]}, opt);
       const optimise::StartOutcome& o = ms.starts.front();
       outcomes.push_back({o.label, optimise::to_string(o.status), o.start_objective, o.objective,
@@ -469,6 +477,7 @@ std::vector<OptimiseMethodRun> run_methods(absorber::DesignProblem& problem,
   if (d.method != Method::ipopt) {
     if (log) log(name + ": Nelder-Mead on " + n + " variables");
     optimise::NelderMeadOptions opt;
+    progress::Task task(name + ": Nelder-Mead");
     runs.push_back({"nelder_mead", optimise::solve_nelder_mead(problem, opt)});
   }
   for (const OptimiseMethodRun& r : runs) {
