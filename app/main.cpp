@@ -54,6 +54,10 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   }
   while (!text.empty() && text.back() == ' ') text.pop_back();
+  const std::vector<std::string> rest = app.remaining();
+  if (!rest.empty() && text.find(rest.front()) == std::string::npos) {
+    text += " (not understood: " + rest.front() + ")";
+  }
   std::string command = "tmdfe";
   for (const CLI::App* sub : app.get_subcommands()) command += " " + sub->get_name();
   std::cerr << "tmdfe: usage error: " << text << "; run '" << command

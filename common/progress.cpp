@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -20,7 +21,6 @@ struct Task::State {
   Index total = 0, done = 0;
   std::string detail;
   Clock::time_point start = Clock::now();
-  Clock::time_point last_print{};
   bool shown = false;
   Timing timing = Timing::when_long;
 };
@@ -76,8 +76,9 @@ class Registry {
     std::fflush(f);
   }
 
-  /// "a / b 3 of 10 / c: detail" for tasks [0, end).
-  std::string chain(std::size_t end) const {
+  /// "a / b 3 of 10 (12 s) / c: detail" for tasks [0, end), the time of task `timed` (none
+  /// when timed >= end).
+  std::string chain(std::size_t end, std::size_t timed = SIZE_MAX) const {
     std::string s;
     for (std::size_t i = 0; i < end; ++i) {
       const Task::State* t = tasks_[i];
@@ -88,6 +89,11 @@ class Registry {
         s += std::to_string(t->done);
         s += " of ";
         s += std::to_string(t->total);
+      }
+      if (i == timed) {
+        s += " (";
+        s += format_seconds(seconds_since(t->start));
+        s += ')';
       }
     }
     if (end > 0 && !tasks_[end - 1]->detail.empty()) s += ": " + tasks_[end - 1]->detail;
@@ -100,7 +106,11 @@ class Registry {
     const double s = seconds_since(t->start);
     const bool timed = settings_.level == Level::verbose &&
                        (t->timing == Timing::always || s >= settings_.verbose_min_seconds);
-    if (settings_.level != Level::quiet && (t->shown || timed)) {
+    // normal: the end of a shown step of the run (inner steps end silently: the next line
+    // shows what follows); verbose: also every shown or long inner step
+    const bool shown_end =
+        t->shown && (t->timing == Timing::always || settings_.level == Level::verbose);
+    if (settings_.level != Level::quiet && (shown_end || timed)) {
       t->detail.clear();
       line(chain(static_cast<std::size_t>(it - tasks_.begin()) + 1) + ": done in " +
            format_seconds(s));
@@ -113,6 +123,7 @@ class Registry {
   std::condition_variable cv_;
   bool stop_ = false;
   bool transient_ = false;  ///< a status line without newline is on the terminal
+  Clock::time_point last_status_{};  ///< when the last status line was printed
 
   int width() const {
     winsize w{};
@@ -140,13 +151,13 @@ class Registry {
       }
     }
     if (deepest == tasks_.size()) return;
-    Task::State* t = tasks_[deepest];
     const double interval = settings_.tty ? settings_.tty_interval : settings_.line_interval;
-    if (t->shown && seconds_since(t->last_print) < interval) return;
+    // one status line per interval, whichever task it shows (an inner task reaching the
+    // delay just after its outer one was shown waits for the next)
+    if (seconds_since(last_status_) < interval) return;
     for (std::size_t i = 0; i <= deepest; ++i) tasks_[i]->shown = true;
-    t->last_print = Clock::now();
-    std::string text = "tmdfe: " + chain(tasks_.size()) + " (" +
-                       format_seconds(seconds_since(t->start)) + ")";
+    last_status_ = Clock::now();
+    std::string text = "tmdfe: " + chain(tasks_.size(), deepest);
     std::FILE* f = settings_.stream;
     if (settings_.tty) {
       const std::size_t w = static_cast<std::size_t>(width() - 1);

@@ -6,9 +6,10 @@
 /// task's state, with the names of the tasks around it, once the task has run for
 /// `delay_seconds`, then at most every `interval` (throttled). On a terminal the line is
 /// rewritten in place ('\r', erase to end of line); otherwise (a file, a pipe, CI logs) each
-/// update is a line of its own, less often. A task that was shown ends with a "done" line
-/// giving its time; with verbose, every task of at least `verbose_min_seconds` ends with one
-/// (the per-step timings of `tmdfe -v`).
+/// update is a line of its own, less often. A shown step of the run (Timing::always) ends with
+/// a "done" line giving its time; with verbose, so does every shown task, every
+/// Timing::always task and every task of at least `verbose_min_seconds` (the per-step timings
+/// of `tmdfe -v`).
 ///
 /// Silent by default (level quiet) so that library users and tests see nothing; app/main.cpp
 /// sets the level from -q / -v. One set of state for the process, thread-safe.

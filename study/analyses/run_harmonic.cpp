@@ -269,8 +269,13 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
   };
 
   const Matrix shapes = driver.modal_wanted() ? augmentation_shapes(loads, m, s) : Matrix();
-  if (driver.choose_method(shapes, run.frequencies_hz, S, F) != solver::HarmonicStatus::success) {
-    throw_singular(a.name, driver.failed_hz());
+  {
+    progress::Task task(driver.modal_wanted() ? "checking the modal method against direct"
+                                              : "setting up the direct method");
+    if (driver.choose_method(shapes, run.frequencies_hz, S, F) !=
+        solver::HarmonicStatus::success) {
+      throw_singular(a.name, driver.failed_hz());
+    }
   }
   run.method = driver.method();
   run.method_reason = driver.method_reason();

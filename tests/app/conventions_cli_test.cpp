@@ -46,7 +46,7 @@ TEST(CliConventions, UsageErrorsExitOneWithOneLineAndTheHelpHint) {
   expect_usage_error(tmdfe("run " + c + " -o", dir), "tmdfe run", "-o");
   expect_usage_error(tmdfe("run " + c + " --vtu xml", dir), "tmdfe run",
                      "expected ascii, binary or zlib");
-  expect_usage_error(tmdfe("--max-memory 8X check " + c, dir), "tmdfe", "8X");
+  expect_usage_error(tmdfe("--max-memory 8X check " + c, dir), "tmdfe check", "8X");
   expect_usage_error(tmdfe("", dir), "tmdfe", "subcommand");
   expect_usage_error(tmdfe("frobnicate " + c, dir), "tmdfe", "frobnicate");
   expect_usage_error(tmdfe("check " + c + " -q -v", dir), "tmdfe check", "excludes");
@@ -79,7 +79,9 @@ TEST(CliConventions, QuietAndVerboseOnEverySubcommand) {
     // the per-step timings of -v (every step at least verbose_min_seconds is timed; the
     // case reading, building and validation always print their time with -v)
     EXPECT_THAT(v.err, HasSubstr("tmdfe: validating the model: done in ")) << sub;
-    EXPECT_EQ(q.out, v.out) << sub << ": -q and -v change only stderr";
+    // -q and -v change only stderr (up to the wall time on the last line)
+    EXPECT_EQ(q.out.substr(0, q.out.find("results (")), v.out.substr(0, v.out.find("results (")))
+        << sub;
   }
   CmdResult s = tmdfe("simulate -q " + c, dir);
   EXPECT_EQ(s.code, 1);  // the case has no simulate analysis: an input error, not a usage error

@@ -64,7 +64,7 @@ TEST(Progress, ShortTasksAreSilentLongOnesShowStateAndEnd) {
   Capture cap(settings(progress::Level::normal, 0));
   { progress::Task quick("quick step"); }
   {
-    progress::Task outer("harmonic frf: frequency", 10);
+    progress::Task outer("harmonic frf: frequency", 10, progress::Timing::always);
     outer.update(3, "47 Hz");
     progress::Task inner("UMFPACK LU factorisation, 120 DOF");
     sleep_ms(450);
@@ -77,12 +77,13 @@ TEST(Progress, ShortTasksAreSilentLongOnesShowStateAndEnd) {
   EXPECT_EQ(t.find('\r'), std::string::npos);
   EXPECT_EQ(count(t, "120 DOF ("), 1u) << t;
   EXPECT_THAT(t, HasSubstr("tmdfe: harmonic frf: frequency 3 of 10: done in "));
+  EXPECT_THAT(t, Not(HasSubstr("120 DOF: done")));  // an inner step ends silently
 }
 
 TEST(Progress, OnATerminalTheStatusLineIsRewrittenInPlace) {
   Capture cap(settings(progress::Level::normal, 1));
   {
-    progress::Task t("ipopt");
+    progress::Task t("ipopt", 0, progress::Timing::always);
     for (int i = 0; i < 6; ++i) {
       t.set_detail("iteration " + std::to_string(i));
       sleep_ms(100);
@@ -90,7 +91,8 @@ TEST(Progress, OnATerminalTheStatusLineIsRewrittenInPlace) {
     progress::message("a log line");
   }
   const std::string t = cap.text();
-  EXPECT_GE(count(t, "\r\033[Ktmdfe: ipopt: iteration"), 2u) << t;
+  EXPECT_GE(count(t, "\r\033[Ktmdfe: ipopt ("), 2u) << t;
+  EXPECT_THAT(t, HasSubstr(" s): iteration "));
   // a message erases the status line first and ends with a newline
   EXPECT_THAT(t, HasSubstr("\r\033[Ktmdfe: a log line\n"));
   EXPECT_THAT(t, HasSubstr("tmdfe: ipopt: done in "));

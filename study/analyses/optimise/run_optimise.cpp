@@ -11,6 +11,7 @@
 #include "absorber/bar_absorber_design.h"
 #include "absorber/objective.h"
 #include "common/format.h"
+#include "common/progress.h"
 #include "study/analyses/optimise/optimise_placement.h"
 #include "study/analyses/optimise/optimise_reduction.h"
 #include "study/analyses/run_harmonic.h"
@@ -596,26 +597,40 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
                          const Log& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const OptimiseAnalysisDef& d = a.as<OptimiseAnalysisDef>();
-  detail::OptimiseInputs in = detail::optimise_inputs(c, d, m, s);
+  detail::OptimiseInputs in = [&] {
+    progress::Task task("setting up the design models");
+    return detail::optimise_inputs(c, d, m, s);
+  }();
   OptimiseRun run;
   run.name = a.name;
   run.objective = objective_name(d.objective);
   if (d.speed) run.nominal_speed_hz = d.speed->nominal_hz;
   run.scenario_names = in.scenario_names;
 
-  const std::vector<absorber::BarAbsorberSpec> specs = place_bars(in, a.name, log, run);
-  const std::vector<Matrix> before_fine = fine_baselines(in);
+  const std::vector<absorber::BarAbsorberSpec> specs = [&] {
+    progress::Task task("placing the absorbers");
+    return place_bars(in, a.name, log, run);
+  }();
+  const std::vector<Matrix> before_fine = [&] {
+    progress::Task task("untreated response on the fine grid");
+    return fine_baselines(in);
+  }();
   std::vector<detail::DesignSetup> flex;
   std::optional<detail::DesignSetup> rig;
   std::optional<Designs> designs;
   Vector previous;
   for (int round = 0;; ++round) {
+    progress::Task task("design round", d.refine_rounds + 1);
+    task.update(round + 1);
     flex = detail::make_flexible_setups(in, specs);
     if (in.rigid) rig.emplace(detail::make_setup(in, *in.rigid, specs));
     designs.emplace(design_frames(in, pointers(flex), rig ? &*rig : nullptr, a.name, log,
                                   round > 0 ? &previous : nullptr));
     if (round == 0) run.starts = designs->flexible.starts;
-    run.robustness = check_robustness(in, flex, designs->flexible, before_fine);
+    {
+      progress::Task check("robustness check on the fine grid");
+      run.robustness = check_robustness(in, flex, designs->flexible, before_fine);
+    }
     if (d.objective != OptimiseAnalysisDef::Objective::peak || round >= d.refine_rounds) break;
     const std::vector<double> added =
         points_between(in, *run.robustness, designs->flexible.objective());
@@ -639,7 +654,10 @@ OptimiseRun run_optimise(const Case& c, const AnalysisDef& a, const BuiltModel& 
   }
   run.start = flex.front().start;
   check_lumped_mass_budget(in, a.name);
-  full_model_figures(in, flex, *designs, a.name, log, run);
+  {
+    progress::Task task("full-model figures");
+    full_model_figures(in, flex, *designs, a.name, log, run);
+  }
   const RobustnessCheck& rc = *run.robustness;
   if (!rc.never_amplifies) {
     run.warnings.push_back(a.name + ": the design amplifies the untreated response by " +
