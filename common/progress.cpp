@@ -116,6 +116,11 @@ class Registry {
            format_seconds(s));
     }
     tasks_.erase(it);
+    if (tasks_.empty() && transient_) {  // nothing runs: leave no status line behind
+      std::fputs("\r\033[K", settings_.stream);
+      std::fflush(settings_.stream);
+      transient_ = false;
+    }
   }
 
  private:

@@ -8,6 +8,7 @@
 
 #include "common/format.h"
 #include "fem/mass_element.h"
+#include "common/progress.h"
 #include "solver/complex_modes.h"
 #include "study/analyses/run_modal.h"
 
@@ -151,7 +152,10 @@ CampbellRun run_campbell(const Case& c, const AnalysisDef& a, const BuiltModel& 
     log(a.name + ": complex modes of " + std::to_string(run.modes_used) + " modes at " +
         std::to_string(spins.size()) + " speeds of rotor '" + d.rotor_body + "'");
   }
-  const solver::CampbellCurves tracked = solver::track_modes(solver::campbell_table(solver, spins));
+  const solver::CampbellCurves tracked = [&] {
+    progress::Task task("complex modes at " + std::to_string(spins.size()) + " speeds");
+    return solver::track_modes(solver::campbell_table(solver, spins));
+  }();
   fill_curves(tracked, run);
 
   for (const solver::CampbellCrossing& x :
