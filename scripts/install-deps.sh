@@ -11,6 +11,7 @@ packages=(
   ccache
   python3-jsonschema python3-yaml  # the case-schema test (tests/schema/, /usr/bin/python3)
   chromium  # the report's browser test (tests/study/report_browser_test.py)
+  zlib1g-dev python3-meshio  # compressed VTU; the VTU read-back test (tests/app/)
 )
 
 missing=()
