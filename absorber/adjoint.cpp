@@ -205,6 +205,10 @@ HarmonicOutputs harmonic_outputs(const DesignModel& model, const Vector& p,
     TMDFE_ASSERT(pt.force.size() == n);
     const ComplexVector q = solver.solve(pt.omega, pt.spin, pt.force);
     out.y.col(static_cast<Index>(j)) = ell_c.transpose() * q;  // yₖ = ℓₖᵀq (no conjugate)
+    if (pt.offset.size() > 0) {
+      TMDFE_ASSERT(pt.offset.size() == no);
+      out.y.col(static_cast<Index>(j)) += pt.offset;  // dy/dp unchanged
+    }
     if (!gradient) continue;
     const ComplexMatrix lambda = solver.solve_transposed(ell_c);  // Dᵀλₖ = ℓₖ
     ComplexMatrix& dy = out.dy[j];

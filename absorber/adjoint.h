@@ -24,6 +24,9 @@ struct ResponsePoint {
   double spin = 0;
   ComplexVector force;
   double weight = 1;
+  /// Added to the outputs y (one entry per output, in order; empty: none): a part of them
+  /// that no design changes, e.g. the base's own motion under base excitation.
+  ComplexVector offset;
 };
 
 /// An output y = ℓᵀq (m, rad, Pa: whatever ℓ maps to) with a weight (for sums over outputs).

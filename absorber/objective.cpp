@@ -31,7 +31,7 @@ std::vector<ResponsePoint> band_points(const std::vector<double>& frequencies_hz
                                        const ComplexVector& force) {
   std::vector<ResponsePoint> pts;
   const double w = 1.0 / static_cast<double>(std::max<size_t>(frequencies_hz.size(), 1));
-  for (double f : frequencies_hz) pts.push_back({kTwoPi * f, 0.0, force, w});
+  for (double f : frequencies_hz) pts.push_back({kTwoPi * f, 0.0, force, w, {}});
   return pts;
 }
 
@@ -41,7 +41,7 @@ std::vector<ResponsePoint> speed_range_points(const std::vector<double>& speeds_
   const double w = 1.0 / static_cast<double>(std::max<size_t>(speeds_hz.size(), 1));
   for (double f : speeds_hz) {
     const double omega = kTwoPi * f;
-    pts.push_back({omega, spin_follows ? omega : 0.0, (omega * omega) * unbalance, w});
+    pts.push_back({omega, spin_follows ? omega : 0.0, (omega * omega) * unbalance, w, {}});
   }
   return pts;
 }
@@ -52,7 +52,7 @@ std::vector<ResponsePoint> spectrum_points(const std::vector<double>& frequencie
   std::vector<ResponsePoint> pts;
   const double w = 1.0 / static_cast<double>(std::max<size_t>(frequencies_hz.size(), 1));
   for (size_t j = 0; j < frequencies_hz.size(); ++j) {
-    pts.push_back({kTwoPi * frequencies_hz[j], 0.0, forces.col(static_cast<Index>(j)), w});
+    pts.push_back({kTwoPi * frequencies_hz[j], 0.0, forces.col(static_cast<Index>(j)), w, {}});
   }
   return pts;
 }

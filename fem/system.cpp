@@ -29,6 +29,8 @@ System reduced_system(const Model& model, Constraints constraints, double raylei
   if (rayleigh_alpha != 0 || rayleigh_beta != 0) {
     s.C += rayleigh_alpha * s.M + rayleigh_beta * s.K;
   }
+  s.rayleigh_alpha = rayleigh_alpha;
+  s.rayleigh_beta = rayleigh_beta;
   s.Kh = s.constraints.reduce(s.full.Kh);
   s.G = s.constraints.reduce(s.full.G);
   s.mass = mass_properties(model, s.full, s.constraints, s.M);

@@ -24,6 +24,8 @@ struct System {
   SparseMatrix K, M, C, Kh, G;
   MassProperties mass;
   double seconds = 0.0;  ///< wall time of whoever built it (assembly, reduction, checks)
+  /// The global Rayleigh coefficients in C (α 1/s, β s), for couplings to supported DOFs.
+  double rayleigh_alpha = 0.0, rayleigh_beta = 0.0;
 };
 
 /// Mass properties from the full matrices and the reduced mass matrix M_r.

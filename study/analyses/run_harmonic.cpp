@@ -60,7 +60,8 @@ double band_rms(const std::vector<double>& f, const std::vector<Complex>& x, dou
 /// Load shapes for modal truncation augmentation (Dickens et al. 1997): unit loads on every
 /// DOF of the loaded points and of the discrete dashpots' nodes, in reduced coordinates, so
 /// the static response to the loads and to the dashpot forces lies in the modal basis.
-Matrix augmentation_shapes(const fem::HarmonicLoads& loads, const BuiltModel& m, const System& s) {
+Matrix augmentation_shapes(const fem::HarmonicLoads& loads, const fem::BaseExcitation& base,
+                           const BuiltModel& m, const System& s) {
   std::vector<Index> nodes = loads.point_nodes();
   for (const fem::Spring& sp : m.model.springs) {
     if (sp.c.isZero() && sp.loss_factor == 0) continue;
@@ -73,7 +74,12 @@ Matrix augmentation_shapes(const fem::HarmonicLoads& loads, const BuiltModel& m,
   for (std::size_t i = 0; i < nodes.size(); ++i)
     for (int d = 0; d < fem::kDofsPerNode; ++d)
       unit(fem::dof_index(nodes[i], d), fem::kDofsPerNode * static_cast<Index>(i) + d) = 1.0;
-  return s.constraints.reduce_rhs(unit);
+  const Matrix point_shapes = s.constraints.reduce_rhs(unit);
+  if (base.empty()) return point_shapes;
+  const Matrix base_shapes = base.load_shapes();
+  Matrix out(point_shapes.rows(), point_shapes.cols() + base_shapes.cols());
+  out << point_shapes, base_shapes;
+  return out;
 }
 
 solver::HarmonicMethod method_of(HarmonicAnalysisDef::Method m) {
@@ -145,16 +151,33 @@ std::vector<double> grid(const HarmonicAnalysisDef& h, const solver::ModalResult
 
 /// The output channels of `h` and their selection rows S (reduced coordinates).
 SparseMatrix output_channels(const HarmonicAnalysisDef& h, const BuiltModel& m, const System& s,
-                             HarmonicRun& run) {
-  std::vector<Index> dofs;
+                             HarmonicRun& run, std::vector<Index>& dofs) {
   for (const OutputDef& o : h.outputs) {
     const Index node = resolve_node(m, o.at);
     for (int d : o.directions) {
-      run.channels.push_back({o.at.name, d, o.quantity, {}, -1, 0, 0});
+      run.channels.push_back({o.at.name, d, o.quantity, {}, -1, 0, 0, o.relative});
       dofs.push_back(fem::dof_index(node, d));
     }
   }
   return selection(dofs, s.constraints.T());
+}
+
+/// Base motion: the solution's part of a channel's displacement (Y = S q) plus the motion
+/// the solution leaves out (the base's rigid motion under uniform motion, the moving
+/// supports otherwise), minus the base's rigid motion for a relative channel.
+void add_base_motion(const fem::BaseExcitation& base, const std::vector<Index>& dofs,
+                     const HarmonicRun& run, solver::ComplexMatrix& Y) {
+  if (base.empty()) return;
+  for (std::size_t k = 0; k < run.frequencies_hz.size(); ++k) {
+    const double omega = kTwoPi * run.frequencies_hz[k];
+    const Eigen::VectorXcd offset = base.absolute_offset(omega);
+    const Eigen::VectorXcd rigid = base.rigid_motion(omega);
+    for (std::size_t j = 0; j < dofs.size(); ++j) {
+      const Index d = dofs[j];
+      Y(static_cast<Index>(j), static_cast<Index>(k)) +=
+          offset(d) - (run.channels[j].relative ? rigid(d) : Complex(0));
+    }
+  }
 }
 
 /// Each channel's values from the displacements Y (channel × frequency), its peak and its
@@ -255,14 +278,19 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
   run.frequencies_hz = grid(h, driver.modes());
   run.include_hz = h.extra_hz;
 
-  const SparseMatrix S = output_channels(h, m, s, run);
+  std::vector<Index> channel_dofs;
+  const SparseMatrix S = output_channels(h, m, s, run, channel_dofs);
   const SparseMatrix Tt = s.constraints.T().transpose();
   const fem::HarmonicLoads loads = resolve_loads(c, h.loads, m);
+  const fem::BaseExcitation base = resolve_base_motion(c, h.loads, m, s);
   const solver::HarmonicLoadFunction F = [&](double omega) -> Eigen::VectorXcd {
-    return Tt * loads.at(omega);
+    Eigen::VectorXcd f = Tt * loads.at(omega);
+    if (!base.empty()) f += base.reduced_load(omega, spin);
+    return f;
   };
 
-  const Matrix shapes = driver.modal_wanted() ? augmentation_shapes(loads, m, s) : Matrix();
+  const Matrix shapes =
+      driver.modal_wanted() ? augmentation_shapes(loads, base, m, s) : Matrix();
   if (driver.choose_method(shapes, run.frequencies_hz, S, F) != solver::HarmonicStatus::success) {
     throw_singular(a.name, driver.failed_hz());
   }
@@ -286,6 +314,7 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
   if (driver.sweep(run.frequencies_hz, S, F, Y, progress) != solver::HarmonicStatus::success) {
     throw_singular(a.name, driver.failed_hz());
   }
+  add_base_motion(base, channel_dofs, run, Y);
   summarise(run, Y, h);
   self_check(run, driver, sys, spin, F);
   for (double f : h.ods_hz) {
@@ -293,7 +322,9 @@ HarmonicRun run_harmonic(const Case& c, const AnalysisDef& a, const BuiltModel& 
     if (driver.solve_direct(f, F, q) != solver::HarmonicStatus::success) {
       throw_singular(a.name, driver.failed_hz());
     }
-    run.ods.push_back({f, s.constraints.T() * q});
+    Eigen::VectorXcd u = s.constraints.T() * q;
+    if (!base.empty()) u += base.absolute_offset(kTwoPi * f);
+    run.ods.push_back({f, u});
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (log) {

@@ -18,6 +18,7 @@ struct HarmonicChannel {
   std::vector<Complex> values;  ///< per frequency, in m, m/s, m/s² (rad, rad/s, rad/s²)
   double rms_band = -1;         ///< RMS of |value| over the rms band (−1: not requested)
   double peak = 0, peak_hz = 0;
+  bool relative = false;  ///< motion relative to the base's rigid motion (base_motion loads)
 };
 
 struct OdsShape {

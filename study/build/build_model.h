@@ -7,6 +7,7 @@
 
 #include "absorber/bar_absorber.h"
 #include "common/error.h"
+#include "fem/base_motion.h"
 #include "fem/loads.h"
 #include "fem/model.h"
 #include "study/case/case.h"
@@ -80,6 +81,14 @@ std::vector<Index> resolve_shells(const BuiltModel& m, const PointRef& ref);
 /// each frequency with fem::HarmonicLoads::at (force loads at ω = 0 for a static analysis).
 fem::HarmonicLoads resolve_loads(const Case& c, const std::vector<std::string>& sets,
                                  const BuiltModel& m);
+
+/// Whether any of the load sets holds a base_motion load.
+bool has_base_motion(const Case& c, const std::vector<std::string>& sets);
+
+/// The base_motion loads of the named sets resolved on the model and its reduced system `s`
+/// (both must outlive the result). InputError at a `supports` entry without a supported DOF.
+fem::BaseExcitation resolve_base_motion(const Case& c, const std::vector<std::string>& sets,
+                                        const BuiltModel& m, const fem::System& s);
 
 namespace detail {
 /// Fills the model from `platforms` and `meshes`, as meshed in out.meshes

@@ -145,6 +145,36 @@ void check_outputs(const BuiltModel& m, const std::vector<OutputDef>& outputs) {
   for (const OutputDef& o : outputs) resolve_node(m, o.at);
 }
 
+/// The load of a base motion of some supports (direct partitioning) holds the coupling of
+/// the moving supports to the free DOFs: a designed absorber attached at a moving support
+/// would make it change with the design.
+void check_designed_on_moving_supports(const Case& c, const AnalysisDef& a, std::size_t i,
+                                       const OptimiseAnalysisDef& d, const BuiltModel& m,
+                                       const std::set<std::string>& designed) {
+  std::set<Index> moving;
+  for (const std::string& set : d.loads) {
+    for (const LoadDef& l : c.loads.at(set)) {
+      if (l.kind != LoadDef::Kind::base_motion || l.supports.empty()) continue;
+      std::set<Index> named;
+      for (const PointRef& ref : l.supports) {
+        const auto* nodes = m.model.mesh.find_set(ref.name);
+        if (nodes) named.insert(nodes->begin(), nodes->end());
+        else named.insert(resolve_node(m, ref));
+      }
+      for (const fem::FixedDof& f : m.model.fixed)
+        if (named.count(f.node)) moving.insert(f.node);
+    }
+  }
+  for (const BuiltAbsorber& b : m.absorbers) {
+    if (!designed.count("absorbers." + b.name) || !moving.count(b.attachment)) continue;
+    throw input_error(b.def->where, "absorbers." + b.name,
+                      "attached at a moving support, under the base motion of analyses[" +
+                          std::to_string(i) + "] (" + a.name +
+                          "), which designs it; expected a designed absorber away from the "
+                          "moving supports (their coupling would change with the design)");
+  }
+}
+
 /// An optimise analysis poses its design on the structure without the absorbers it designs
 /// (study/analyses/optimise/optimise_setup.cpp), so its loads and outputs must act on points
 /// that exist there: not on a designed absorber's own nodes ("tmd", "bar.tip").
@@ -164,10 +194,12 @@ void check_design_points(const Case& c, const AnalysisDef& a, std::size_t i,
   };
   for (const std::string& set : d.loads) {
     for (const LoadDef& l : c.loads.at(set)) {
-      if (l.kind != LoadDef::Kind::pressure) check(l.at, "loads");
+      if (l.kind != LoadDef::Kind::pressure && l.kind != LoadDef::Kind::base_motion)
+        check(l.at, "loads");
     }
   }
   for (const OutputDef& o : d.outputs) check(o.at, "outputs");
+  check_designed_on_moving_supports(c, a, i, d, m, designed);
 }
 
 /// Every point an analysis names, resolved on the model (the same resolve_node the run
@@ -242,7 +274,10 @@ std::vector<SizeEstimate> validate_model(const Case& c, const BuiltModel& m, con
            kBytesPerElement * static_cast<double>(m.model.beams.size() + m.model.shells.size()),
        g(static_cast<double>(m.model.beams.size() + m.model.shells.size())) + " elements and " +
            g(n_full) + " DOF"});
-  for (const auto& [name, set] : c.loads) resolve_loads(c, {name}, m);
+  for (const auto& [name, set] : c.loads) {
+    resolve_loads(c, {name}, m);
+    if (has_base_motion(c, {name})) resolve_base_motion(c, {name}, m, s);
+  }
   for (std::size_t i = 0; i < c.analyses.size(); ++i) {
     check_analysis(c, c.analyses[i], i, m, s.constraints.n_reduced());
   }

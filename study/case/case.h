@@ -199,8 +199,8 @@ struct MountDef {
 /// Re{F e^{iωt}} with phase in degrees.
 struct LoadDef {
   SourceLocation where;
-  enum class Kind { force, unbalance, spectrum, pressure } kind = Kind::force;
-  PointRef at;  ///< unused by pressure loads
+  enum class Kind { force, unbalance, spectrum, pressure, base_motion } kind = Kind::force;
+  PointRef at;  ///< unused by pressure and base_motion loads
   // pressure: uniform pressure (Pa, along each shell's normal) on the shells of `on` (a
   // platform or mesh name: all its shells; or a node set: the shells with all nodes in it);
   // harmonic phase in `phase_deg`.
@@ -219,6 +219,14 @@ struct LoadDef {
   std::string file;  ///< CSV path, resolved relative to the case file's folder
   std::vector<double> table_hz;
   std::vector<std::array<Complex, 6>> table_values;  ///< per row: Fx Fy Fz Mx My Mz
+  // base_motion: a rigid motion of the base (x y z rx ry rz phasors of `motion_quantity`,
+  // rotations about `about`) at every support (`supports` empty: uniform motion of the whole
+  // ground, relative formulation) or at the supported DOFs of the listed nodes and node sets
+  // (direct partitioning; the other supports stay at rest). See fem/base_motion.h.
+  std::vector<PointRef> supports;
+  enum class Motion { displacement, velocity, acceleration } motion_quantity = Motion::acceleration;
+  std::array<Complex, 6> motion{};
+  Vec3 about = Vec3::Zero();
 };
 
 /// A response output of a harmonic analysis: a point's motion in global directions.
@@ -227,6 +235,9 @@ struct OutputDef {
   PointRef at;
   std::vector<int> directions;  ///< 0..5 = x y z rx ry rz
   enum class Quantity { displacement, velocity, acceleration } quantity = Quantity::displacement;
+  /// `motion: relative`: under base motion, the motion relative to the base's rigid motion
+  /// (absolute minus r·u_g); false (default, `absolute`): the absolute motion.
+  bool relative = false;
 };
 
 struct HarmonicAnalysisDef {

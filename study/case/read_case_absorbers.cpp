@@ -183,6 +183,11 @@ void read_absorbers(const Field& f, CaseReader& r) {
       r.names.add(e.key, {NameKind::body, Vec3::Zero(), e.key, e.key_where, path});
       r.names.add_body_point(e.key, "tip", Vec3::Zero(), e.key_where, path + ".tip");
       r.names.add_body_point(e.key, "root", Vec3::Zero(), e.key_where, path + ".root");
+      // The bar's inner nodes NAME.1 ... NAME.(elements − 1), for loads and outputs.
+      for (int i = 1; i < d.elements; ++i) {
+        r.names.add_body_point(e.key, std::to_string(i), Vec3::Zero(), e.key_where,
+                               path + "." + std::to_string(i));
+      }
     }
     r.c.absorbers.push_back(std::move(d));
   }

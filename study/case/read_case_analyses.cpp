@@ -131,11 +131,11 @@ void read_frequency_range(const Field& f, HarmonicAnalysisDef& d) {
 OutputDef read_output(const Field& item, const CaseReader& r, double* weight = nullptr) {
   const MapField m(item, "an output {at: POINT, directions: [x, y, z], quantity: displacement}");
   if (weight) {
-    m.allow_only({"at", "directions", "quantity", "weight"});
+    m.allow_only({"at", "directions", "quantity", "motion", "weight"});
     *weight = 1.0;
     if (auto wf = m.find("weight")) *weight = positive(*wf, "weight", "");
   } else {
-    m.allow_only({"at", "directions", "quantity"});
+    m.allow_only({"at", "directions", "quantity", "motion"});
   }
   OutputDef o;
   o.where = item.where();
@@ -163,6 +163,9 @@ OutputDef read_output(const Field& item, const CaseReader& r, double* weight = n
   if (auto qf = m.find("quantity")) {
     o.quantity = static_cast<OutputDef::Quantity>(
         choice(*qf, {"displacement", "velocity", "acceleration"}, "a response quantity"));
+  }
+  if (auto mf = m.find("motion")) {
+    o.relative = choice(*mf, {"absolute", "relative"}, "absolute or relative (motion)") == 1;
   }
   return o;
 }
@@ -211,11 +214,32 @@ void read_static(const MapField& m, StaticAnalysisDef& d, const CaseReader& r) {
   if (auto of = m.find("outputs")) {
     for (const Field& item : of->items("a list of outputs, e.g. [{at: pump, directions: [z]}]")) {
       OutputDef o = read_output(item, r);
+      if (o.relative) {
+        MapField(item, "").require("motion").fail(
+            "relative; expected absolute outputs in a static analysis (relative motion is "
+            "that of a harmonic base_motion load)");
+      }
       if (o.quantity != OutputDef::Quantity::displacement) {
         item.fail("quantity other than displacement; expected displacement outputs in a "
                   "static analysis");
       }
       d.outputs.push_back(o);
+    }
+  }
+}
+
+/// A base velocity or acceleration has no finite displacement at 0 Hz: such a load needs
+/// frequency_hz.from > 0.
+void check_base_motion_grid(const MapField& m, const HarmonicAnalysisDef& d, const Case& c) {
+  if (d.f_min_hz > 0) return;
+  for (const std::string& set : d.loads) {
+    for (const LoadDef& l : c.loads.at(set)) {
+      if (l.kind == LoadDef::Kind::base_motion &&
+          l.motion_quantity != LoadDef::Motion::displacement) {
+        MapField(m.require("frequency_hz"), "").require("from").fail(
+            "0 with load set '" + set + "', a base velocity or acceleration (its displacement "
+            "is infinite at 0 Hz); expected from > 0");
+      }
     }
   }
 }
@@ -265,6 +289,7 @@ void read_harmonic(const MapField& m, HarmonicAnalysisDef& d, const CaseReader& 
       of.items("a list of outputs, e.g. [{at: pump, directions: [x, y, z]}]");
   if (outputs.empty()) of.fail("an empty list; expected at least one output");
   for (const Field& item : outputs) d.outputs.push_back(read_output(item, r));
+  check_base_motion_grid(m, d, r.c);
 
   if (auto bf = m.find("rms_band_hz")) {
     numbers(*bf, {2}, "a band [f1, f2]", "Hz");

@@ -1,5 +1,7 @@
 /// \file Reader for the named load sets: force, unbalance and spectrum loads.
 #include <algorithm>
+#include <complex>
+#include <numbers>
 #include <utility>
 
 #include "study/case/read_case_parts.h"
@@ -14,6 +16,8 @@ const KeysByType& load_keys() {
       {"unbalance", {"type", "at", "mass_eccentricity", "axis", "phase_deg"}},
       {"spectrum", {"type", "at", "file"}},
       {"pressure", {"type", "on", "pressure", "phase_deg"}},
+      {"base_motion",
+       {"type", "supports", "quantity", "directions", "amplitude", "phase_deg", "about"}},
   };
   return keys;
 }
@@ -51,17 +55,70 @@ void read_force(const MapField& m, LoadDef& d) {
   }
 }
 
+/// The directions of a base motion ("x" ... "rz", each once).
+std::vector<int> motion_directions(const Field& df) {
+  static const std::vector<std::string> known = {"x", "y", "z", "rx", "ry", "rz"};
+  const std::vector<Field> items = df.items("a list of x, y, z, rx, ry, rz");
+  if (items.empty()) df.fail("an empty list; expected at least one of x, y, z, rx, ry, rz");
+  std::vector<int> out;
+  for (const Field& f : items) {
+    const int d = static_cast<int>(choice(f, known, "a direction (x, y, z, rx, ry, rz)"));
+    if (std::find(out.begin(), out.end(), d) != out.end())
+      f.fail("'" + known[static_cast<std::size_t>(d)] + "' is listed twice; expected each once");
+    out.push_back(d);
+  }
+  return out;
+}
+
+/// type: base_motion (fem/base_motion.h): supports (all, or names), quantity, directions with
+/// one amplitude (and phase) each, the rotation centre.
+void read_base_motion(const MapField& m, LoadDef& d, const CaseReader& r) {
+  d.kind = LoadDef::Kind::base_motion;
+  if (auto sf = m.find("supports")) {
+    if (!(sf->is_scalar() && text(*sf, "") == "all")) {
+      const std::vector<Field> items =
+          sf->items("all, or a list of supported nodes and node sets");
+      if (items.empty()) sf->fail("an empty list; expected all or at least one name");
+      for (const Field& f : items) {
+        PointRef ref;
+        r.names.resolve(f, RefUse::support, ref);
+        d.supports.push_back(ref);
+      }
+    }
+  }
+  d.motion_quantity = static_cast<LoadDef::Motion>(choice(
+      m.require("quantity"), {"displacement", "velocity", "acceleration"}, "a motion quantity"));
+  const std::vector<int> dirs = motion_directions(m.require("directions"));
+  const std::size_t n = dirs.size();
+  const char* unit = d.motion_quantity == LoadDef::Motion::displacement ? "m"
+                     : d.motion_quantity == LoadDef::Motion::velocity   ? "m/s"
+                                                                        : "m/s^2";
+  const Field af = m.require("amplitude");
+  const std::vector<double> amp = numbers(af, {n}, "one amplitude per direction", unit);
+  std::vector<double> phase(n, 0.0);
+  if (auto pf = m.find("phase_deg")) phase = numbers(*pf, {n}, "one phase per direction", "deg");
+  bool moving = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    d.motion[static_cast<std::size_t>(dirs[i])] =
+        std::polar(amp[i], phase[i] * std::numbers::pi / 180.0);
+    moving = moving || amp[i] != 0;
+  }
+  if (!moving) af.fail("all zero; expected a non-zero amplitude (a base at rest excites nothing)");
+  if (auto cf = m.find("about")) d.about = vec3(*cf, "the rotation centre [x, y, z]", "m");
+}
+
 LoadDef read_load(const Field& item, const CaseReader& r) {
   const MapField m(item,
-                   "a load {type: force | unbalance | spectrum, at: POINT, ...} or "
-                   "{type: pressure, on: REGION, pressure: Pa}");
+                   "a load {type: force | unbalance | spectrum, at: POINT, ...}, "
+                   "{type: pressure, on: REGION, pressure: Pa} or {type: base_motion, ...}");
   LoadDef d;
   d.where = item.where();
   const Field type = m.require("type");
   const std::string t = text(type, "a load type");
-  const std::vector<std::string> types = {"force", "unbalance", "spectrum", "pressure"};
+  const std::vector<std::string> types = {"force", "unbalance", "spectrum", "pressure",
+                                          "base_motion"};
   if (std::find(types.begin(), types.end(), t) == types.end()) {
-    type.fail("'" + t + "'; expected one of: force, unbalance, spectrum, pressure." +
+    type.fail("'" + t + "'; expected one of: force, unbalance, spectrum, pressure, base_motion." +
               did_you_mean(t, types));
   }
   allow_only_for_type(m, t, load_keys());
@@ -74,6 +131,10 @@ LoadDef read_load(const Field& item, const CaseReader& r) {
       pf.fail("0; expected a non-zero pressure (Pa; a zero load excites nothing)");
     }
     if (auto ph = m.find("phase_deg")) d.phase_deg = number(*ph, "deg");
+    return d;
+  }
+  if (t == "base_motion") {
+    read_base_motion(m, d, r);
     return d;
   }
   r.names.resolve(m.require("at"), RefUse::load, d.at);

@@ -229,6 +229,13 @@ void read_simulate(const MapField& m, SimulateAnalysisDef& d, const CaseReader& 
       SimulateAnalysisDef::ToneDef tone;
       for (const Field& s : t.require("loads").items("a list of load set names")) {
         tone.loads.push_back(reference(s, r.load_set_names, "load set"));
+        for (const LoadDef& l : r.c.loads.at(tone.loads.back())) {
+          if (l.kind == LoadDef::Kind::base_motion) {
+            s.fail("'" + tone.loads.back() + "' holds a base_motion load; expected force, "
+                   "unbalance, spectrum or pressure loads (a simulated record has no base "
+                   "motion)");
+          }
+        }
       }
       if (tone.loads.empty()) t.require("loads").fail("an empty list; expected a load set");
       const Field ff = t.require("frequency_hz");

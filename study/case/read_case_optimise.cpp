@@ -344,6 +344,39 @@ OptimiseAnalysisDef::PlacementRule read_placement_rule(const Field& rf,
   return rule;
 }
 
+/// The rules of base_motion loads in a design (docs/case-format.md, type: optimise): lumped
+/// absorbers (a bar's own inertial load would change with its section), frequencies not
+/// speeds, and h2 only for a white-noise acceleration of the whole base (its load −M r a is
+/// then the same at every frequency) with relative outputs (absolute ones add the base's
+/// own motion, which is not white noise filtered by the structure).
+void check_base_motion(const MapField& m, const OptimiseAnalysisDef& d, const Case& c,
+                       bool lumped) {
+  bool any = false, white = true;
+  for (const std::string& set : d.loads) {
+    for (const LoadDef& l : c.loads.at(set)) {
+      if (l.kind != LoadDef::Kind::base_motion) continue;
+      any = true;
+      white = white && l.supports.empty() && l.motion_quantity == LoadDef::Motion::acceleration;
+    }
+  }
+  if (!any) return;
+  if (auto sf = m.find("speed_hz"))
+    sf->fail("with a base_motion load; expected frequency_hz (a base motion does not follow a "
+             "machine's speed)");
+  if (!lumped) {
+    m.require("loads").fail(
+        "holds a base_motion load and the variables are of bar absorbers; expected lumped "
+        "absorbers (a bar's own inertial load -M r a changes with its section and length)");
+  }
+  bool relative = true;
+  for (const OutputDef& o : d.outputs) relative = relative && o.relative;
+  if (d.objective == OptimiseAnalysisDef::Objective::h2 && (!relative || !white)) {
+    m.require("objective").fail(
+        "h2 with a base_motion load; expected a white-noise acceleration of the whole base "
+        "(quantity: acceleration, supports: all) and relative outputs (motion: relative)");
+  }
+}
+
 }  // namespace
 
 void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& r,
@@ -375,6 +408,7 @@ void read_optimise(const MapField& m, OptimiseAnalysisDef& d, const CaseReader& 
         choice(*obf, {"rms", "peak", "h2"}, "an objective (rms, peak or h2)"));
   }
   const bool lumped = read_variables(m.require("variables"), c, d);
+  check_base_motion(m, d, c, lumped);
   if (auto mf = m.find("method")) {
     d.method = static_cast<OptimiseAnalysisDef::Method>(
         choice(*mf, {"ipopt", "nelder_mead", "both"}, "an optimisation method"));

@@ -171,7 +171,8 @@ const char* quantity_unit(OutputDef::Quantity q, int direction) {
 }
 
 std::string channel_label(const HarmonicChannel& ch) {
-  return ch.point + "." + direction_name(ch.direction) + "." + quantity_name(ch.quantity);
+  return ch.point + "." + direction_name(ch.direction) + "." + quantity_name(ch.quantity) +
+         (ch.relative ? ".relative" : "");
 }
 
 json harmonic_checks_json(const HarmonicRun& run) {
@@ -196,6 +197,7 @@ json harmonic_json(const HarmonicRun& run) {
               {"direction", direction_name(ch.direction)},
               {"quantity", quantity_name(ch.quantity)},
               {"unit", quantity_unit(ch.quantity, ch.direction)},
+              {"motion", ch.relative ? "relative" : "absolute"},
               {"peak", {{"frequency_hz", ch.peak_hz}, {"magnitude", ch.peak}}},
               {"real", re},
               {"imag", im},

@@ -16,3 +16,6 @@ target_compile_definitions(app_validation_cli_tests PRIVATE TMDFE_EXE="$<TARGET_
 tmdfe_add_test(app_fault_cli_tests fault_cli_test.cpp)
 add_dependencies(app_fault_cli_tests tmdfe)
 target_compile_definitions(app_fault_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")
+tmdfe_add_test(app_base_motion_cli_tests base_motion_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(app_base_motion_cli_tests tmdfe)
+target_compile_definitions(app_base_motion_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")

@@ -16,3 +16,4 @@ tmdfe_add_test(study_campbell_tests campbell_test.cpp read_case_campbell_test.cp
   LIBS tmdfe::study)
 tmdfe_add_test(study_loop_tests study_loop_test.cpp LIBS tmdfe::study)
 tmdfe_add_test(study_validation_tests validation_test.cpp LIBS tmdfe::study nlohmann_json::nlohmann_json)
+tmdfe_add_test(study_base_motion_tests base_motion_study_test.cpp LIBS tmdfe::study)

@@ -26,7 +26,7 @@ double apparent_mass(const OptimiseInputs& in, Index node, const Vec3& w, double
   const absorber::LumpedAbsorberDesign base = fixed_system(*in.flexible.base_sys);
   const double omega = kTwoPi * f;
   const absorber::ResponsePoint pt{omega, in.spin_follows ? omega : 0.0,
-                                   ell.cast<Complex>(), 1.0};
+                                   ell.cast<Complex>(), 1.0, {}};
   const Matrix h = amplitudes(base, Vector(), {pt}, {{"driving point", ell, -1, 1.0}});
   return h(0, 0) > 0 ? 1.0 / (omega * omega * h(0, 0)) : std::numeric_limits<double>::infinity();
 }

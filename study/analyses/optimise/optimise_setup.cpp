@@ -24,19 +24,47 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 /// Response points: the load sets at each frequency, taken to reduced coordinates by T.
 /// The loads live on the first n_model full DOFs of T (bars come after).
+/// Base motion adds its effective load on `sys`, the system of `loads_model` whose reduced
+/// DOFs must be those of T (lumped designs and baselines; the reader refuses bar designs).
 std::vector<absorber::ResponsePoint> response_points(const OptimiseInputs& in,
                                                      const BuiltModel& loads_model,
                                                      const SparseMatrix& T,
-                                                     const std::vector<double>& freqs) {
+                                                     const std::vector<double>& freqs,
+                                                     const System* sys) {
   std::vector<absorber::ResponsePoint> pts;
   const SparseMatrix Tt = T.transpose();
   const fem::HarmonicLoads loads = in.loads(loads_model);
+  std::optional<fem::BaseExcitation> base;
+  if (in.base_motion) {
+    if (!sys || sys->constraints.n_reduced() != T.cols() || sys->constraints.n_full() != T.rows())
+      throw std::logic_error("base motion on a design model that is not its system's");
+    base.emplace(in.base_motion(loads_model, *sys));
+  }
+  // the outputs' full DOFs and motion kind, in outputs_for's order
+  std::vector<std::pair<Index, bool>> channels;
+  for (const OutputDef& o : in.def->outputs) {
+    const Index node = resolve_node(loads_model, o.at);
+    for (int dir : o.directions) channels.emplace_back(fem::dof_index(node, dir), o.relative);
+  }
   for (double f : freqs) {
     const double omega = kTwoPi * f;
     Eigen::VectorXcd F = Eigen::VectorXcd::Zero(T.rows());
     F.head(loads_model.model.n_dofs()) = loads.at(omega);
-    pts.push_back({omega, in.spin_follows ? omega : 0.0, Tt * F,
-                   1.0 / static_cast<double>(freqs.size())});
+    Eigen::VectorXcd Fr = Tt * F;
+    Eigen::VectorXcd offset;
+    if (base) {
+      Fr += base->reduced_load(omega, in.spin_follows ? omega : 0.0);
+      // y = ℓᵀq + the motion q leaves out (fem/base_motion.h), minus r u_g when relative
+      const Eigen::VectorXcd abs = base->absolute_offset(omega), rig = base->rigid_motion(omega);
+      offset.resize(static_cast<Index>(channels.size()));
+      for (std::size_t k = 0; k < channels.size(); ++k) {
+        const auto [dof, relative] = channels[k];
+        offset(static_cast<Index>(k)) = abs(dof) - (relative ? rig(dof) : Complex(0));
+      }
+      if (offset.cwiseAbs().maxCoeff() == 0) offset.resize(0);
+    }
+    pts.push_back({omega, in.spin_follows ? omega : 0.0, std::move(Fr),
+                   1.0 / static_cast<double>(freqs.size()), std::move(offset)});
   }
   return pts;
 }
@@ -127,6 +155,7 @@ void pose_lumped(const OptimiseInputs& in, const DesignModels& v, DesignSetup& o
   for (Index r = 0; r < s.constraints.n_reduced(); ++r)
     out.full_dof.push_back(s.constraints.full_dof(r));
   out.labels = v.with;
+  out.labels_sys = v.with_sys;
 }
 
 /// The bars at `specs` on the variant's baseline.
@@ -160,6 +189,7 @@ void pose_bars(const OptimiseInputs& in, const DesignModels& v,
   out.bar_design = design.get();
   out.model = std::move(design);
   out.labels = v.base;
+  out.labels_sys = v.base_sys;
 }
 
 /// The objective on the setup's model, and the bars' root stress and tip clearance limits.
@@ -170,7 +200,8 @@ void pose_objective(const OptimiseInputs& in, const DesignModels& variant, Desig
                    : d.objective == OptimiseAnalysisDef::Objective::peak
                        ? absorber::ObjectiveKind::peak
                        : absorber::ObjectiveKind::h2;
-  objective.response.points = response_points(in, *out.labels, out.T, in.frequencies_hz);
+  objective.response.points =
+      response_points(in, *out.labels, out.T, in.frequencies_hz, out.labels_sys.get());
   objective.response.outputs = outputs_for(d, *out.labels, out.T);
   if (objective.kind == absorber::ObjectiveKind::h2) {
     objective.noise = noise_of(objective.response.points);
@@ -267,8 +298,16 @@ OptimiseInputs optimise_inputs(const Case& c, const OptimiseAnalysisDef& d, cons
   };
   for (const std::string& set : d.loads) {
     for (const LoadDef& l : c.loads.at(set)) {
-      if (l.kind != LoadDef::Kind::pressure) in.load_nodes.push_back(resolve_node(m, l.at));
+      if (l.kind != LoadDef::Kind::pressure && l.kind != LoadDef::Kind::base_motion)
+        in.load_nodes.push_back(resolve_node(m, l.at));
     }
+  }
+  if (has_base_motion(c, d.loads)) {
+    // its load on a lumped design's system does not change with k and c (the reader refuses
+    // bars; validate_model a designed absorber at a moving support)
+    in.base_motion = [&c, &d](const BuiltModel& model, const System& sys) {
+      return resolve_base_motion(c, d.loads, model, sys);
+    };
   }
   in.rayleigh_beta = c.rayleigh.beta;
   if (d.size_bars) {
@@ -354,12 +393,13 @@ std::vector<absorber::DesignScenario> scenarios_of(const std::vector<const Desig
 std::vector<absorber::ResponsePoint> setup_points(const OptimiseInputs& in,
                                                   const DesignSetup& setup,
                                                   const std::vector<double>& frequencies_hz) {
-  return response_points(in, *setup.labels, setup.T, frequencies_hz);
+  return response_points(in, *setup.labels, setup.T, frequencies_hz, setup.labels_sys.get());
 }
 
 std::vector<absorber::ResponsePoint> baseline_points(const OptimiseInputs& in,
                                                      const DesignModels& variant) {
-  return response_points(in, *variant.base, variant.base_sys->constraints.T(), in.frequencies_hz);
+  return response_points(in, *variant.base, variant.base_sys->constraints.T(), in.frequencies_hz,
+                         variant.base_sys.get());
 }
 
 absorber::LumpedAbsorberDesign fixed_system(const System& s) {
@@ -387,7 +427,8 @@ double objective_value(OptimiseAnalysisDef::Objective kind, const Matrix& amp,
 std::vector<absorber::ResponsePoint> baseline_points_at(const OptimiseInputs& in,
                                                         const DesignModels& variant,
                                                         const std::vector<double>& frequencies_hz) {
-  return response_points(in, *variant.base, variant.base_sys->constraints.T(), frequencies_hz);
+  return response_points(in, *variant.base, variant.base_sys->constraints.T(), frequencies_hz,
+                         variant.base_sys.get());
 }
 
 std::vector<absorber::Output> baseline_outputs(const OptimiseInputs& in, const DesignModels& variant) {
@@ -398,7 +439,8 @@ Matrix baseline_amplitudes_at(const OptimiseInputs& in, const DesignModels& vari
                               const std::vector<double>& frequencies_hz) {
   const absorber::LumpedAbsorberDesign before_model = fixed_system(*variant.base_sys);
   const SparseMatrix& T = variant.base_sys->constraints.T();
-  return amplitudes(before_model, Vector(), response_points(in, *variant.base, T, frequencies_hz),
+  return amplitudes(before_model, Vector(),
+                    response_points(in, *variant.base, T, frequencies_hz, variant.base_sys.get()),
                     outputs_for(*in.def, *variant.base, T));
 }
 

@@ -52,6 +52,9 @@ struct OptimiseInputs {
   const OptimiseAnalysisDef* def = nullptr;
   Loads loads;
   std::vector<Index> load_nodes;  ///< nodes point loads act on (not pressures)
+  /// base_motion loads resolved on a model and its system (empty: none): relative
+  /// formulation for relative outputs, direct partitioning for absolute ones.
+  std::function<fem::BaseExcitation(const BuiltModel&, const System&)> base_motion;
   double rayleigh_beta = 0;       ///< the case's global β (C += β K, so ∂C/∂k = β ∂K/∂k)
   std::vector<std::string> designed;  ///< the designed absorbers, in order of first appearance
   bool bars = false;                  ///< bar absorbers (else lumped ones)
@@ -84,6 +87,7 @@ struct DesignSetup {
   std::shared_ptr<const BuiltModel> base;      ///< without the designed absorbers
   std::shared_ptr<const System> base_sys;
   std::shared_ptr<const BuiltModel> labels;    ///< the model whose nodes T's rows number
+  std::shared_ptr<const System> labels_sys;    ///< its system (base motion loads)
   std::unique_ptr<absorber::DesignModel> model;
   const absorber::BarAbsorberDesign* bar_design = nullptr;
   Vector start;
