@@ -4,9 +4,10 @@
 # speed, with an acceleration amplitude of 0.05 m/s^2 (about 0.6 um). Both feet move together
 # (supports: all, the relative formulation: the load is -M r a on every mass), or only the
 # foot W2 moves (direct partitioning of the supported DOFs). The harmonic analysis reports the
-# pump's absolute and relative (to the wall) motion; the optimise analysis designs a 0.65 kg
-# absorber on the pump's vertical axis against the wall motion at 47 Hz (loads at the
-# absorber's own node would also be allowed in the harmonic analysis). Runs in a few seconds.
+# pump's absolute and relative (to the wall) motion; the optimise analysis designs a 2 kg
+# absorber on the pump's vertical axis against the wall motion over 45-49 Hz (the
+# neighbour's speed varies; a single tone would put the damping at its lower bound and the
+# design on a knife edge). Runs in a few seconds.
 title: Pump on a cantilevered frame, wall vibrating at 47 Hz
 
 materials:
@@ -63,7 +64,7 @@ mounts:
   - {between: [pump.m4, P4], k: [1.0e5, 2.375e5, 2.375e5], c: [89, 181.25, 169.25]}
 
 absorbers:
-  tmd: {type: lumped, at: pump, mass: 0.65, directions: [z], k: [6.5e4], c: [5]}
+  tmd: {type: lumped, at: pump, mass: 2.0, directions: [z], k: [1.9e5], c: [20]}
 
 loads:
   wall_47hz:
@@ -77,7 +78,7 @@ analyses:
   - type: harmonic
     name: wall
     loads: [wall_47hz]
-    frequency_hz: {from: 5, to: 100, points: 191, include: [47]}
+    frequency_hz: {from: 5, to: 100, points: 96, include: [47]}
     method: direct
     outputs:
       - {at: pump, directions: [x, z], quantity: acceleration}
@@ -93,11 +94,12 @@ analyses:
   - type: optimise
     name: design
     loads: [wall_47hz]
-    frequency_hz: {tones: [47]}
+    frequency_hz: {from: 45, to: 49, points: 9}
     outputs:
       - {at: pump, directions: [z]}
     objective: rms
     variables:
-      - {absorber: tmd, parameter: k_z, lower: 1.0e4, upper: 2.0e5}
-      - {absorber: tmd, parameter: c_z, lower: 0.01, upper: 100}
-    method: both
+      - {absorber: tmd, parameter: k_z, lower: 5.0e4, upper: 5.0e5}
+      - {absorber: tmd, parameter: c_z, lower: 0.1, upper: 500}
+    starts: {space_filling: 0}
+    method: ipopt

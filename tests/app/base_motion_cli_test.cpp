@@ -1,6 +1,6 @@
 // End-to-end: cases/base_motion.yaml through the tmdfe executable (check, then run): the
 // absolute and relative outputs agree with each other, the one-foot motion differs from the
-// uniform one, and the design tunes the absorber to the 47 Hz wall motion.
+// uniform one, and the design tunes the absorber into the band of the wall motion.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -49,12 +49,13 @@ TEST(BaseMotionCli, ShippedCaseChecksRunsAndTunesTheAbsorber) {
   EXPECT_NEAR(std::abs(at(wall["outputs"][1], 0)) / 0.05, 1.0, 0.05);
   // one moving foot rocks the pump about x; the uniform motion does not (symmetric frame)
   EXPECT_GT(j["foot"]["outputs"][1]["peak"]["magnitude"].get<double>(), 1e-3);
-  // the design: k = m ω² at 47 Hz cancels the pump's motion; it beats the untreated pump
+  // the design over 45-49 Hz: better than the untreated pump, the absorber tuned in the band
   const auto& d = j["design"];
-  EXPECT_LT(d["objective_after"].get<double>(), 0.05 * d["objective_before"].get<double>());
+  EXPECT_LT(d["objective_after"].get<double>(), 0.8 * d["objective_before"].get<double>());
   const double k = d["methods"][0]["design"]["tmd.k_z"].get<double>();
-  const double w47 = 2 * std::numbers::pi * 47.0;
-  EXPECT_NEAR(k / (0.65 * w47 * w47), 1.0, 0.01);
+  const double fa = std::sqrt(k / 2.0) / (2 * std::numbers::pi);
+  EXPECT_GT(fa, 45.0);
+  EXPECT_LT(fa, 49.0);
 }
 
 }  // namespace
