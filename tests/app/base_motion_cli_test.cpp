@@ -45,8 +45,8 @@ TEST(BaseMotionCli, ShippedCaseChecksRunsAndTunesTheAbsorber) {
     const std::complex<double> a = at(wall["outputs"][1], k), z = at(wall["outputs"][2], k);
     EXPECT_LT(std::abs(a - (-w * w * z + 0.05)), 1e-9 * std::abs(a)) << f[k] << " Hz";
   }
-  // far below the first resonance the frame follows the wall
-  EXPECT_NEAR(std::abs(at(wall["outputs"][1], 0)) / 0.05, 1.0, 0.05);
+  // above the mounts' resonances (7-12 Hz) the pump is isolated from the wall at 47 Hz
+  EXPECT_LT(std::abs(at(wall["outputs"][1], k47)), 0.5 * 0.05);
   // one moving foot rocks the pump about x; the uniform motion does not (symmetric frame)
   EXPECT_GT(j["foot"]["outputs"][1]["peak"]["magnitude"].get<double>(), 1e-3);
   // the design over 45-49 Hz: better than the untreated pump, the absorber tuned in the band
