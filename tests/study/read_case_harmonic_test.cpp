@@ -292,7 +292,7 @@ TEST_F(ReadCase, RotorNeedsAnAxis) {
 TEST_F(ReadCase, UnknownLoadTypeSuggests) {
   const std::string msg = error_of(with_loads("loads: {unb: [{type: forse, at: pump}]}\n"));
   EXPECT_THAT(msg, HasSubstr("case.yaml:5:22: loads.unb[0].type: 'forse'; expected one of: force, "
-                             "unbalance, spectrum, pressure. Did you mean 'force'?"));
+                             "unbalance, spectrum, pressure, base_motion. Did you mean 'force'?"));
 }
 
 TEST_F(ReadCase, LoadAtUnknownPoint) {
