@@ -25,3 +25,6 @@ add_test(NAME app_vtu_meshio
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtu_meshio_test.py $<TARGET_FILE:tmdfe>
           ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/vtu_meshio
           cantilever_beam platform_modal)
+tmdfe_add_test(app_base_motion_cli_tests base_motion_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(app_base_motion_cli_tests tmdfe)
+target_compile_definitions(app_base_motion_cli_tests PRIVATE TMDFE_EXE="$<TARGET_FILE:tmdfe>")

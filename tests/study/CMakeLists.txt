@@ -29,3 +29,4 @@ foreach(report_case tests/cases/report_small.yaml cases/rotor_campbell.yaml
             $<TARGET_FILE:tmdfe> ${PROJECT_SOURCE_DIR}/${report_case} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(study_report_browser_${stem} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+tmdfe_add_test(study_base_motion_tests base_motion_study_test.cpp LIBS tmdfe::study)
