@@ -4,121 +4,45 @@
 // split into two triangles along (i,j)–(i+1,j+1). MITC3 on the same grids for comparison.
 #include <gtest/gtest.h>
 
-#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <vector>
 
-#include "fem/assembly.h"
-#include "fem/constraints.h"
 #include "fem/model.h"
 #include "mesh/structured.h"
-#include "solver/modal_solver.h"
+#include "plate_frequency.h"
 
-namespace tmdfe::fem {
+namespace tmdfe::fem::plate_frequency {
 namespace {
 
-const Material kNafems{200e9, 0.3, 8000};
-
 enum class Kind { mitc3, mitc6, mitc9 };
-
-struct PlateMesh {
-  Model model;
-  mesh::StructuredGrid grid;
-  int lines = 0;  ///< node lines per direction − 1
-};
 
 /// a × a plate in the x–y plane on n × n cells: MITC3 (two linear triangles per cell), MITC6
 /// (two quadratic triangles on the 9-node cell's nodes) or MITC9.
 PlateMesh plate(double a, double t, int n, Kind kind) {
-  PlateMesh p;
   mesh::PlateOptions o;
   o.quadratic = kind != Kind::mitc3;
   o.triangles = kind == Kind::mitc3;
-  p.grid = mesh::rectangular_plate(p.model.mesh, Vec3::Zero(), Vec3(a, 0, 0), Vec3(0, a, 0), n, n,
-                                   o);
-  p.lines = kind == Kind::mitc3 ? n : 2 * n;
-  auto add = [&](const ShellNodes& nodes) {
-    Shell s;
-    s.nodes = nodes;
-    s.thickness = t;
-    s.material = kNafems;
-    p.model.shells.push_back(s);
-  };
-  for (const auto& tr : p.grid.triangles) add(tr);
+  PlateMesh p = plate_grid(a, n, o);
+  for (const auto& tr : p.grid.triangles) add_shell(p, tr, t);
   if (kind == Kind::mitc9) {
-    for (const auto& q : p.grid.quads9) add(q);
+    for (const auto& q : p.grid.quads9) add_shell(p, q, t);
   }
   if (kind != Kind::mitc6) return p;
   for (int cj = 0; cj < n; ++cj) {
     for (int ci = 0; ci < n; ++ci) {
       auto v = [&](int di, int dj) { return p.grid.node(2 * ci + di, 2 * cj + dj); };
-      add(std::array<Index, 6>{v(0, 0), v(2, 0), v(2, 2), v(1, 0), v(2, 1), v(1, 1)});
-      add(std::array<Index, 6>{v(0, 0), v(2, 2), v(0, 2), v(1, 1), v(1, 2), v(0, 1)});
+      add_shell(p, std::array<Index, 6>{v(0, 0), v(2, 0), v(2, 2), v(1, 0), v(2, 1), v(1, 1)}, t);
+      add_shell(p, std::array<Index, 6>{v(0, 0), v(2, 2), v(0, 2), v(1, 1), v(1, 2), v(0, 1)}, t);
     }
   }
   return p;
 }
 
-std::vector<double> lowest_hz(const Model& m, int n) {
-  const GlobalMatrices g = assemble(m);
-  const Constraints con(m);
-  solver::ModalOptions o;
-  o.n_modes = n;
-  const auto r = solver::solve_modes(con.reduce(g.K), con.reduce(g.M), o);
-  EXPECT_EQ(r.status, solver::ModalStatus::success) << r.message;
-  return {r.frequencies_hz.data(), r.frequencies_hz.data() + n};
-}
-
 /// Hard simple support on all edges, membrane and drilling fixed everywhere.
 std::vector<double> ss_plate_hz(double a, double t, int n, Kind kind) {
-  PlateMesh p = plate(a, t, n, kind);
-  for (int j = 0; j <= p.lines; ++j) {
-    for (int i = 0; i <= p.lines; ++i) {
-      const Index v = p.grid.node(i, j);
-      for (int c : {0, 1, 5}) p.model.fixed.push_back({v, c});
-      const bool x_edge = i == 0 || i == p.lines, y_edge = j == 0 || j == p.lines;
-      if (x_edge || y_edge) p.model.fixed.push_back({v, 2});
-      if (x_edge) p.model.fixed.push_back({v, 3});
-      if (y_edge) p.model.fixed.push_back({v, 4});
-    }
-  }
-  return lowest_hz(p.model, 6);
-}
-
-/// Exact lowest six of the Mindlin plate (see shell_mitc9_convergence_test.cpp).
-std::vector<double> ss_plate_exact_hz(double a, double t, const Material& mat) {
-  const double D = mat.E * t * t * t / (12 * (1 - mat.nu * mat.nu));
-  const double S = 5.0 / 6.0 * mat.G() * t;
-  std::vector<double> f;
-  for (int m = 1; m <= 4; ++m) {
-    for (int n = 1; n <= 4; ++n) {
-      const double k2 = std::numbers::pi * std::numbers::pi * (m * m + n * n) / (a * a);
-      const double k11 = S * k2, k22 = S * k2 + D * k2 * k2;
-      const double m1 = mat.rho * t, m2 = mat.rho * t * t * t * k2 / 12;
-      const double b = k11 * m2 + k22 * m1, c = k11 * k22 - k11 * k11;
-      const double lambda = (b - std::sqrt(b * b - 4 * m1 * m2 * c)) / (2 * m1 * m2);
-      f.push_back(std::sqrt(lambda) / (2 * std::numbers::pi));
-    }
-  }
-  std::sort(f.begin(), f.end());
-  f.resize(6);
-  return f;
-}
-
-/// Least-squares slope of log|error| against log(h).
-double rate(const std::vector<int>& n, const std::vector<double>& err) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double k = static_cast<double>(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const double x = std::log(1.0 / n[i]), y = std::log(std::abs(err[i]));
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+  return simply_supported_hz(plate(a, t, n, kind));
 }
 
 // Expected order: a second-order element that does not lock has frequency errors O(h^{2p}) =
@@ -159,11 +83,7 @@ TEST(Mitc6Convergence, SimplySupportedPlateFrequenciesConvergeAtFourthOrderUnlik
 
 /// FV16: 10 m × 10 m, t = 0.05 m, edge x = 0 clamped (all six DOF).
 std::vector<double> fv16_hz(int n, Kind kind) {
-  PlateMesh p = plate(10.0, 0.05, n, kind);
-  for (int j = 0; j <= p.lines; ++j) {
-    for (int c = 0; c < 6; ++c) p.model.fixed.push_back({p.grid.node(0, j), c});
-  }
-  return lowest_hz(p.model, 6);
+  return clamped_edge_hz(plate(10.0, 0.05, n, kind));
 }
 
 // FV16 against the converged solution (MITC9 16×16, converged to ≲ 0.05 %; the published
@@ -192,4 +112,4 @@ TEST(Mitc6Convergence, NafemsFv16FirstSixModesConvergeFasterThanMitc3) {
 }
 
 }  // namespace
-}  // namespace tmdfe::fem
+}  // namespace tmdfe::fem::plate_frequency

@@ -5,111 +5,31 @@
 // six FV16 modes are within 0.5 %. MITC4 on the same meshes is printed for comparison.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
-#include "fem/assembly.h"
-#include "fem/constraints.h"
 #include "fem/model.h"
 #include "mesh/structured.h"
-#include "solver/modal_solver.h"
+#include "plate_frequency.h"
 
-namespace tmdfe::fem {
+namespace tmdfe::fem::plate_frequency {
 namespace {
-
-const Material kNafems{200e9, 0.3, 8000};
-
-struct PlateMesh {
-  Model model;
-  mesh::StructuredGrid grid;
-  int lines = 0;  ///< node lines per direction − 1
-};
 
 /// a × a plate in the x–y plane, n × n cells of MITC9 (quadratic) or MITC4.
 PlateMesh plate(double a, double t, int n, bool quadratic) {
-  PlateMesh p;
   mesh::PlateOptions o;
   o.quadratic = quadratic;
-  p.grid = mesh::rectangular_plate(p.model.mesh, Vec3::Zero(), Vec3(a, 0, 0), Vec3(0, a, 0), n, n,
-                                   o);
-  p.lines = quadratic ? 2 * n : n;
-  auto add = [&](const ShellNodes& nodes) {
-    Shell s;
-    s.nodes = nodes;
-    s.thickness = t;
-    s.material = kNafems;
-    p.model.shells.push_back(s);
-  };
-  for (const auto& q : p.grid.quads9) add(q);
-  for (const auto& q : p.grid.quads) add(q);
+  PlateMesh p = plate_grid(a, n, o);
+  for (const auto& q : p.grid.quads9) add_shell(p, q, t);
+  for (const auto& q : p.grid.quads) add_shell(p, q, t);
   return p;
 }
 
-std::vector<double> lowest_hz(const Model& m, int n) {
-  const GlobalMatrices g = assemble(m);
-  const Constraints con(m);
-  solver::ModalOptions o;
-  o.n_modes = n;
-  const auto r = solver::solve_modes(con.reduce(g.K), con.reduce(g.M), o);
-  EXPECT_EQ(r.status, solver::ModalStatus::success) << r.message;
-  return {r.frequencies_hz.data(), r.frequencies_hz.data() + n};
-}
-
-/// Hard simple support on all edges (w and the tangential rotation), membrane and drilling
-/// fixed everywhere (a flat plate's membrane is decoupled).
+/// Hard simple support on all edges (plate_frequency.h).
 std::vector<double> ss_plate_hz(double a, double t, int n, bool quadratic) {
-  PlateMesh p = plate(a, t, n, quadratic);
-  for (int j = 0; j <= p.lines; ++j) {
-    for (int i = 0; i <= p.lines; ++i) {
-      const Index v = p.grid.node(i, j);
-      for (int c : {0, 1, 5}) p.model.fixed.push_back({v, c});
-      const bool x_edge = i == 0 || i == p.lines, y_edge = j == 0 || j == p.lines;
-      if (x_edge || y_edge) p.model.fixed.push_back({v, 2});
-      if (x_edge) p.model.fixed.push_back({v, 3});
-      if (y_edge) p.model.fixed.push_back({v, 4});
-    }
-  }
-  return lowest_hz(p.model, 6);
-}
-
-/// Exact lowest six: per (m, n) the lower root of det(K − ω²M) = 0 with
-/// K = [κGt k², κGt k²; κGt k², κGt k² + D k⁴], M = diag(ρt, ρt³k²/12), k² = π²(m² + n²)/a²
-/// (w = W sin sin, rotations ∇φ with φ = Φ sin sin; exact for the hard support).
-std::vector<double> ss_plate_exact_hz(double a, double t, const Material& mat) {
-  const double D = mat.E * t * t * t / (12 * (1 - mat.nu * mat.nu));
-  const double S = 5.0 / 6.0 * mat.G() * t;
-  std::vector<double> f;
-  for (int m = 1; m <= 4; ++m) {
-    for (int n = 1; n <= 4; ++n) {
-      const double k2 = std::numbers::pi * std::numbers::pi * (m * m + n * n) / (a * a);
-      const double k11 = S * k2, k12 = S * k2, k22 = S * k2 + D * k2 * k2;
-      const double m1 = mat.rho * t, m2 = mat.rho * t * t * t * k2 / 12;
-      // m1 m2 λ² − (k11 m2 + k22 m1) λ + (k11 k22 − k12²) = 0, lower root.
-      const double b = k11 * m2 + k22 * m1, c = k11 * k22 - k12 * k12;
-      const double lambda = (b - std::sqrt(b * b - 4 * m1 * m2 * c)) / (2 * m1 * m2);
-      f.push_back(std::sqrt(lambda) / (2 * std::numbers::pi));
-    }
-  }
-  std::sort(f.begin(), f.end());
-  f.resize(6);
-  return f;
-}
-
-/// Least-squares slope of log(error) against log(h) over the given meshes.
-double rate(const std::vector<int>& n, const std::vector<double>& err) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double k = static_cast<double>(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const double x = std::log(1.0 / n[i]), y = std::log(std::abs(err[i]));
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+  return simply_supported_hz(plate(a, t, n, quadratic));
 }
 
 TEST(Mitc9Convergence, SimplySupportedPlateFrequenciesConvergeAtFourthOrder) {
@@ -138,11 +58,7 @@ TEST(Mitc9Convergence, SimplySupportedPlateFrequenciesConvergeAtFourthOrder) {
 
 /// FV16: 10 m × 10 m, t = 0.05 m, edge x = 0 clamped (all six DOF).
 std::vector<double> fv16_hz(int n, bool quadratic, double t = 0.05) {
-  PlateMesh p = plate(10.0, t, n, quadratic);
-  for (int j = 0; j <= p.lines; ++j) {
-    for (int c = 0; c < 6; ++c) p.model.fixed.push_back({p.grid.node(0, j), c});
-  }
-  return lowest_hz(p.model, 6);
+  return clamped_edge_hz(plate(10.0, t, n, quadratic));
 }
 
 const double kFv16[6] = {0.421, 1.029, 2.582, 3.306, 3.753, 6.555};
@@ -198,4 +114,4 @@ TEST(Mitc9Convergence, Fv16GapToTheTargetsIsIndependentOfThickness) {
 }
 
 }  // namespace
-}  // namespace tmdfe::fem
+}  // namespace tmdfe::fem::plate_frequency
