@@ -27,29 +27,26 @@ inline const Material kSteel{210e9, 0.3, 7850.0};
 inline constexpr double kT = 0.05;
 inline const Material kPatchMat{1e6, 0.25, 1.0};  // MacNeal–Harder patch material
 
-/// MITC6: the 6-node triangle (corners, mid-sides 12 23 31).
-struct Mitc6Element {
-  static constexpr int kNodes = 6, kCorners = 3;
-  using X = std::array<Vec3, 6>;
-  using Mat = Mat36;
-  using Vec = Vec36;
-  static constexpr auto stiffness = &shell_tri6_stiffness;
-  static constexpr auto mass = &shell_tri6_mass;
-  static constexpr auto pressure = &shell_tri6_pressure;
-  static constexpr auto resultants = &shell_tri6_resultants;
+/// An element as the suite sees it: N nodes (the first `Corners` span the frame), 6N × 6N
+/// matrices and its stiffness, mass, pressure and resultant functions.
+template <int N, int Corners, auto Stiffness, auto Mass, auto Pressure, auto Resultants>
+struct ElementTraits {
+  static constexpr int kNodes = N, kCorners = Corners;
+  using X = std::array<Vec3, N>;
+  using Mat = Eigen::Matrix<double, 6 * N, 6 * N>;
+  using Vec = Eigen::Matrix<double, 6 * N, 1>;
+  static constexpr auto stiffness = Stiffness;
+  static constexpr auto mass = Mass;
+  static constexpr auto pressure = Pressure;
+  static constexpr auto resultants = Resultants;
 };
 
+/// MITC6: the 6-node triangle (corners, mid-sides 12 23 31).
+using Mitc6Element = ElementTraits<6, 3, &shell_tri6_stiffness, &shell_tri6_mass,
+                                   &shell_tri6_pressure, &shell_tri6_resultants>;
 /// MITC9: the 9-node quadrilateral (corners, mid-sides 12 23 34 41, centre).
-struct Mitc9Element {
-  static constexpr int kNodes = 9, kCorners = 4;
-  using X = std::array<Vec3, 9>;
-  using Mat = Mat54;
-  using Vec = Vec54;
-  static constexpr auto stiffness = &shell_quad9_stiffness;
-  static constexpr auto mass = &shell_quad9_mass;
-  static constexpr auto pressure = &shell_quad9_pressure;
-  static constexpr auto resultants = &shell_quad9_resultants;
-};
+using Mitc9Element = ElementTraits<9, 4, &shell_quad9_stiffness, &shell_quad9_mass,
+                                   &shell_quad9_pressure, &shell_quad9_resultants>;
 
 /// One element of the conformance suite: its name (the test suffix), nodes and offset.
 template <class E>
