@@ -20,6 +20,9 @@ import shutil
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True  # no bench/__pycache__ in the source tree
+from ccx_dat import dat_frequencies  # noqa: E402
+
 FV16_HZ = [0.421, 1.029, 2.582, 3.306, 3.753, 6.555]  # NAFEMS FV16 targets (benchmarks.md)
 
 CASE = """# NAFEMS FV16 cantilevered thin square plate, {n} x {n} MITC4 (bench/peer_bench.py).
@@ -84,20 +87,6 @@ def run_tmdfe(exe, case, work):
             "rss": rss, "f": freqs}
 
 
-def ccx_frequencies(dat):
-    """The CYCLES/TIME column of the .dat file's E I G E N V A L U E   O U T P U T table."""
-    text = open(dat).read()
-    block = text.split("E I G E N V A L U E   O U T P U T")[1]
-    freqs = []
-    for line in block.splitlines():
-        cols = line.split()
-        if len(cols) in (4, 5) and cols[0].isdigit():  # ccx 2.20 adds an imaginary part
-            freqs.append(float(cols[3]))
-        elif freqs:
-            break
-    return freqs
-
-
 def run_ccx(exe, case, work, stem):
     d = os.path.join(work, "ccx")
     subprocess.run([exe, "export", case, "--format", "calculix", "-o", d, "-q"], check=True)
@@ -106,7 +95,7 @@ def run_ccx(exe, case, work, stem):
     m = re.search(r"number of equations\s*\n\s*(\d+)", out)
     return {"name": "CalculiX", "dofs": int(m.group(1)) if m else 0, "wall": wall, "cpu": cpu,
             "rss": rss,
-            "f": ccx_frequencies(os.path.join(d, stem + ".dat"))}
+            "f": dat_frequencies(os.path.join(d, stem + ".dat"))}
 
 
 def run_scipy(exe, case, work, modes):

@@ -14,6 +14,11 @@ import shutil
 import subprocess
 import sys
 
+# The .dat reading is shared with bench/peer_bench.py (no bench/__pycache__ in the source tree).
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
+from ccx_dat import dat_frequencies  # noqa: E402
+
 PLATE = """title: FV16 plate for the export test
 materials: {steel: {E: 200e9, nu: 0.3, rho: 8000}}
 shell_sections: {plate: {thickness: 0.05, material: steel}}
@@ -46,16 +51,7 @@ def ccx_frequencies(folder, stem):
     p = subprocess.run(["ccx", "-i", stem], cwd=folder, env=env, capture_output=True, text=True)
     if p.returncode != 0 or "ERROR" in p.stdout:
         sys.exit("ccx failed:\n" + p.stdout[-3000:] + p.stderr[-2000:])
-    block = open(os.path.join(folder, stem + ".dat")).read().split(
-        "E I G E N V A L U E   O U T P U T")[1]
-    freqs = []
-    for line in block.splitlines():
-        cols = line.split()
-        if len(cols) in (4, 5) and cols[0].isdigit():  # ccx 2.20 adds an imaginary part
-            freqs.append(float(cols[3]))
-        elif freqs:
-            break
-    return freqs
+    return dat_frequencies(os.path.join(folder, stem + ".dat"))
 
 
 def compare(name, ours, theirs, tol, n):
