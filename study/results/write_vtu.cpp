@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fem/model.h"
 
@@ -89,27 +92,42 @@ void write_series(AtomicOutput& out, VtuFiles& files, const std::string& prefix,
   mesh::write_pvd(out.path(files.pvd), entries);
 }
 
+/// files.vtu with the arrays of every step, each named "labels[i] <name>", then the series
+/// of write_series (the arrays `arrays(i)` as they are, one .vtu per step).
+void write_steps(AtomicOutput& out, VtuFiles& files, const std::string& prefix,
+                 const fem::Model& model, const std::vector<std::string>& labels,
+                 const std::vector<double>& steps,
+                 const std::function<std::vector<mesh::VtuArray>(std::size_t)>& arrays,
+                 const mesh::VtuOptions& options) {
+  const mesh::VtuData geometry = model_geometry(model);
+  mesh::VtuData all = geometry;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    for (mesh::VtuArray& a : arrays(i)) {
+      a.name = labels[i] + " " + a.name;
+      all.point_data.push_back(std::move(a));
+    }
+  }
+  mesh::write_vtu(out.path(files.vtu), all, options);
+  files.all.push_back(files.vtu);
+  all = {};
+  write_series(out, files, prefix, geometry, steps, arrays, options);
+}
+
 }  // namespace
 
 VtuFiles write_mode_shape_files(AtomicOutput& out, const fem::Model& model, const ModalRun& run,
                                 const mesh::VtuOptions& options) {
   VtuFiles files{run.name + ".vtu", run.name + ".pvd", run.name + "_mode_shapes", {}};
-  const mesh::VtuData geometry = model_geometry(model);
-  mesh::VtuData all = geometry;
+  std::vector<std::string> labels;
   std::vector<double> steps;
   for (Index i = 0; i < run.modes_full.cols(); ++i) {
     char label[64];
     std::snprintf(label, sizeof label, "mode %02d (%.4g Hz)", static_cast<int>(i + 1),
                   run.result.frequencies_hz(i));
-    const auto u = run.modes_full.col(i);
-    all.point_data.push_back(node_vectors(std::string(label) + " displacement", model, u, 0, kReal));
-    all.point_data.push_back(node_vectors(std::string(label) + " rotation", model, u, 3, kReal));
+    labels.push_back(label);
     steps.push_back(static_cast<double>(i + 1));
   }
-  mesh::write_vtu(out.path(files.vtu), all, options);
-  files.all.push_back(files.vtu);
-  all = {};
-  write_series(out, files, "mode", geometry, steps, [&](std::size_t i) {
+  write_steps(out, files, "mode", model, labels, steps, [&](std::size_t i) {
     const auto u = run.modes_full.col(static_cast<Index>(i));
     return std::vector<mesh::VtuArray>{node_vectors("displacement", model, u, 0, kReal),
                                        node_vectors("rotation", model, u, 3, kReal)};
@@ -120,22 +138,15 @@ VtuFiles write_mode_shape_files(AtomicOutput& out, const fem::Model& model, cons
 VtuFiles write_ods_files(AtomicOutput& out, const fem::Model& model, const HarmonicRun& run,
                          const mesh::VtuOptions& options) {
   VtuFiles files{run.name + "_ods.vtu", run.name + "_ods.pvd", run.name + "_ods", {}};
-  const mesh::VtuData geometry = model_geometry(model);
-  mesh::VtuData all = geometry;
+  std::vector<std::string> labels;
   std::vector<double> steps;
   for (const OdsShape& o : run.ods) {
     char label[64];
     std::snprintf(label, sizeof label, "ODS %.4g Hz", o.frequency_hz);
-    all.point_data.push_back(
-        node_vectors(std::string(label) + " real displacement", model, o.u_full, 0, kReal));
-    all.point_data.push_back(
-        node_vectors(std::string(label) + " imag displacement", model, o.u_full, 0, kImag));
+    labels.push_back(label);
     steps.push_back(o.frequency_hz);
   }
-  mesh::write_vtu(out.path(files.vtu), all, options);
-  files.all.push_back(files.vtu);
-  all = {};
-  write_series(out, files, "ods", geometry, steps, [&](std::size_t i) {
+  write_steps(out, files, "ods", model, labels, steps, [&](std::size_t i) {
     const auto& u = run.ods[i].u_full;
     return std::vector<mesh::VtuArray>{node_vectors("real displacement", model, u, 0, kReal),
                                        node_vectors("imag displacement", model, u, 0, kImag)};
