@@ -14,6 +14,7 @@
 #include "fem/shell_element.h"
 #include "mesh/structured.h"
 #include "shell_conformance.h"
+#include "shell_patch_tools.h"
 
 namespace tmdfe::fem::shell_test {
 namespace {
