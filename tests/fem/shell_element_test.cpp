@@ -168,7 +168,7 @@ TEST_P(ShellConformance, PressureLoadSumsToPressureTimesAreaAlongNormal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShells, ShellConformance, ::testing::ValuesIn(cases()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // The offset element equals the plain element on the shifted plane joined to the nodes by
 // rigid links (u_mid = u + θ × e n): the offset route vs the explicit rigid-link route.

@@ -75,7 +75,7 @@ TEST_P(Mitc6Conformance, MassSumsToRhoTAAndMatricesAreLinearInRhoAndE) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mitc6, Mitc6Conformance, ::testing::ValuesIn(cases()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 TEST(Mitc6, PressureResultantOnStraightSidedElementIsPressureTimesArea) {
   const X6 x = from_corners({0.1, -0.2, 0.3}, {1.3, 0.1, 0.2}, {0.9, 1.2, 0.5});

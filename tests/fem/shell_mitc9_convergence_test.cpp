@@ -92,7 +92,9 @@ TEST(Mitc9Convergence, NafemsFv16FirstSixModesWithinHalfPercentAt8x8) {
     const double r = rate({4, 8}, {d2, d3});
     std::printf("  FV16 mode %d: successive differences %.2e %.2e %.2e, rate %.2f\n", i + 1, d1,
                 d2, d3, r);
-    if (i >= 2) EXPECT_GT(r, 2.8) << "mode " << i + 1;
+    if (i >= 2) {
+      EXPECT_GT(r, 2.8) << "mode " << i + 1;
+    }
   }
 }
 

@@ -63,7 +63,7 @@ TEST_P(Mitc9Conformance, MassSumsToRhoTAAndMatricesAreLinearInRhoAndE) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mitc9, Mitc9Conformance, ::testing::ValuesIn(cases()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // On a straight-sided element the area is the bilinear one: pressure resultant p·A·n.
 TEST(Mitc9, PressureResultantOnStraightSidedElementIsPressureTimesArea) {

@@ -125,9 +125,10 @@ TEST_P(ShellPatch, BendingConstantCurvatureReproducedExactly) {
 
 INSTANTIATE_TEST_SUITE_P(QuadsAndTriangles, ShellPatch,
                          ::testing::Combine(::testing::Bool(), ::testing::Bool()),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param) ? "Triangles" : "Quads") +
-                                  (std::get<1>(info.param) ? "Rotated" : "Flat");
+                         [](const auto& test_info) {
+                           return std::string(std::get<0>(test_info.param) ? "Triangles"
+                                                                           : "Quads") +
+                                  (std::get<1>(test_info.param) ? "Rotated" : "Flat");
                          });
 
 }  // namespace
