@@ -201,6 +201,15 @@ void print_optimise(const OptimiseRun& o) {
     }
     std::printf("  %9.4f  %8.2f\n", 1e3 * t.relative_amplitude, 1e-6 * t.root_stress);
   }
+  const bool any_bar = std::any_of(o.table.begin(), o.table.end(),
+                                   [](const auto& t) { return t.length_fe > 0; });
+  if (any_bar) {
+    std::printf(
+        "      bars: mass = tip body; k = 3EI/l^3 at the FE length (tip body as a point); f_a = "
+        "the clamped bar's FE\n      bending frequency with its tip body (not sqrt(k/m)); "
+        "zeta_a = assumed material loss factor / 2;\n      tuning err = frequency error of a "
+        "bar cut to the formula length instead of the FE length\n");
+  }
   std::printf("    Table 4 form: response at the outputs (RMS over the frequencies)\n");
   std::printf("      output          before m      after m   reduction %%\n");
   for (const auto& ch : o.channels) {
