@@ -14,6 +14,7 @@ if(TMDFE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TmdfeDependencies)
+include(TmdfePetsc)
 include(GNUInstallDirs)
 # Installed headers: include/tmdfe/<folder>/<file>.h (cmake/TmdfeLibrary.cmake).
 set(TMDFE_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/tmdfe")

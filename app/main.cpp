@@ -8,12 +8,16 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <thread>
+#include <unistd.h>
 
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/progress.h"
 #include "dry_run.h"
 #include "export.h"
+#include "fem/model_io.h"
+#include "solver/petsc_client.h"
 #include "study/analyses/run_case.h"
 #include "study/build/build_model.h"
 #include "study/build/parameters.h"
@@ -160,6 +164,53 @@ std::string parse_memory(const std::string& text, double& bytes) {
   return "";
 }
 
+/// --backend petsc: the driver of the PETSc ranks for the prepared case, after checking that
+/// every analysis is one it solves and that tmdfe-petsc was built.
+std::unique_ptr<solver::PetscProcessSolver> petsc_backend(const Prepared& p, int ranks,
+                                                          solver::StaticMethod method,
+                                                          bool verbose) {
+#ifndef TMDFE_HAVE_PETSC
+  (void)p, (void)ranks, (void)method, (void)verbose;
+  throw InputError(
+      "--backend petsc: this tmdfe was built without PETSc; install libpetsc-real3.18-dev, "
+      "libslepc-real3.18-dev and openmpi-bin (scripts/install-deps.sh does) and rebuild");
+#else
+  study::check_backend_analyses(p.c, "petsc");
+  solver::ProcessLaunch launch;
+  launch.ranks = ranks;
+  if (const char* l = std::getenv("TMDFE_MPIRUN"); l && *l) launch.launcher = l;
+  launch.worker = solver::find_petsc_worker();
+  if (launch.worker.empty()) {
+    throw InputError("--backend petsc: tmdfe-petsc is not next to this tmdfe (build it: cmake "
+                     "finds PETSc, SLEPc and MPI)");
+  }
+  launch.workdir = std::filesystem::temp_directory_path() /
+                   ("tmdfe-petsc-" + std::to_string(::getpid()));
+  launch.verbose = verbose;
+  return std::make_unique<solver::PetscProcessSolver>(
+      fem::serialize_model(p.m.model), p.s.K.rows(), method, std::move(launch));
+#endif
+}
+
+/// Each distributed solve's figures: ranks, rows and peak memory per rank, phase times.
+void print_backend(const solver::PetscProcessSolver& b) {
+  int i = 0;
+  for (const solver::DistributedResult& r : b.history()) {
+    std::printf("  backend solve %d: %s; partition %.2f s, assembly %.2f s, solve %.2f s "
+                "(rank 0, wall); %lld node-graph edges cut\n",
+                ++i, r.backend.c_str(), r.partition.wall, r.assembly.wall, r.solve.wall,
+                static_cast<long long>(r.edge_cut));
+    for (std::size_t k = 0; k < r.ranks.size(); ++k) {
+      const solver::RankFigures& f = r.ranks[k];
+      std::printf("    rank %zu: %lld rows, %lld nonzeros of K, %lld elements, factor %.3g "
+                  "entries, peak memory %s\n",
+                  k, static_cast<long long>(f.rows), static_cast<long long>(f.nonzeros),
+                  static_cast<long long>(f.elements), f.factor_entries,
+                  study::format_bytes(f.peak_rss).c_str());
+    }
+  }
+}
+
 void print_estimates(const Prepared& p, const study::Limits& limits) {
   for (const study::SizeEstimate& e : p.estimates) {
     std::printf("  size estimate, %s: %s (%s)\n", e.what.c_str(),
@@ -205,6 +256,19 @@ int main(int argc, char** argv) {
          "format of the ParaView .vtu files: binary (default; appended raw), zlib (binary, "
          "compressed) or ascii (text, for debugging)")
       ->type_name("FORMAT");
+  std::string backend = "serial";
+  int ranks = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string static_solver = "direct";
+  run->add_option("--backend", backend,
+                  "where the modal and static analyses are solved: serial (default; CHOLMOD, "
+                  "Spectra, MUMPS) or petsc (PETSc/SLEPc over MPI: docs/petsc-backend.md)")
+      ->check(CLI::IsMember({"serial", "petsc"}));
+  run->add_option("--ranks", ranks, "MPI ranks of --backend petsc (default: the cores)")
+      ->check(CLI::Range(1, 1 << 20));
+  run->add_option("--static-solver", static_solver,
+                  "linear solver of --backend petsc's static analyses: direct (MUMPS) or "
+                  "cg-gamg (CG with algebraic multigrid, for large shells)")
+      ->check(CLI::IsMember({"direct", "cg-gamg"}));
   verbosity.add_to(run);
 
   std::string check_path;
@@ -272,11 +336,20 @@ int main(int argc, char** argv) {
     }
     study::Log log;
     if (!verbosity.quiet) log = log_line;
-    const study::RunResults r = study::run_analyses(p->c, p->records, p->m, p->s, log);
+    std::unique_ptr<solver::PetscProcessSolver> distributed;
+    if (backend == "petsc") {
+      distributed = petsc_backend(*p, ranks,
+                                  static_solver == "cg-gamg" ? solver::StaticMethod::cg_gamg
+                                                             : solver::StaticMethod::direct,
+                                  verbosity.verbose);
+    }
+    const study::RunResults r =
+        study::run_analyses(p->c, p->records, p->m, p->s, log, distributed.get());
     const auto files = step("writing the results", [&] {
       return study::write_results(p->c, p->m, p->s, r, out_dir, result_options);
     });
     study::print_summary(p->c, p->m, p->s, r);
+    if (distributed) print_backend(*distributed);
     study::print_files_written(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_dir,
         files);

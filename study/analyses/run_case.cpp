@@ -18,8 +18,9 @@ struct AnalysisRunner {
   const System& s;
   const Log& log;
   RunResults& out;
+  solver::DistributedSolver* backend;
   void operator()(const ModalAnalysisDef&) const {
-    out.modal.push_back(run_modal(a, m, s, log));
+    out.modal.push_back(run_modal(a, m, s, log, backend));
     // The results use the expanded shapes only: one copy of the mode matrix, not two.
     out.modal.back().result.modes.resize(0, 0);
   }
@@ -27,7 +28,7 @@ struct AnalysisRunner {
     out.harmonic.push_back(run_harmonic(c, a, m, s, log));
   }
   void operator()(const StaticAnalysisDef&) const {
-    out.statics.push_back(run_static(c, a, m, s, log));
+    out.statics.push_back(run_static(c, a, m, s, log, backend));
   }
   void operator()(const IdentifyAnalysisDef&) const {
     out.identifications.push_back(run_identify(c, a, records, m, s, log));
@@ -55,16 +56,29 @@ struct AnalysisRunner {
 }  // namespace
 
 RunResults run_analyses(const Case& c, const MeasurementRecords& records, const BuiltModel& m,
-                        const System& s, const Log& log) {
+                        const System& s, const Log& log, solver::DistributedSolver* backend) {
   RunResults out;
   out.bars = bar_reports(m);
   check_parameters(c, m);  // every parameter definition valid before the first solve
 
   for (const AnalysisDef& a : c.analyses) {
     progress::Task task(a.name, 0, progress::Timing::always);
-    std::visit(AnalysisRunner{c, a, records, m, s, log, out}, a.spec);
+    std::visit(AnalysisRunner{c, a, records, m, s, log, out, backend}, a.spec);
   }
   return out;
+}
+
+void check_backend_analyses(const Case& c, const std::string& backend) {
+  static constexpr const char* kNames[] = {"modal",    "harmonic",    "static", "identify",
+                                           "evaluate", "simulate",    "optimise",
+                                           "sensitivity", "update",   "campbell"};
+  for (const AnalysisDef& a : c.analyses) {
+    if (a.type() == AnalysisType::modal || a.type() == AnalysisType::static_) continue;
+    throw input_error(a.where, "analyses." + a.name + ".type",
+                     "'" + std::string(kNames[static_cast<int>(a.type())]) + "' is not solved by " +
+                         "--backend " + backend + ", which runs modal and static analyses " +
+                         "only; run this case without --backend, or split it");
+  }
 }
 
 std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,

@@ -31,9 +31,15 @@ struct RunResults {
 };
 
 /// Runs every analysis; `records` of load_measurements(c). Throws NumericalError (eigen not
-/// converged, missed modes) or InputError (mechanism detected while solving).
+/// converged, missed modes) or InputError (mechanism detected while solving). With `backend`
+/// (modal and static analyses only: check_backend_analyses) their solves are made there.
 RunResults run_analyses(const Case& c, const MeasurementRecords& records, const BuiltModel& m,
-                        const System& s, const Log& log);
+                        const System& s, const Log& log,
+                        solver::DistributedSolver* backend = nullptr);
+
+/// Throws the InputError of the first analysis that a distributed backend cannot run (only
+/// modal and static ones), at its case position.
+void check_backend_analyses(const Case& c, const std::string& backend);
 
 /// Runs only the simulate analyses (`tmdfe simulate`).
 std::vector<SimulateRun> run_simulations(const Case& c, const BuiltModel& m, const System& s,

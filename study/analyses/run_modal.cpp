@@ -71,7 +71,8 @@ bool zero_energy(double lambda, double lambda_scale) {
 
 }  // namespace
 
-ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log) {
+ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log,
+                   solver::DistributedSolver* backend) {
   // A mode below this frequency (SI: 1e-4 Hz, a period of hours) has no elastic energy to
   // speak of: a rigid-body or mechanism mode that the LLᵀ check of K let through at rounding
   // level. (A ratio to a diagonal-based eigenvalue scale would flag the lowest modes of
@@ -104,8 +105,9 @@ ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, c
   ModalRun run;
   run.name = a.name;
   {
-    progress::Task task("eigen solve, " + std::to_string(s.K.rows()) + " free DOF");
-    run.result = solver::solve_modes(s.K, s.M, opt);
+    progress::Task task("eigen solve, " + std::to_string(s.K.rows()) + " free DOF" +
+                        (backend ? ", " + backend->describe() : std::string()));
+    run.result = backend ? backend->solve_modes(opt) : solver::solve_modes(s.K, s.M, opt);
   }
   progress::detail(a.name + ": " + run.result.method + ", " +
                    std::to_string(run.result.n_factorizations) + " factorisations, Sturm count " +

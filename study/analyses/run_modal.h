@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/distributed_solver.h"
 #include "solver/modal_solver.h"
 #include "study/build/system.h"
 
@@ -29,7 +30,10 @@ struct ModalRun {
 inline constexpr double kResidualTolerance = 1e-6;
 
 /// Runs one modal analysis. Throws NumericalError (eigen not converged, missed modes) or
-/// InputError (a mechanism found while solving, named at its case position).
-ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log);
+/// InputError (a mechanism found while solving, named at its case position). With `backend`
+/// (tmdfe run --backend petsc) the eigenproblem is solved there; the checks and the results
+/// are the same.
+ModalRun run_modal(const AnalysisDef& a, const BuiltModel& m, const System& s, const Log& log,
+                   solver::DistributedSolver* backend = nullptr);
 
 }  // namespace tmdfe::study

@@ -77,7 +77,7 @@ double equilibrium_error(const fem::Model& model, const Vec6& applied, const Vec
 }  // namespace
 
 StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
-                     const Log& log) {
+                     const Log& log, solver::DistributedSolver* backend) {
   const auto t0 = std::chrono::steady_clock::now();
   const StaticAnalysisDef& d = a.as<StaticAnalysisDef>();
   StaticRun run;
@@ -93,13 +93,18 @@ StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
   }
   run.applied = resultant(model, f);
 
-  solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
-  chol.analyze_pattern(s.K);
-  if (chol.factorize(s.K) != solver::FactorStatus::success) {
-    throw NumericalError(a.name + ": K could not be factorised (not positive definite: a "
-                                  "mechanism, or out of memory)");
+  Vector u_r;
+  if (backend) {
+    u_r = backend->solve_static(s.constraints.reduce_rhs(f)).col(0);
+  } else {
+    solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
+    chol.analyze_pattern(s.K);
+    if (chol.factorize(s.K) != solver::FactorStatus::success) {
+      throw NumericalError(a.name + ": K could not be factorised (not positive definite: a "
+                                    "mechanism, or out of memory)");
+    }
+    u_r = chol.solve(s.constraints.reduce_rhs(f));
   }
-  const Vector u_r = chol.solve(s.constraints.reduce_rhs(f));
   run.u_full = s.constraints.expand(u_r);
   if (!run.u_full.allFinite()) throw NumericalError(a.name + ": the solution is not finite");
 

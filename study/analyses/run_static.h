@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/distributed_solver.h"
 #include "study/build/system.h"
 
 namespace tmdfe::study {
@@ -36,8 +37,9 @@ struct StaticRun {
   double seconds = 0;
 };
 
-/// Runs one static analysis. Throws NumericalError if K cannot be factorised.
+/// Runs one static analysis. Throws NumericalError if K cannot be factorised. With
+/// `backend` the solve K u = f is made there.
 StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, const System& s,
-                     const Log& log);
+                     const Log& log, solver::DistributedSolver* backend = nullptr);
 
 }  // namespace tmdfe::study

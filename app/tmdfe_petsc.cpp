@@ -1,0 +1,204 @@
+// tmdfe-petsc: the ranks of the PETSc backend (tmdfe run --backend petsc starts them as
+// `mpirun -np N tmdfe-petsc MODEL JOB RESULT`). Rank 0 reads the model and the job and
+// broadcasts them; every rank partitions the node graph (PETSc's partitioner), assembles its
+// own elements into the reduced numbering of the whole model's constraints (the serial
+// elimination, fem::assemble_reduced), and takes part in the solve; rank 0 writes the result
+// with every rank's figures. Exit 0 when a result was written (it may report a numerical
+// failure), 2 when a rank failed.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstring>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+
+#include "fem/assembly.h"
+#include "fem/constraints.h"
+#include "fem/model_io.h"
+#include "fem/partition.h"
+#include "solver/distributed_job.h"
+#include "solver/petsc/petsc_backend.h"
+
+namespace {
+
+using namespace tmdfe;
+namespace petsc = solver::petsc;
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * static_cast<double>(u.ru_maxrss);
+}
+
+struct Args {
+  std::string model, job, result;
+  bool verbose = false;
+};
+
+void say(const petsc::Session& s, bool verbose, const std::string& what) {
+  if (verbose && s.rank() == 0) std::cerr << "tmdfe-petsc: " << what << std::endl;
+}
+
+/// The solve of one job on every rank; the result on rank 0.
+solver::DistributedResult work(const petsc::Session& session, const Args& a) {
+  solver::DistributedResult out;
+  solver::Stopwatch read_watch;
+  std::string model_bytes, job_bytes;
+  if (session.rank() == 0) {
+    model_bytes = read_file(a.model);
+    job_bytes = read_file(a.job);
+  }
+  petsc::broadcast(model_bytes);
+  petsc::broadcast(job_bytes);
+  const fem::Model model = fem::deserialize_model(model_bytes);
+  model_bytes.clear();
+  model_bytes.shrink_to_fit();
+  const solver::DistributedJob job = solver::decode_job(job_bytes);
+  const fem::Constraints con(model);
+  if (con.n_reduced() != job.n_reduced) {
+    throw std::runtime_error("the model has " + std::to_string(con.n_reduced()) +
+                             " reduced DOF here but " + std::to_string(job.n_reduced) +
+                             " in the driver");
+  }
+  read_watch.add_to(out.read);
+  say(session, a.verbose, "model read: " + std::to_string(con.n_reduced()) + " DOF");
+
+  // Partition the nodes, then the reduced DOFs follow their nodes: PETSc's rows are the DOFs
+  // of rank 0's nodes, then rank 1's, each in the reduced order.
+  solver::Stopwatch part_watch;
+  const fem::NodeGraph graph = fem::node_graph(model);
+  const std::vector<int> node_rank = petsc::partition_graph(graph.offsets, graph.adjacency);
+  for (std::size_t i = 0; i + 1 < graph.offsets.size(); ++i) {
+    for (Index k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(graph.adjacency[static_cast<std::size_t>(k)]);
+      if (j > i && node_rank[i] != node_rank[j]) ++out.edge_cut;
+    }
+  }
+  const Index n = con.n_reduced();
+  std::vector<Index> per_rank(static_cast<std::size_t>(session.size()) + 1, 0);
+  std::vector<int> dof_rank(static_cast<std::size_t>(n));
+  for (Index r = 0; r < n; ++r) {
+    const int owner = node_rank[static_cast<std::size_t>(con.full_dof(r) / fem::kDofsPerNode)];
+    dof_rank[static_cast<std::size_t>(r)] = owner;
+    ++per_rank[static_cast<std::size_t>(owner) + 1];
+  }
+  for (std::size_t p = 1; p < per_rank.size(); ++p) per_rank[p] += per_rank[p - 1];
+  std::vector<Index> petsc_row(static_cast<std::size_t>(n));
+  {
+    std::vector<Index> next(per_rank.begin(), per_rank.end() - 1);
+    for (Index r = 0; r < n; ++r) {
+      petsc_row[static_cast<std::size_t>(r)] = next[static_cast<std::size_t>(dof_rank[static_cast<std::size_t>(r)])]++;
+    }
+  }
+  const Index n_local = per_rank[static_cast<std::size_t>(session.rank()) + 1] -
+                        per_rank[static_cast<std::size_t>(session.rank())];
+  const fem::Model part = fem::model_part(model, node_rank, session.rank());
+  part_watch.add_to(out.partition);
+
+  solver::Stopwatch asm_watch;
+  fem::AssemblyOptions ao;
+  ao.which = fem::MatrixSet::stiffness_and_mass();
+  ao.threads = 1;  // one process per core
+  fem::GlobalMatrices A = fem::assemble_reduced(part, con, ao);
+  petsc::Problem problem(A.K, A.M, std::move(petsc_row), n_local);
+  A = {};
+  asm_watch.add_to(out.assembly);
+  say(session, a.verbose, "assembled on " + std::to_string(session.size()) + " ranks");
+
+  solver::Stopwatch solve_watch;
+  if (job.kind == solver::JobKind::modal) {
+    out.modal = problem.solve_modes(job.modal);
+  } else {
+    const Matrix near_null =
+        job.static_method == solver::StaticMethod::cg_gamg
+            ? con.restrict(fem::rigid_body_modes(model.mesh, Vec3::Zero()))
+            : Matrix();
+    try {
+      out.solution = problem.solve_static(job.rhs, job.static_method, job.cg_tolerance,
+                                          near_null, out.iterations);
+    } catch (const std::runtime_error& e) {
+      out.status = 1;
+      out.message = e.what();
+    }
+  }
+  solve_watch.add_to(out.solve);
+
+  solver::RankFigures mine;
+  mine.rows = n_local;
+  mine.nonzeros = problem.local_nonzeros();
+  mine.elements = static_cast<Index>(part.beams.size() + part.shells.size() +
+                                     part.springs.size() + part.masses.size());
+  mine.peak_rss = peak_rss_bytes();
+  mine.factor_entries = problem.factor_entries();
+  const std::string bytes(reinterpret_cast<const char*>(&mine), sizeof mine);
+  for (const std::string& b : petsc::gather(bytes)) {
+    solver::RankFigures f;
+    std::memcpy(&f, b.data(), sizeof f);
+    out.ranks.push_back(f);
+  }
+  out.backend = petsc::Session::versions() + " on " + std::to_string(session.size()) +
+                " MPI rank" + (session.size() == 1 ? "" : "s");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  int k = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--verbose") {
+      a.verbose = true;
+    } else if (k == 0) {
+      a.model = s, ++k;
+    } else if (k == 1) {
+      a.job = s, ++k;
+    } else if (k == 2) {
+      a.result = s, ++k;
+    }
+  }
+  if (k != 3) {
+    std::cerr << "usage: mpirun -np N tmdfe-petsc MODEL JOB RESULT [--verbose]\n"
+                 "(started by tmdfe run CASE --backend petsc --ranks N)"
+              << std::endl;
+    return 1;
+  }
+  int code = 0;
+  {
+    petsc::Session session;
+    std::string failure;
+    solver::DistributedResult r;
+    try {
+      r = work(session, a);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (!failure.empty()) {
+      // The other ranks may be waiting in a collective call: end them all.
+      std::cerr << "tmdfe-petsc rank " << session.rank() << ": " << failure << std::endl;
+      petsc::abort_all(2);
+    }
+    if (session.rank() == 0) {
+      const std::string tmp = a.result + ".part";
+      {
+        std::ofstream f(tmp, std::ios::binary);
+        const std::string bytes = solver::encode_result(r);
+        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        if (!f) code = 2;
+      }
+      if (code == 0) std::filesystem::rename(tmp, a.result);
+    }
+  }
+  return code;
+}
