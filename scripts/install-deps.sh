@@ -14,6 +14,9 @@ packages=(
   python3-jsonschema python3-yaml  # the case-schema test (tests/schema/, /usr/bin/python3)
   chromium  # the report's browser test (tests/study/report_browser_test.py)
   zlib1g-dev python3-meshio  # compressed VTU; the VTU read-back test (tests/app/)
+  # the PETSc/SLEPc backend (tmdfe run --backend petsc, docs/petsc-backend.md): PETSc and
+  # SLEPc 3.18 with MUMPS, PT-Scotch and OpenMPI; its tests run on 2 ranks (tests/petsc/)
+  libpetsc-real3.18-dev libslepc-real3.18-dev openmpi-bin
 )
 [ $# -gt 0 ] && packages=("$@")
 

@@ -259,10 +259,19 @@ struct Problem::Impl {
     TMDFE_PETSC(PCFactorSetUpMatSolverType(pc));
     Mat F = nullptr;
     TMDFE_PETSC(PCFactorGetMatrix(pc, &F));
-    if (inertia) {
-      TMDFE_PETSC(MatMumpsSetIcntl(F, 13, 1));  // no ScaLAPACK root: inertia of all ranks
-      TMDFE_PETSC(MatMumpsSetIcntl(F, 24, 1));  // null pivots counted (MatGetInertia's zero)
-    }
+    // Null pivots detected and counted (INFOG(28); MatGetInertia's zero count): without it
+    // MUMPS factorises a singular K with tiny pivots and returns a huge wrong solution.
+    TMDFE_PETSC(MatMumpsSetIcntl(F, 24, 1));
+    if (inertia) TMDFE_PETSC(MatMumpsSetIcntl(F, 13, 1));  // no ScaLAPACK root: all ranks
+  }
+
+  /// MUMPS' count of null pivots in the factor of `pc` (INFOG(28)).
+  static PetscInt null_pivots(PC pc) {
+    Mat F = nullptr;
+    TMDFE_PETSC(PCFactorGetMatrix(pc, &F));
+    PetscInt v = 0;
+    TMDFE_PETSC(MatMumpsGetInfog(F, 28, &v));
+    return v;
   }
 
   double read_factor_entries(PC pc) {
@@ -502,7 +511,7 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     nev = static_cast<Index>(lambda.size()) + need + std::max<Index>(2, need / 2);
   }
   res.n_factorizations = n_fact;
-  {
+  if (!band) {  // (spectrum slicing factorises in its own sub-solvers)
     PetscInt e = 0;
     Mat F = nullptr;
     if (PCFactorGetMatrix(pc, &F) == 0 && F && MatMumpsGetInfo(F, 9, &e) == 0) {
@@ -610,7 +619,13 @@ Matrix Problem::solve_static(const Matrix& F, StaticMethod method, double tolera
   if (why != PC_NOERROR) {
     throw std::runtime_error("K could not be factorised (not positive definite: a mechanism)");
   }
-  if (method == StaticMethod::direct) p.factor_entries = p.read_factor_entries(pc);
+  if (method == StaticMethod::direct) {
+    p.factor_entries = p.read_factor_entries(pc);
+    if (const PetscInt z = Impl::null_pivots(pc); z > 0) {
+      throw std::runtime_error("K could not be factorised: MUMPS found " + std::to_string(z) +
+                               " null pivots (not positive definite: a mechanism)");
+    }
+  }
   OwnedVec b, x;
   TMDFE_PETSC(MatCreateVecs(p.K, &x, &b));
   Matrix U(p.rank == 0 ? p.n : 0, F.cols());

@@ -42,3 +42,5 @@ foreach(peer scipy calculix)
   set_tests_properties(study_export_peer_${peer} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 tmdfe_add_test(study_mitc6_mesh_tests mitc6_mesh_test.cpp LIBS tmdfe::study)
+# The model's bytes and parts for the PETSc backend's ranks (no MPI needed).
+tmdfe_add_test(study_partition_tests partition_test.cpp LIBS tmdfe::study)
