@@ -55,6 +55,8 @@ fuzz: deps
 # Every object gets the same flags, EIGEN_MALLOC_ALREADY_ALIGNED included, so Eigen's
 # aligned allocations match across them (mixed settings make ASan report false bad frees).
 # The libFuzzer round (label fuzz_run) has its own clang build and is left out here.
+# The PETSc backend is left out too (-DTMDFE_WITH_PETSC=OFF): OpenMPI's own allocations are
+# not ASan-clean, so its leak reports would drown ours.
 SAN_BUILD      ?= build-asan
 SAN_FLAGS      := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer \
                   -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1
@@ -63,7 +65,7 @@ empty :=
 space := $(empty) $(empty)
 SAN_LABELS := $(if $(filter all,$(SANITIZE_TARGETS)),.,^($(subst $(space),|,$(strip $(SANITIZE_TARGETS))))$$)
 sanitize: deps
-	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=None -DTMDFE_FUZZ_SECONDS=0 \
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=None -DTMDFE_FUZZ_SECONDS=0 -DTMDFE_WITH_PETSC=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
 	  > $(SAN_BUILD).configure.log 2>&1 || (cat $(SAN_BUILD).configure.log; exit 1)

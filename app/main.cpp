@@ -330,6 +330,7 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) out_dir = "results/" + std::filesystem::path(case_path).stem().string();
     check_output_folder(out_dir);  // before any work: a bad -o is an input error
     const auto p = prepare(case_path, limits, true);
+    if (backend == "petsc") study::check_backend_analyses(p->c, "petsc");
     if (dry_run) {
       cli::print_dry_run(p->c, p->m, p->s, p->estimates, limits, out_dir);
       return;

@@ -1,9 +1,9 @@
 #include "solver/distributed_job.h"
 
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
-#include <type_traits>
+
+#include "common/byte_stream.h"
 
 namespace tmdfe::solver {
 
@@ -12,82 +12,19 @@ namespace {
 constexpr std::uint64_t kJobMagic = 0x31424f4a44464d54ULL;     // "TMFDJOB1"
 constexpr std::uint64_t kResultMagic = 0x31534552444d4654ULL;  // "TFMDRES1"
 
-class Writer {
- public:
-  template <class T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void text(const std::string& s) {
-    pod<std::uint64_t>(s.size());
-    out.append(s);
-  }
-  void matrix(const Matrix& m) {
-    pod<std::int64_t>(m.rows());
-    pod<std::int64_t>(m.cols());
-    out.append(reinterpret_cast<const char*>(m.data()), sizeof(double) * m.size());
-  }
-  void vector(const Vector& v) { matrix(v); }
-  void phase(const PhaseTime& t) {
-    pod(t.wall);
-    pod(t.cpu);
-  }
-  std::string out;
-};
+void phase(ByteWriter& w, const PhaseTime& t) {
+  w.pod(t.wall);
+  w.pod(t.cpu);
+}
 
-class Reader {
- public:
-  explicit Reader(std::string_view b) : b_(b) {}
-  template <class T>
-  T pod() {
-    T v{};
-    take(&v, sizeof v);
-    return v;
-  }
-  std::string text() {
-    const auto n = pod<std::uint64_t>();
-    if (n > left()) throw std::runtime_error("distributed job file truncated");
-    std::string s(b_.substr(pos_, n));
-    pos_ += n;
-    return s;
-  }
-  Matrix matrix() {
-    const auto r = pod<std::int64_t>(), c = pod<std::int64_t>();
-    if (r < 0 || c < 0 || (r > 0 && static_cast<std::uint64_t>(c) > left() / 8 / r)) {
-      throw std::runtime_error("distributed job file truncated");
-    }
-    Matrix m(r, c);
-    take(m.data(), sizeof(double) * m.size());
-    return m;
-  }
-  Vector vector() {
-    const Matrix m = matrix();
-    if (m.cols() > 1) throw std::runtime_error("distributed job file: a matrix for a vector");
-    return m.cols() == 1 ? Vector(m.col(0)) : Vector();
-  }
-  PhaseTime phase() {
-    PhaseTime t;
-    t.wall = pod<double>();
-    t.cpu = pod<double>();
-    return t;
-  }
-  void end() const {
-    if (pos_ != b_.size()) throw std::runtime_error("distributed job file has trailing data");
-  }
+PhaseTime phase(ByteReader& r) {
+  PhaseTime t;
+  t.wall = r.pod<double>();
+  t.cpu = r.pod<double>();
+  return t;
+}
 
- private:
-  std::size_t left() const { return b_.size() - pos_; }
-  void take(void* p, std::size_t n) {
-    if (n > left()) throw std::runtime_error("distributed job file truncated");
-    std::memcpy(p, b_.data() + pos_, n);
-    pos_ += n;
-  }
-  std::string_view b_;
-  std::size_t pos_ = 0;
-};
-
-void put(Writer& w, const ModalOptions& o) {
+void put(ByteWriter& w, const ModalOptions& o) {
   w.pod(o.n_modes);
   w.pod(o.band_hz_min);
   w.pod(o.band_hz_max);
@@ -97,7 +34,7 @@ void put(Writer& w, const ModalOptions& o) {
   w.pod(o.max_iterations);
 }
 
-ModalOptions get_options(Reader& r) {
+ModalOptions get_options(ByteReader& r) {
   ModalOptions o;
   o.n_modes = r.pod<int>();
   o.band_hz_min = r.pod<double>();
@@ -109,15 +46,15 @@ ModalOptions get_options(Reader& r) {
   return o;
 }
 
-void put(Writer& w, const ModalResult& m) {
+void put(ByteWriter& w, const ModalResult& m) {
   w.pod(static_cast<int>(m.status));
   w.text(m.message);
   w.text(m.method);
   w.pod(m.failed_dof);
-  w.vector(m.eigenvalues);
+  w.matrix(m.eigenvalues);
   w.matrix(m.modes);
-  w.vector(m.frequencies_hz);
-  w.vector(m.relative_residuals);
+  w.matrix(m.frequencies_hz);
+  w.matrix(m.relative_residuals);
   w.pod(m.sturm_count);
   w.pod(m.sturm_expected);
   w.pod(m.sturm_shift);
@@ -127,12 +64,12 @@ void put(Writer& w, const ModalResult& m) {
   const ModalTimings& t = m.timings;
   for (const PhaseTime* p : {&t.factorize, &t.lanczos, &t.solve, &t.purify, &t.sturm,
                              &t.residuals}) {
-    w.phase(*p);
+    phase(w, *p);
   }
   w.pod(t.n_solves);
 }
 
-ModalResult get_modal(Reader& r) {
+ModalResult get_modal(ByteReader& r) {
   ModalResult m;
   m.status = static_cast<ModalStatus>(r.pod<int>());
   m.message = r.text();
@@ -151,7 +88,7 @@ ModalResult get_modal(Reader& r) {
   ModalTimings& t = m.timings;
   for (PhaseTime* p : {&t.factorize, &t.lanczos, &t.solve, &t.purify, &t.sturm,
                        &t.residuals}) {
-    *p = r.phase();
+    *p = phase(r);
   }
   t.n_solves = r.pod<Index>();
   return m;
@@ -160,7 +97,7 @@ ModalResult get_modal(Reader& r) {
 }  // namespace
 
 std::string encode_job(const DistributedJob& job) {
-  Writer w;
+  ByteWriter w;
   w.pod(kJobMagic);
   w.pod(static_cast<int>(job.kind));
   w.pod(job.n_reduced);
@@ -168,11 +105,11 @@ std::string encode_job(const DistributedJob& job) {
   w.matrix(job.rhs);
   w.pod(static_cast<int>(job.static_method));
   w.pod(job.cg_tolerance);
-  return std::move(w.out);
+  return w.take();
 }
 
 DistributedJob decode_job(std::string_view bytes) {
-  Reader r(bytes);
+  ByteReader r(bytes, "distributed job file");
   if (r.pod<std::uint64_t>() != kJobMagic) throw std::runtime_error("not a tmdfe job file");
   DistributedJob job;
   job.kind = static_cast<JobKind>(r.pod<int>());
@@ -186,7 +123,7 @@ DistributedJob decode_job(std::string_view bytes) {
 }
 
 std::string encode_result(const DistributedResult& res) {
-  Writer w;
+  ByteWriter w;
   w.pod(kResultMagic);
   w.pod(res.status);
   w.text(res.message);
@@ -196,13 +133,13 @@ std::string encode_result(const DistributedResult& res) {
   w.pod(res.iterations);
   w.pod<std::uint64_t>(res.ranks.size());
   for (const RankFigures& f : res.ranks) w.pod(f);
-  for (const PhaseTime* p : {&res.read, &res.partition, &res.assembly, &res.solve}) w.phase(*p);
+  for (const PhaseTime* p : {&res.read, &res.partition, &res.assembly, &res.solve}) phase(w, *p);
   w.pod(res.edge_cut);
-  return std::move(w.out);
+  return w.take();
 }
 
 DistributedResult decode_result(std::string_view bytes) {
-  Reader r(bytes);
+  ByteReader r(bytes, "distributed result file");
   if (r.pod<std::uint64_t>() != kResultMagic) throw std::runtime_error("not a tmdfe result file");
   DistributedResult res;
   res.status = r.pod<int>();
@@ -215,7 +152,7 @@ DistributedResult decode_result(std::string_view bytes) {
   if (n > 1u << 20) throw std::runtime_error("distributed result file: bad rank count");
   res.ranks.resize(n);
   for (RankFigures& f : res.ranks) f = r.pod<RankFigures>();
-  for (PhaseTime* p : {&res.read, &res.partition, &res.assembly, &res.solve}) *p = r.phase();
+  for (PhaseTime* p : {&res.read, &res.partition, &res.assembly, &res.solve}) *p = phase(r);
   res.edge_cut = r.pod<Index>();
   r.end();
   return res;
