@@ -5,9 +5,8 @@
 #include <slepceps.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <functional>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <numeric>
 #include <sstream>
@@ -169,6 +168,64 @@ std::vector<int> partition_graph(const std::vector<Index>& offsets,
 }
 
 // ---------------------------------------------------------------------------------------
+namespace {
+
+/// Eigenpairs copied out of an EPS (which is then destroyed with its factor), ascending.
+struct Pairs {
+  std::vector<double> lambda;
+  std::vector<Vec> vecs;
+  Pairs() = default;
+  Pairs(const Pairs&) = delete;
+  Pairs& operator=(const Pairs&) = delete;
+  ~Pairs() {
+    for (Vec& v : vecs) VecDestroy(&v);
+  }
+};
+
+/// What one EPS solve is asked for: the lowest `nev` from the target `sigma`, or (band) all
+/// in [lo, hi) by spectrum slicing.
+struct EpsRequest {
+  bool band = false;
+  double sigma = 0, lo = 0, hi = 0;
+  Index nev = 0;
+  double tolerance = 1e-10;
+  int max_iterations = 1000;
+};
+
+/// An EPS on K, M: Krylov–Schur, shift-and-invert on a MUMPS LDLᵀ, PETSc options applied.
+void configure(EPS eps, Mat K, Mat M, const EpsRequest& q) {
+  TMDFE_PETSC(EPSSetOperators(eps, K, M));
+  TMDFE_PETSC(EPSSetProblemType(eps, EPS_GHEP));
+  TMDFE_PETSC(EPSSetType(eps, EPSKRYLOVSCHUR));
+  ST st = nullptr;
+  TMDFE_PETSC(EPSGetST(eps, &st));
+  TMDFE_PETSC(STSetType(st, STSINVERT));
+  TMDFE_PETSC(STSetMatStructure(st, SAME_NONZERO_PATTERN));
+  KSP ksp = nullptr;
+  TMDFE_PETSC(STGetKSP(st, &ksp));
+  TMDFE_PETSC(KSPSetType(ksp, KSPPREONLY));
+  PC pc = nullptr;
+  TMDFE_PETSC(KSPGetPC(ksp, &pc));
+  TMDFE_PETSC(PCSetType(pc, PCCHOLESKY));
+  TMDFE_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  if (q.band) {
+    // Spectrum slicing finds its slices by inertia: MUMPS needs ICNTL(13) = 1 (no ScaLAPACK
+    // root) on several ranks, and ICNTL(24) = 1 for the zero count.
+    TMDFE_PETSC(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"));
+    TMDFE_PETSC(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_24", "1"));
+    TMDFE_PETSC(EPSSetWhichEigenpairs(eps, EPS_ALL));
+    TMDFE_PETSC(EPSSetInterval(eps, q.lo, q.hi));
+  } else {
+    TMDFE_PETSC(EPSSetTarget(eps, q.sigma));
+    TMDFE_PETSC(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
+    TMDFE_PETSC(EPSSetDimensions(eps, static_cast<PetscInt>(q.nev), PETSC_DEFAULT, PETSC_DEFAULT));
+  }
+  TMDFE_PETSC(EPSSetTolerances(eps, q.tolerance, q.max_iterations));
+  TMDFE_PETSC(EPSSetFromOptions(eps));
+}
+
+}  // namespace
+
 struct Problem::Impl {
   OwnedMat K, M;
   std::vector<Index> row;  ///< PETSc row of each reduced DOF
@@ -303,9 +360,13 @@ struct Problem::Impl {
     TMDFE_PETSC(PCFactorGetMatrix(pc, &F));
     PetscInt neg = 0, zero = 0, pos = 0;
     TMDFE_PETSC(MatGetInertia(F, &neg, &zero, &pos));
-    factor_entries = read_factor_entries(pc);
+    factor_entries = std::max(factor_entries, read_factor_entries(pc));
     return zero > 0 ? -1 : static_cast<Index>(neg);
   }
+
+  bool eigen_solve(const EpsRequest& q, ModalResult& res, Pairs& out);
+  void finish(Pairs& pairs, const std::vector<std::size_t>& keep, double lambda_ref,
+              ModalResult& res);
 
   /// count_below, with σ moved by `step` off a singular shift (up to kMaxSturmRetries).
   Index count_nudged(double& sigma, double step, int& n_fact) {
@@ -342,211 +403,85 @@ Index Problem::local_nonzeros() const {
 
 double Problem::factor_entries() const { return impl_->factor_entries; }
 
-ModalResult Problem::solve_modes(const ModalOptions& opts) {
-  Impl& p = *impl_;
-  ModalResult res;
-  res.method =
-      "SLEPc Krylov-Schur shift-and-invert on a MUMPS LDL^T of K - sigma*M (PETSc, MPI)";
-  const double lambda_ref = p.lambda_ref();
-  const double two_pi = 2.0 * std::numbers::pi;
-  const bool band = opts.band_hz_max > 0;
-  const Index n_req = std::min<Index>(opts.n_modes, p.n - 1);
-  double sigma = std::isfinite(opts.shift) ? opts.shift : -kScale * lambda_ref;
-  int n_fact = 0;
 
-  // The band's Sturm counts first: N(λ_hi) − N(λ_lo) modes in [λ_lo, λ_hi).
-  double lambda_lo = -kScale * lambda_ref, lambda_hi = 0;
-  Index band_count = -1;
-  if (band) {
-    Stopwatch w;
-    lambda_hi = std::pow(two_pi * opts.band_hz_max, 2);
-    const bool has_lo = opts.band_hz_min > 0;
-    if (has_lo) lambda_lo = std::pow(two_pi * opts.band_hz_min, 2);
-    const Index n_hi = p.count_nudged(lambda_hi, kSturmRel * lambda_hi + kScale * lambda_ref,
-                                      n_fact);
-    const Index n_lo =
-        has_lo ? p.count_nudged(lambda_lo, -kSturmRel * lambda_lo, n_fact) : 0;
-    w.add_to(res.timings.sturm);
-    if (n_hi < 0 || n_lo < 0) {
-      res.status = ModalStatus::factorization_failed;
-      res.message = "K - sigma*M is singular at a band edge at four shifts";
-      return res;
-    }
-    band_count = n_hi - n_lo;
-    res.sturm_count = band_count;
-    res.sturm_shift = lambda_hi;
-    if (band_count == 0) {
-      res.sturm_expected = 0;
-      res.n_factorizations = n_fact;
-      return res;
-    }
-  }
-
+/// One EPS solve into `out` (ascending); the EPS and its factor are freed before returning,
+/// so that a Sturm factorisation never coexists with it (the serial solver does the same: it
+/// halves the peak memory). False with res.status set on failure.
+bool Problem::Impl::eigen_solve(const EpsRequest& q, ModalResult& res, Pairs& out) {
   OwnedEps eps;
   TMDFE_PETSC(EPSCreate(world(), &eps));
-  TMDFE_PETSC(EPSSetOperators(eps, p.K, p.M));
-  TMDFE_PETSC(EPSSetProblemType(eps, EPS_GHEP));
-  TMDFE_PETSC(EPSSetType(eps, EPSKRYLOVSCHUR));
-  ST st = nullptr;
-  TMDFE_PETSC(EPSGetST(eps, &st));
-  TMDFE_PETSC(STSetType(st, STSINVERT));
-  TMDFE_PETSC(STSetMatStructure(st, SAME_NONZERO_PATTERN));
-  KSP ksp = nullptr;
-  TMDFE_PETSC(STGetKSP(st, &ksp));
-  TMDFE_PETSC(KSPSetType(ksp, KSPPREONLY));
-  PC pc = nullptr;
-  TMDFE_PETSC(KSPGetPC(ksp, &pc));
-  TMDFE_PETSC(PCSetType(pc, PCCHOLESKY));
-  TMDFE_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-  Index nev = band ? band_count : n_req;
-  if (band) {
-    // Spectrum slicing: every eigenvalue in the interval, the slices found by inertia (so
-    // MUMPS needs ICNTL(13) = 1 on several ranks).
-    TMDFE_PETSC(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_13", "1"));
-    TMDFE_PETSC(PetscOptionsSetValue(nullptr, "-st_mat_mumps_icntl_24", "1"));
-    TMDFE_PETSC(EPSSetWhichEigenpairs(eps, EPS_ALL));
-    TMDFE_PETSC(EPSSetInterval(eps, lambda_lo, lambda_hi));
-    sigma = lambda_lo;
-  } else {
-    TMDFE_PETSC(EPSSetTarget(eps, sigma));
-    TMDFE_PETSC(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
+  configure(eps, K, M, q);
+  Stopwatch w;
+  const PetscErrorCode e = EPSSolve(eps);
+  w.add_to(res.timings.lanczos);
+  ++res.n_factorizations;
+  if (e != 0) {
+    res.status = ModalStatus::factorization_failed;
+    res.message = "SLEPc EPSSolve failed (PETSc error " + std::to_string(e) +
+                  "): K - sigma*M could not be factorised at sigma = " + std::to_string(q.sigma);
+    return false;
   }
-  TMDFE_PETSC(EPSSetTolerances(eps, opts.tolerance, opts.max_iterations));
-  res.shift_used = sigma;
+  PetscInt its = 0, nconv = 0;
+  TMDFE_PETSC(EPSGetIterationNumber(eps, &its));
+  TMDFE_PETSC(EPSGetConverged(eps, &nconv));
+  res.n_iterations += static_cast<int>(its);
+  if (!q.band && nconv < q.nev) {
+    res.status = ModalStatus::not_converged;
+    res.message = "SLEPc converged " + std::to_string(nconv) + " of " + std::to_string(q.nev) +
+                  " modes in " + std::to_string(its) + " iterations";
+    return false;
+  }
+  if (!q.band) {
+    ST st = nullptr;
+    KSP ksp = nullptr;
+    PC pc = nullptr;
+    TMDFE_PETSC(EPSGetST(eps, &st));
+    TMDFE_PETSC(STGetKSP(st, &ksp));
+    TMDFE_PETSC(KSPGetPC(ksp, &pc));
+    factor_entries = std::max(factor_entries, read_factor_entries(pc));
+  }
+  std::vector<std::pair<double, PetscInt>> order;
+  for (PetscInt i = 0; i < nconv; ++i) {
+    PetscScalar kr = 0, ki = 0;
+    TMDFE_PETSC(EPSGetEigenvalue(eps, i, &kr, &ki));
+    order.emplace_back(PetscRealPart(kr), i);
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [l, i] : order) {
+    Vec x = nullptr;
+    TMDFE_PETSC(MatCreateVecs(K, &x, nullptr));
+    out.vecs.push_back(x);
+    TMDFE_PETSC(EPSGetEigenvector(eps, i, x, nullptr));
+    out.lambda.push_back(l);
+  }
+  return true;
+}
 
-  std::vector<double> lambda;
-  std::vector<Vec> vecs;
-  const auto clear = [&] {
-    for (Vec& v : vecs) VecDestroy(&v);
-    vecs.clear();
-    lambda.clear();
-  };
-  struct Cleanup {
-    std::function<void()> f;
-    ~Cleanup() { f(); }
-  } cleanup{clear};
-
-  for (int round = 0; round < kMaxRounds; ++round) {
-    clear();
-    if (!band) {
-      TMDFE_PETSC(EPSSetDimensions(eps, static_cast<PetscInt>(nev), PETSC_DEFAULT, PETSC_DEFAULT));
-    }
-    TMDFE_PETSC(EPSSetFromOptions(eps));
-    {
-      Stopwatch w;
-      const PetscErrorCode e = EPSSolve(eps);
-      w.add_to(res.timings.lanczos);
-      if (e != 0) {
-        res.status = ModalStatus::factorization_failed;
-        res.message = "SLEPc EPSSolve failed (PETSc error " + std::to_string(e) +
-                      "): K - sigma*M could not be factorised at sigma = " +
-                      std::to_string(sigma);
-        res.n_factorizations = n_fact + 1;
-        return res;
-      }
-    }
-    ++n_fact;
-    PetscInt its = 0, nconv = 0;
-    TMDFE_PETSC(EPSGetIterationNumber(eps, &its));
-    TMDFE_PETSC(EPSGetConverged(eps, &nconv));
-    res.n_iterations += static_cast<int>(its);
-    if (nconv < nev) {
-      res.status = ModalStatus::not_converged;
-      res.message = "SLEPc converged " + std::to_string(nconv) + " of " + std::to_string(nev) +
-                    " modes in " + std::to_string(its) + " iterations";
-      res.n_factorizations = n_fact;
-      return res;
-    }
-    std::vector<std::pair<double, PetscInt>> order;
-    for (PetscInt i = 0; i < nconv; ++i) {
-      PetscScalar kr = 0, ki = 0;
-      TMDFE_PETSC(EPSGetEigenvalue(eps, i, &kr, &ki));
-      order.emplace_back(PetscRealPart(kr), i);
-    }
-    std::sort(order.begin(), order.end());
-    for (const auto& [l, i] : order) {
-      Vec x = nullptr;
-      TMDFE_PETSC(MatCreateVecs(p.K, &x, nullptr));
-      vecs.push_back(x);
-      TMDFE_PETSC(EPSGetEigenvector(eps, i, x, nullptr));
-      lambda.push_back(l);
-    }
-    if (band) {
-      res.sturm_expected = static_cast<Index>(std::count_if(
-          lambda.begin(), lambda.end(), [&](double l) { return l >= lambda_lo && l < lambda_hi; }));
-      if (res.sturm_expected != band_count) {
-        res.status = ModalStatus::missed_modes;
-        res.message = "computed " + std::to_string(res.sturm_expected) +
-                      " modes in the band but the Sturm count is " + std::to_string(band_count);
-      }
-      break;
-    }
-    // Sturm check just above λ_n: every eigenvalue below σ_c must have been computed.
-    Stopwatch w;
-    const double lambda_n = lambda[static_cast<std::size_t>(n_req - 1)];
-    double sigma_c = lambda_n + kSturmRel * std::abs(lambda_n) + kScale * lambda_ref;
-    const double step = kSturmRel * std::abs(sigma_c) + kScale * lambda_ref;
-    const Index count = p.count_nudged(sigma_c, step, n_fact);
-    w.add_to(res.timings.sturm);
-    if (count < 0) {
-      res.status = ModalStatus::factorization_failed;
-      res.message = "K - sigma*M is singular at four Sturm shifts near " + std::to_string(sigma_c);
-      res.n_factorizations = n_fact;
-      return res;
-    }
-    res.sturm_count = count;
-    res.sturm_shift = sigma_c;
-    res.sturm_expected = static_cast<Index>(
-        std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l < sigma_c; }));
-    const Index need = count - res.sturm_expected;
-    if (need == 0) break;
-    if (need < 0 || round + 1 == kMaxRounds) {
-      std::ostringstream msg;
-      msg << "computed " << res.sturm_expected << " modes below " << sigma_c
-          << " rad^2/s^2 but the Sturm count is " << count;
-      res.status = ModalStatus::missed_modes;
-      res.message = msg.str();
-      break;
-    }
-    nev = static_cast<Index>(lambda.size()) + need + std::max<Index>(2, need / 2);
-  }
-  res.n_factorizations = n_fact;
-  if (!band) {  // (spectrum slicing factorises in its own sub-solvers)
-    PetscInt e = 0;
-    Mat F = nullptr;
-    if (PCFactorGetMatrix(pc, &F) == 0 && F && MatMumpsGetInfo(F, 9, &e) == 0) {
-      p.factor_entries = std::max(p.factor_entries, e < 0 ? -1e6 * e : static_cast<double>(e));
-    }
-  }
-
-  // The modes kept: the lowest n_req (every one found below the Sturm shift when a repeated
-  // λ_n is cut by n), or the band's; mass-normalised, with the serial residual measure.
-  Stopwatch wr;
-  std::vector<std::size_t> keep;
-  for (std::size_t j = 0; j < lambda.size(); ++j) {
-    if (band ? (lambda[j] >= lambda_lo && lambda[j] < lambda_hi)
-             : (static_cast<Index>(j) < n_req || lambda[j] < res.sturm_shift)) {
-      keep.push_back(j);
-    }
-  }
+/// The kept pairs mass-normalised into `res`, with the serial residual measure
+/// ‖Kφ − λMφ‖ / max(‖Kφ‖, |λ|‖Mφ‖) (λ_ref‖Mφ‖ for a numerically rigid mode); the modes on
+/// rank 0 in the reduced numbering.
+void Problem::Impl::finish(Pairs& pairs, const std::vector<std::size_t>& keep,
+                           double lambda_ref, ModalResult& res) {
+  Stopwatch w;
+  const double two_pi = 2.0 * std::numbers::pi;
   const Index m = static_cast<Index>(keep.size());
   res.eigenvalues.resize(m);
   res.frequencies_hz.resize(m);
   res.relative_residuals.resize(m);
-  if (p.rank == 0) res.modes.resize(p.n, m);
+  if (rank == 0) res.modes.resize(n, m);
   OwnedVec Kx, Mx;
-  TMDFE_PETSC(MatCreateVecs(p.K, &Kx, &Mx));
+  TMDFE_PETSC(MatCreateVecs(K, &Kx, &Mx));
   for (Index c = 0; c < m; ++c) {
     const std::size_t j = keep[static_cast<std::size_t>(c)];
-    Vec x = vecs[j];
-    const double l = lambda[j];
-    TMDFE_PETSC(MatMult(p.M, x, Mx));
+    Vec x = pairs.vecs[j];
+    const double l = pairs.lambda[j];
+    TMDFE_PETSC(MatMult(M, x, Mx));
     PetscScalar xmx = 0;
     TMDFE_PETSC(VecDot(x, Mx, &xmx));
     const double s = 1.0 / std::sqrt(std::abs(PetscRealPart(xmx)));
     TMDFE_PETSC(VecScale(x, s));
     TMDFE_PETSC(VecScale(Mx, s));
-    TMDFE_PETSC(MatMult(p.K, x, Kx));
+    TMDFE_PETSC(MatMult(K, x, Kx));
     PetscReal k_norm = 0, m_norm = 0, r_norm = 0;
     TMDFE_PETSC(VecNorm(Kx, NORM_2, &k_norm));
     TMDFE_PETSC(VecNorm(Mx, NORM_2, &m_norm));
@@ -557,10 +492,107 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     res.relative_residuals(c) = denom > 0 ? r_norm / denom : r_norm;
     res.eigenvalues(c) = l;
     res.frequencies_hz(c) = std::copysign(std::sqrt(std::abs(l)), l) / two_pi;
-    const Vector v = p.gather(x);
-    if (p.rank == 0) res.modes.col(c) = v;
+    const Vector v = gather(x);
+    if (rank == 0) res.modes.col(c) = v;
   }
-  wr.add_to(res.timings.residuals);
+  w.add_to(res.timings.residuals);
+}
+
+ModalResult Problem::solve_modes(const ModalOptions& opts) {
+  Impl& p = *impl_;
+  ModalResult res;
+  res.method =
+      "SLEPc Krylov-Schur shift-and-invert on a MUMPS LDL^T of K - sigma*M (PETSc, MPI)";
+  const double lambda_ref = p.lambda_ref();
+  const double two_pi = 2.0 * std::numbers::pi;
+  EpsRequest q;
+  q.band = opts.band_hz_max > 0;
+  q.tolerance = opts.tolerance;
+  q.max_iterations = opts.max_iterations;
+  const Index n_req = std::min<Index>(opts.n_modes, p.n - 1);
+  q.sigma = std::isfinite(opts.shift) ? opts.shift : -kScale * lambda_ref;
+  int n_fact = 0;
+  Pairs pairs;
+  std::vector<std::size_t> keep;
+  if (q.band) {
+    // The Sturm counts at the edges first: N(λ_hi) − N(λ_lo) modes in [λ_lo, λ_hi).
+    Stopwatch w;
+    q.lo = -kScale * lambda_ref;
+    q.hi = std::pow(two_pi * opts.band_hz_max, 2);
+    const bool has_lo = opts.band_hz_min > 0;
+    if (has_lo) q.lo = std::pow(two_pi * opts.band_hz_min, 2);
+    const Index n_hi = p.count_nudged(q.hi, kSturmRel * q.hi + kScale * lambda_ref, n_fact);
+    const Index n_lo = has_lo ? p.count_nudged(q.lo, -kSturmRel * q.lo, n_fact) : 0;
+    w.add_to(res.timings.sturm);
+    res.n_factorizations = n_fact;
+    if (n_hi < 0 || n_lo < 0) {
+      res.status = ModalStatus::factorization_failed;
+      res.message = "K - sigma*M is singular at a band edge at four shifts";
+      return res;
+    }
+    res.sturm_count = n_hi - n_lo;
+    res.sturm_shift = q.hi;
+    res.shift_used = q.sigma = q.lo;
+    if (res.sturm_count == 0) {
+      res.sturm_expected = 0;
+      return res;
+    }
+    if (!p.eigen_solve(q, res, pairs)) return res;
+    for (std::size_t j = 0; j < pairs.lambda.size(); ++j) {
+      if (pairs.lambda[j] >= q.lo && pairs.lambda[j] < q.hi) keep.push_back(j);
+    }
+    res.sturm_expected = static_cast<Index>(keep.size());
+    if (res.sturm_expected != res.sturm_count) {
+      res.status = ModalStatus::missed_modes;
+      res.message = "computed " + std::to_string(res.sturm_expected) +
+                    " modes in the band but the Sturm count is " + std::to_string(res.sturm_count);
+    }
+    p.finish(pairs, keep, lambda_ref, res);
+    return res;
+  }
+
+  res.shift_used = q.sigma;
+  q.nev = n_req;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    Pairs found;
+    if (!p.eigen_solve(q, res, found)) return res;
+    std::swap(pairs.lambda, found.lambda);
+    std::swap(pairs.vecs, found.vecs);
+    // Sturm check just above λ_n: every eigenvalue below σ_c must have been computed.
+    Stopwatch w;
+    const double lambda_n = pairs.lambda[static_cast<std::size_t>(n_req - 1)];
+    double sigma_c = lambda_n + kSturmRel * std::abs(lambda_n) + kScale * lambda_ref;
+    const double step = kSturmRel * std::abs(sigma_c) + kScale * lambda_ref;
+    const Index count = p.count_nudged(sigma_c, step, n_fact);
+    w.add_to(res.timings.sturm);
+    res.n_factorizations += n_fact;
+    n_fact = 0;
+    if (count < 0) {
+      res.status = ModalStatus::factorization_failed;
+      res.message = "K - sigma*M is singular at four Sturm shifts near " + std::to_string(sigma_c);
+      return res;
+    }
+    res.sturm_count = count;
+    res.sturm_shift = sigma_c;
+    res.sturm_expected = static_cast<Index>(std::count_if(
+        pairs.lambda.begin(), pairs.lambda.end(), [&](double l) { return l < sigma_c; }));
+    const Index need = count - res.sturm_expected;
+    if (need == 0) break;
+    if (need < 0 || round + 1 == kMaxRounds) {
+      std::ostringstream msg;
+      msg << "computed " << res.sturm_expected << " modes below " << sigma_c
+          << " rad^2/s^2 but the Sturm count is " << count;
+      res.status = ModalStatus::missed_modes;
+      res.message = msg.str();
+      break;
+    }
+    q.nev = static_cast<Index>(pairs.lambda.size()) + need + std::max<Index>(2, need / 2);
+  }
+  // The lowest n_req, and every mode found below the Sturm shift when a repeated λ_n is cut.
+  for (std::size_t j = 0; j < pairs.lambda.size(); ++j) {
+    if (static_cast<Index>(j) < n_req || pairs.lambda[j] < res.sturm_shift) keep.push_back(j);
+  }
+  p.finish(pairs, keep, lambda_ref, res);
   return res;
 }
 
