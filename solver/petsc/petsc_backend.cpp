@@ -474,7 +474,6 @@ void Problem::Impl::finish(Pairs& pairs, const std::vector<std::size_t>& keep,
   for (Index c = 0; c < m; ++c) {
     const std::size_t j = keep[static_cast<std::size_t>(c)];
     Vec x = pairs.vecs[j];
-    const double l = pairs.lambda[j];
     TMDFE_PETSC(MatMult(M, x, Mx));
     PetscScalar xmx = 0;
     TMDFE_PETSC(VecDot(x, Mx, &xmx));
@@ -482,6 +481,12 @@ void Problem::Impl::finish(Pairs& pairs, const std::vector<std::size_t>& keep,
     TMDFE_PETSC(VecScale(x, s));
     TMDFE_PETSC(VecScale(Mx, s));
     TMDFE_PETSC(MatMult(K, x, Kx));
+    // The Rayleigh quotient φᵀKφ (φᵀMφ = 1) on the assembled K and M: its error is second
+    // order in the mode's. SLEPc's λ = σ + 1/θ carries the rounding of the shift-invert solves
+    // (measured, FV16 128 × 128: the lowest λ 2.1e-8 off the serial one at any -eps_tol).
+    PetscScalar xkx = 0;
+    TMDFE_PETSC(VecDot(x, Kx, &xkx));
+    const double l = PetscRealPart(xkx);
     PetscReal k_norm = 0, m_norm = 0, r_norm = 0;
     TMDFE_PETSC(VecNorm(Kx, NORM_2, &k_norm));
     TMDFE_PETSC(VecNorm(Mx, NORM_2, &m_norm));
