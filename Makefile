@@ -4,7 +4,7 @@ JOBS  ?= $(shell nproc)
 CASE  ?= cases/pump_rig.yaml
 OUT   ?= results/pump_rig
 
-.PHONY: run test deps configure build clean bench study-loop fuzz sanitize peer-bench
+.PHONY: run test deps configure build clean bench study-loop fuzz sanitize peer-bench petsc-bench
 
 deps:
 	@./scripts/install-deps.sh
@@ -37,6 +37,12 @@ N ?= 64
 peer-bench: build
 	@./scripts/install-bench-deps.sh
 	@/usr/bin/python3 bench/peer_bench.py $(N) --tmdfe $(BUILD)/app/tmdfe --work $(BUILD)/peer_bench
+
+# The PETSc backend benchmark (bench/petsc_bench.py): the same FV16 plate by the serial backend
+# and by --backend petsc on 1 and 2 MPI ranks, with each rank's memory and factor, and a paper
+# extrapolation to N ranks of 24 GiB. N >= 256 under `flock /tmp/tmdfe-bigmem.lock` when shared.
+petsc-bench: build
+	@/usr/bin/python3 bench/petsc_bench.py $(N) --tmdfe $(BUILD)/app/tmdfe --work $(BUILD)/petsc_bench
 
 # The study's loop on cases/study_rig/ with the bars tmdfe designs (cases/study_rig/README.md).
 study-loop: build

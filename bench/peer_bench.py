@@ -62,6 +62,17 @@ print("frequencies", " ".join("%.10g" % x for x in f))
 """
 
 
+def write_case(work, n, modes):
+    """Writes the FV16 n x n case into work (made if missing); returns (case path, stem).
+    Shared with bench/petsc_bench.py."""
+    os.makedirs(work, exist_ok=True)
+    stem = "fv16_n%d" % n
+    case = os.path.join(work, stem + ".yaml")
+    with open(case, "w") as f:
+        f.write(CASE.format(n=n, modes=modes))
+    return case, stem
+
+
 def timed(cmd, cwd=None, env=None):
     """Runs cmd under /usr/bin/time -v; returns (stdout, wall s, peak RSS bytes, CPU s)."""
     full = ["/usr/bin/time", "-v"] + cmd
@@ -143,11 +154,7 @@ def main():
     ap.add_argument("--modes", type=int, default=20)
     a = ap.parse_args()
     work = os.path.abspath(os.path.join(a.work, "n%d" % a.n))
-    os.makedirs(work, exist_ok=True)
-    stem = "fv16_n%d" % a.n
-    case = os.path.join(work, stem + ".yaml")
-    with open(case, "w") as f:
-        f.write(CASE.format(n=a.n, modes=a.modes))
+    case, stem = write_case(work, a.n, a.modes)
     exe = os.path.abspath(a.tmdfe)
     rows = [run_tmdfe(exe, case, work)]
     print("tmdfe: %d DOF, %.1f s" % (rows[0]["dofs"], rows[0]["wall"]), flush=True)
