@@ -511,7 +511,12 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
   }
 
   // The modes kept: the lowest n_req (every one found below the Sturm shift when a repeated
-  // λ_n is cut by n), or the band's; mass-normalised, with the serial residual measure.
+  // λ_n is cut by n), or the band's; mass-normalised, with the serial residual measure. Each
+  // eigenvalue is the Rayleigh quotient φᵀKφ (φᵀMφ = 1), as in the serial solver, not SLEPc's
+  // σ + 1/θ: that carries the round-off of the factor of K − σM, an absolute error of the same
+  // size for every mode that changes with σ (measured, FV16 128 × 128: +1.5e-7, +8e-8, −5e-7
+  // rad²/s² at three shifts, 2e-8..8e-8 of λ₁; the Rayleigh quotients agree with the serial
+  // solver's to 1e-9).
   Stopwatch wr;
   std::vector<std::size_t> keep;
   for (std::size_t j = 0; j < lambda.size(); ++j) {
@@ -530,7 +535,6 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
   for (Index c = 0; c < m; ++c) {
     const std::size_t j = keep[static_cast<std::size_t>(c)];
     Vec x = vecs[j];
-    const double l = lambda[j];
     TMDFE_PETSC(MatMult(p.M, x, Mx));
     PetscScalar xmx = 0;
     TMDFE_PETSC(VecDot(x, Mx, &xmx));
@@ -538,6 +542,9 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     TMDFE_PETSC(VecScale(x, s));
     TMDFE_PETSC(VecScale(Mx, s));
     TMDFE_PETSC(MatMult(p.K, x, Kx));
+    PetscScalar xkx = 0;
+    TMDFE_PETSC(VecDot(x, Kx, &xkx));
+    const double l = PetscRealPart(xkx);
     PetscReal k_norm = 0, m_norm = 0, r_norm = 0;
     TMDFE_PETSC(VecNorm(Kx, NORM_2, &k_norm));
     TMDFE_PETSC(VecNorm(Mx, NORM_2, &m_norm));
