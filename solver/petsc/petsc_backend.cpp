@@ -502,7 +502,8 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     nev = static_cast<Index>(lambda.size()) + need + std::max<Index>(2, need / 2);
   }
   res.n_factorizations = n_fact;
-  {
+  if (!band) {  // spectrum slicing factorises in its own sub-solvers: pc holds no factor, and
+                // asking it for one is a PETSc error (on several ranks rank 1 then exits)
     PetscInt e = 0;
     Mat F = nullptr;
     if (PCFactorGetMatrix(pc, &F) == 0 && F && MatMumpsGetInfo(F, 9, &e) == 0) {
