@@ -10,13 +10,10 @@ sampled every 20 ms from /proc), the peak RSS of the process tree (what /usr/bin
 reports: the kernel folds reaped children into it, so with the backend it is max(driver,
 mpirun, ranks), not the driver), every rank's peak memory and factor entries (tmdfe's
 "rank k: ..." lines), rank 0's partition / assembly / solve times, ratios to the serial run
-and the largest relative frequency difference to it (modes.csv's eigenvalue column). Exit 1
-when a mode's frequency differs by more than 1e-8 relative AND its eigenvalue by more than the
-round-off floor eps * lambda_ref (lambda_ref = median K_ii/M_ii, from the serial run's automatic
-shift -1e-12 * lambda_ref): a backward-stable factorisation perturbs K by ~eps*|K|, which moves
-every eigenvalue by the same ~eps*lambda_ref-scale absolute amount, so the lowest modes of a fine
-thin plate differ by more than 1e-8 relative between any two factorisations (measured: 128 x 128,
-mode 1, 2.1e-8 relative, 1.5e-7 absolute, eps * lambda_ref = 1.0e-5). Then a paper extrapolation to N ranks of 24 GiB from the fill law of 2D nested
+and the largest relative frequency difference to it (modes.csv's eigenvalue column, 10
+significant digits); exit 1 above 1e-8. (Before the backend took the Rayleigh quotient as each
+eigenvalue, its sigma + 1/theta carried a shift-dependent absolute error, 2e-8 of lambda_1 at
+128 x 128: this check found it.) Then a paper extrapolation to N ranks of 24 GiB from the fill law of 2D nested
 dissection, with its assumptions printed. Each size's figures are kept in
 WORK/nN/summary.json; the extrapolation prints the fill constant of every size found there.
 `make petsc-bench N=128` runs it; above ~3 GiB (n >= 256) run it under
@@ -36,9 +33,7 @@ import time
 sys.dont_write_bytecode = True  # no bench/__pycache__ in the source tree
 from peer_bench import write_case  # noqa: E402
 
-FREQ_TOL = 1e-8       # largest relative frequency difference to the serial run accepted ...
-EPS = 2.0**-52        # ... or an eigenvalue difference below EPS * lambda_ref (the docstring)
-SHIFT_SCALE = 1e-12   # tmdfe's automatic first shift is -SHIFT_SCALE * lambda_ref
+FREQ_TOL = 1e-8       # largest relative frequency difference to the serial run accepted
 RANK_BYTES = 24 * 2**30  # the memory of one rank's node in the extrapolation
 PAPER_RANKS = (2, 8, 32, 128)
 UNITS = {"B": 1, "kB": 1e3, "MB": 1e6, "GB": 1e9, "TB": 1e12, "PB": 1e15}
@@ -117,10 +112,9 @@ def parse_backend(text):
             "solve": float(s[4]), "edge_cut": int(s[5]), "per_rank": ranks}
 
 
-def dofs_and_shift(out_dir):
+def dofs_of(out_dir):
     with open(os.path.join(out_dir, "results.json")) as f:
-        r = json.load(f)
-    return r["model"]["free_dofs"], r["modal"]["solver"]["shift"]
+        return json.load(f)["model"]["free_dofs"]
 
 
 def bench_one(exe, case, work, ranks):
@@ -131,9 +125,8 @@ def bench_one(exe, case, work, ranks):
     if ranks:
         cmd += ["--backend", "petsc", "--ranks", str(ranks)]
     text, wall, cpu, tree, driver = run(cmd, os.path.join(work, name + ".log"))
-    dofs, shift = dofs_and_shift(out_dir)
     r = {"name": name, "ranks": ranks, "wall": wall, "cpu": cpu, "tree_rss": tree,
-         "driver_rss": driver, "dofs": dofs, "shift": shift, "lambda": eigenvalues(out_dir)}
+         "driver_rss": driver, "dofs": dofs_of(out_dir), "lambda": eigenvalues(out_dir)}
     if ranks:
         r.update(parse_backend(text))
     print("%s: %.1f s" % (name, wall), flush=True)
@@ -153,7 +146,6 @@ def report(n, rows):
         "asm s", "solve", "mem/x", "max df/f", "max dlam"))
     print("%-9s %8s %7s %7s %8s %8s %8s %7s %7s %7s %6s %6s %9s %9s" % (
         "", "", "", "", "GB", "GB", "max GB", "GB", "rank 0", "rank 0", "s", "", "", "rad2/s2"))
-    floor = EPS * -base["shift"] / SHIFT_SCALE
     worst, bad = 0.0, []
     for r in rows:
         peaks = [k["peak"] for k in r.get("per_rank", [])]
@@ -168,7 +160,7 @@ def report(n, rows):
         bad += ["%s mode %d: df/f %.3g, dlambda %.3g" % (r["name"], i + 1,
                                                         math.sqrt(a / b) - 1, a - b)
                 for i, (a, b) in enumerate(pairs)
-                if abs(math.sqrt(a / b) - 1) > FREQ_TOL and abs(a - b) > floor]
+                if abs(math.sqrt(a / b) - 1) > FREQ_TOL]
         print("%-9s %8.1f %7.1f %7.2f %8s %8s %8s %7s %7s %7s %6s %6.2f %9.2g %9.2g" % (
             r["name"], r["wall"], r["cpu"], r["wall"] / base["wall"], gb(r["driver_rss"]),
             gb(r["tree_rss"]), gb(max(peaks)) if peaks else "-", gb(r["total"]),
@@ -182,11 +174,11 @@ def report(n, rows):
                                           f["peak"] / 1e9))
         print("  %s: %d node-graph edges cut" % (r["name"], r["edge_cut"]))
     print("driver: the tmdfe process's own peak RSS (VmHWM); tree: peak RSS of the tree "
-          "(/usr/bin/time %%M: max of driver, mpirun and ranks); ranks: the largest rank's "
+          "(/usr/bin/time %M: max of driver, mpirun and ranks); ranks: the largest rank's "
           "peak (tmdfe's rank lines, 2-3 digits); total = driver + every rank; wall/x, mem/x: "
           "over serial (total memory); max df/f: max |f/f_serial - 1| over the modes; max dlam: "
-          "max |lambda - lambda_serial|; round-off floor eps * lambda_ref = %.2g rad2/s2" % floor)
-    return worst, floor, bad
+          "max |lambda - lambda_serial|")
+    return worst, bad
 
 
 def fill_constant(dofs, entries):
@@ -281,18 +273,15 @@ def main():
     rows = [bench_one(exe, case, work, 0)]
     for k in (int(x) for x in a.ranks.split(",")):
         rows.append(bench_one(exe, case, work, k))
-    worst, floor, bad = report(a.n, rows)
+    worst, bad = report(a.n, rows)
     with open(os.path.join(work, "summary.json"), "w") as f:
         json.dump({"n": a.n, "rows": rows}, f, indent=1)
     extrapolate(root, rows)
     if bad:
-        sys.exit("petsc_bench: frequencies differ from the serial run by more than %g relative "
-                 "and %.3g (eps * lambda_ref) absolute:\n  %s" % (FREQ_TOL, floor,
-                                                               "\n  ".join(bad)))
-    print("\nfrequencies agree with the serial run: max |df/f| %.2g%s" % (
-        worst, " (limit %g)" % FREQ_TOL if worst <= FREQ_TOL else
-        " > %g, but every such mode's eigenvalue within the round-off floor eps * lambda_ref "
-        "= %.2g rad2/s2" % (FREQ_TOL, floor)))
+        sys.exit("petsc_bench: frequencies differ from the serial run by more than %g "
+                 "relative:\n  %s" % (FREQ_TOL, "\n  ".join(bad)))
+    print("\nfrequencies agree with the serial run: max |f/f_serial - 1| %.2g (limit %g)"
+          % (worst, FREQ_TOL))
 
 if __name__ == "__main__":
     main()
