@@ -417,8 +417,19 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     ~Cleanup() { f(); }
   } cleanup{clear};
 
+  // The EPS factor's size (the largest of it and the Sturm factors'). Not in band mode:
+  // spectrum slicing factorises in its own sub-solvers, pc holds no factor, and asking it for
+  // one is a PETSc error (on several ranks rank 1 then exits 1).
+  const auto read_factor_entries = [&](PC f) {
+    PetscInt e = 0;
+    Mat F = nullptr;
+    if (!band && PCFactorGetMatrix(f, &F) == 0 && F && MatMumpsGetInfo(F, 9, &e) == 0) {
+      p.factor_entries = std::max(p.factor_entries, e < 0 ? -1e6 * e : static_cast<double>(e));
+    }
+  };
   for (int round = 0; round < kMaxRounds; ++round) {
     clear();
+    if (round > 0) TMDFE_PETSC(EPSSetOperators(eps, p.K, p.M));  // after the EPSReset below
     if (!band) {
       TMDFE_PETSC(EPSSetDimensions(eps, static_cast<PetscInt>(nev), PETSC_DEFAULT, PETSC_DEFAULT));
     }
@@ -472,6 +483,11 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
       }
       break;
     }
+    // The factor of K − σM is freed before the Sturm check factorises K − σ_c M: both at once
+    // were the ranks' peak (FV16 128 × 128, 1 rank: 1.20 GB, the Sturm factor +0.3 GB). A
+    // further round sets the operators again and factorises anew (n_fact counts it anyway).
+    read_factor_entries(pc);
+    TMDFE_PETSC(EPSReset(eps));
     // Sturm check just above λ_n: every eigenvalue below σ_c must have been computed.
     Stopwatch w;
     const double lambda_n = lambda[static_cast<std::size_t>(n_req - 1)];
@@ -502,14 +518,6 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     nev = static_cast<Index>(lambda.size()) + need + std::max<Index>(2, need / 2);
   }
   res.n_factorizations = n_fact;
-  if (!band) {  // spectrum slicing factorises in its own sub-solvers: pc holds no factor, and
-                // asking it for one is a PETSc error (on several ranks rank 1 then exits)
-    PetscInt e = 0;
-    Mat F = nullptr;
-    if (PCFactorGetMatrix(pc, &F) == 0 && F && MatMumpsGetInfo(F, 9, &e) == 0) {
-      p.factor_entries = std::max(p.factor_entries, e < 0 ? -1e6 * e : static_cast<double>(e));
-    }
-  }
 
   // The modes kept: the lowest n_req (every one found below the Sturm shift when a repeated
   // λ_n is cut by n), or the band's; mass-normalised, with the serial residual measure. Each
