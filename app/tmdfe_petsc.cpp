@@ -45,8 +45,23 @@ struct Args {
   bool verbose = false;
 };
 
+/// This process's resident and peak resident memory now (VmRSS, VmHWM of /proc/self/status).
+std::string memory_now() {
+  std::ifstream f("/proc/self/status");
+  std::string line, rss = "?", hwm = "?";
+  const auto kb = [](const std::string& l) { return std::to_string(std::stol(l.substr(6)) / 1024); };
+  while (std::getline(f, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) rss = kb(line);
+    if (line.rfind("VmHWM:", 0) == 0) hwm = kb(line);
+  }
+  return "rank 0 resident " + rss + " MiB, peak " + hwm + " MiB";
+}
+
+/// A progress line on rank 0 (--verbose) with rank 0's memory, to see which phase binds.
 void say(const petsc::Session& s, bool verbose, const std::string& what) {
-  if (verbose && s.rank() == 0) std::cerr << "tmdfe-petsc: " << what << std::endl;
+  if (verbose && s.rank() == 0) {
+    std::cerr << "tmdfe-petsc: " << what << " (" << memory_now() << ")" << std::endl;
+  }
 }
 
 /// The solve of one job on every rank; the result on rank 0.
@@ -104,16 +119,18 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
                         per_rank[static_cast<std::size_t>(session.rank())];
   const fem::Model part = fem::model_part(model, node_rank, session.rank());
   part_watch.add_to(out.partition);
+  say(session, a.verbose, "partitioned");
 
   solver::Stopwatch asm_watch;
   fem::AssemblyOptions ao;
   ao.which = fem::MatrixSet::stiffness_and_mass();
   ao.threads = 1;  // one process per core
   fem::GlobalMatrices A = fem::assemble_reduced(part, con, ao);
+  say(session, a.verbose, "this rank's K and M assembled");
   petsc::Problem problem(A.K, A.M, std::move(petsc_row), n_local);
   A = {};
   asm_watch.add_to(out.assembly);
-  say(session, a.verbose, "assembled on " + std::to_string(session.size()) + " ranks");
+  say(session, a.verbose, "PETSc K and M on " + std::to_string(session.size()) + " ranks");
 
   solver::Stopwatch solve_watch;
   if (job.kind == solver::JobKind::modal) {
@@ -132,6 +149,7 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
     }
   }
   solve_watch.add_to(out.solve);
+  say(session, a.verbose, "solved");
 
   solver::RankFigures mine;
   mine.rows = n_local;
