@@ -198,6 +198,15 @@ struct Problem::Impl {
     TMDFE_PETSC(MatSetType(A, MATAIJ));
     TMDFE_PETSC(MatSetPreallocationCOO(A, static_cast<PetscCount>(I.size()), I.data(), J.data()));
     TMDFE_PETSC(MatSetValuesCOO(A, v.data(), INSERT_VALUES));
+    std::vector<PetscInt>().swap(I);
+    std::vector<PetscInt>().swap(J);
+    std::vector<PetscScalar>().swap(v);
+    {
+      Mat B = nullptr;
+      TMDFE_PETSC(MatDuplicate(A, MAT_COPY_VALUES, &B));
+      TMDFE_PETSC(MatDestroy(&A.h));
+      A.h = B;
+    }
     TMDFE_PETSC(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
     TMDFE_PETSC(MatSetOption(A, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
   }
