@@ -197,65 +197,79 @@ def solve_n(per_rank_bytes, limit):
     return lo
 
 
-def extrapolate(work, rows):
-    """The paper extrapolation to N ranks of 24 GiB (see the assumptions printed)."""
-    one = next((r for r in rows if r["ranks"] == 1), None)
-    if one is None:
-        return
-    print("\nPaper extrapolation: DOF that N ranks of 24 GiB would hold (FV16-like 2D shell)")
-    print("fill law (2D nested dissection): factor entries E(n) = c * n * log2(n); c at each "
-          "size in %s:" % work)
+def measured_sizes(work):
+    """(DOF, 1-rank factor entries, 1-rank peak) of every size's summary.json in work."""
     sizes = []
-    for path in sorted(glob.glob(os.path.join(work, "n*", "summary.json"))):
+    for path in glob.glob(os.path.join(work, "n*", "summary.json")):
         with open(path) as f:
             s = json.load(f)
         o = next((r for r in s["rows"] if r["ranks"] == 1), None)
         if o:
-            e = sum(k["factor_entries"] for k in o["per_rank"])
-            sizes.append((o["dofs"], e, o["per_rank"][0]["peak"]))
-    for d, e, p in sorted(sizes):
+            sizes.append((o["dofs"], sum(k["factor_entries"] for k in o["per_rank"]),
+                          o["per_rank"][0]["peak"]))
+    return sorted(sizes)
+
+
+def fill_laws(work, n, e1):
+    """The factor entries E(n): c n log2 n from this size, and a power law n^alpha through the
+    two largest sizes measured (None with one size)."""
+    sizes = measured_sizes(work)
+    print("factor entries of 1 rank at each size in %s (c of E = c * n * log2(n)):" % work)
+    for d, e, p in sizes:
         print("  n = %9d DOF: E = %.3g, c = %.3f, 1-rank peak / (8 B * E) = %.2f" % (
             d, e, fill_constant(d, e), p / (8 * e)))
+    c = fill_constant(n, e1)
+    laws = {"nlogn": lambda m: c * m * math.log2(m)}
+    if len(sizes) >= 2 and sizes[-1][0] > sizes[-2][0]:
+        (d1, f1, _), (d2, f2, _) = sizes[-2], sizes[-1]
+        alpha = math.log(f2 / f1) / math.log(d2 / d1)
+        laws["power"] = lambda m: f2 * (m / d2) ** alpha
+        print("fill laws: (n log n) E = %.3f * n * log2(n) from this run (n = %d); (power) "
+              "E = %.3g * (n/%d)^%.3f through the two largest sizes (n log2 n's own local "
+              "exponent there: %.3f)" % (c, n, f2, d2, alpha, 1 + 1 / math.log(d2)))
+    else:
+        print("fill law: E = %.3f * n * log2(n) from this run (n = %d); run a second size "
+              "for the power law" % (c, n))
+    return laws
+
+
+def extrapolate(work, rows):
+    """The paper extrapolation to N ranks of 24 GiB (see the assumptions printed)."""
+    one = next((r for r in rows if r["ranks"] == 1), None)
+    two = next((r for r in rows if r["ranks"] == 2), None)
+    if one is None or two is None:
+        return
+    print("\nPaper extrapolation: DOF that N ranks of 24 GiB would hold (FV16-like 2D shell)")
     n = one["dofs"]
     e1 = sum(k["factor_entries"] for k in one["per_rank"])
-    c = fill_constant(n, e1)
-    print("from this run (n = %d): c = %.3f" % (n, c))
-    for r in (x for x in rows if x["ranks"] >= 1):
-        for k, f in enumerate(r["per_rank"]):
-            print("  %s rank %d: overhead = peak / (8 B * entries) = %.2f" % (
-                r["name"], k, f["peak"] / (8 * f["factor_entries"])))
-    over = max(f["peak"] / (8 * f["factor_entries"]) for x in rows if x["ranks"] >= 1
+    laws = fill_laws(work, n, e1)
+    over = max(f["peak"] / (8 * f["factor_entries"]) for x in (one, two)
                for f in x["per_rank"])
     # (b): a part every rank holds whatever N (the whole model, its constraints, rank 0's
     # gathered modes), a = 2 P(2) - P(1) per DOF, and a part that splits, b = P(1) - a.
-    two = next((r for r in rows if r["ranks"] == 2), None)
-    p1 = one["per_rank"][0]["peak"]
-    repl = None
-    if two:
-        p2 = max(f["peak"] for f in two["per_rank"])
-        repl = max(0.0, 2 * p2 - p1) / n
-        split = (p1 - repl * n) / e1  # bytes per factor entry of the part that splits
-    drv = one["driver_rss"] / n
-    print("(a) the brief's law: per rank 8 B * E(n)/N * overhead, overhead %.2f (the largest "
-          "measured), no replicated part" % over)
-    if repl is not None:
-        print("(b) as (a) plus a replicated part: rank peak = a*n + b*E(n)/N, fitted from this "
-              "size's 1- and 2-rank peaks: a = %.0f B/DOF (every rank), b = %.1f B/entry"
-              % (repl, split))
-    print("driver: the serial model and System stay on the driver, %.0f B/DOF measured "
-          "(1-rank run): on its own 24 GiB node it caps n at %.3g DOF whatever N" % (
-              drv, RANK_BYTES / drv))
-    print("%6s %14s %14s" % ("ranks", "(a) DOF", "(b) DOF" if repl is not None else ""))
+    p1, p2 = one["per_rank"][0]["peak"], max(f["peak"] for f in two["per_rank"])
+    repl = max(0.0, 2 * p2 - p1) / n
+    split = (p1 - repl * n) / e1  # bytes per factor entry of the part that splits
+    drv = max(one["driver_rss"], two["driver_rss"]) / n
+    print("(a) the brief's law: per rank 8 B * E(n)/N * overhead, overhead = peak / (8 B * "
+          "entries) = %.2f (the largest of this size's ranks), no replicated part" % over)
+    print("(b) rank peak = a*n + b*E(n)/N, fitted from this size's 1- and 2-rank peaks: "
+          "a = %.0f B/DOF held by every rank, b = %.1f B per factor entry for the part that "
+          "splits" % (repl, split))
+    print("driver: the serial model and System stay on the driver, %.0f B/DOF measured: on "
+          "its own 24 GiB node it caps n at %.3g DOF whatever N" % (drv, RANK_BYTES / drv))
+    cols = [("(a) n log n", lambda m, N: 8 * laws["nlogn"](m) / N * over),
+            ("(b) n log n", lambda m, N: repl * m + split * laws["nlogn"](m) / N)]
+    if "power" in laws:
+        cols.append(("(b) power", lambda m, N: repl * m + split * laws["power"](m) / N))
+    print("%6s" % "ranks" + "".join("%14s" % name for name, _ in cols))
     for N in PAPER_RANKS:
-        na = solve_n(lambda m: 8 * c * m * math.log2(m) / N * over, RANK_BYTES)
-        line = "%6d %14.3g" % (N, na)
-        if repl is not None:
-            nb = solve_n(lambda m: repl * m + split * c * m * math.log2(m) / N, RANK_BYTES)
-            line += " %14.3g" % nb
-        print(line)
-    print("assumptions: perfectly balanced factor (E/N per rank; the measured 2-rank split is "
-          "above), the constant c and the overhead of this size, the same 20-mode job, no "
-          "ScaLAPACK root or out-of-core MUMPS; a 3D solid fills as n^(4/3), not n log n")
+        print("%6d" % N + "".join("%14.3g" % solve_n(lambda m: f(m, N), RANK_BYTES)
+                                  for _, f in cols))
+    print("assumptions: the factor split evenly over the ranks (the measured 2-rank split is "
+          "above), this size's overhead, a and b, the same 20-mode job, in-core MUMPS without "
+          "a ScaLAPACK root, 24 GiB = 25.8 GB per rank; a 3D solid fills as n^(4/3), not "
+          "n log n")
 
 
 def main():
