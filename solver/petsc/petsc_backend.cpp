@@ -198,6 +198,9 @@ struct Problem::Impl {
     TMDFE_PETSC(MatSetType(A, MATAIJ));
     TMDFE_PETSC(MatSetPreallocationCOO(A, static_cast<PetscCount>(I.size()), I.data(), J.data()));
     TMDFE_PETSC(MatSetValuesCOO(A, v.data(), INSERT_VALUES));
+    // The triplets freed, then a copy without PETSc's COO maps (16 B per triplet, kept for a
+    // MatSetValuesCOO that never comes): measured, FV16 128 × 128 on 1 rank, the rank's peak
+    // 0.90 → 0.70 GB.
     std::vector<PetscInt>().swap(I);
     std::vector<PetscInt>().swap(J);
     std::vector<PetscScalar>().swap(v);
