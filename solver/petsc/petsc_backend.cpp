@@ -179,37 +179,69 @@ struct Problem::Impl {
   double factor_entries = 0;
   int rank = 0;
 
-  void build(OwnedMat& A, const SparseMatrix& part, Index n_local) {
-    std::vector<PetscInt> I, J;
-    std::vector<PetscScalar> v;
-    I.reserve(static_cast<std::size_t>(part.nonZeros()));
-    J.reserve(I.capacity());
-    v.reserve(I.capacity());
+  /// The rows each rank's part puts into each PETSc row, diagonal block (columns of the row's
+  /// owner) and off-diagonal block apart, summed on the row's owner: an upper bound of the
+  /// row's nonzeros (an entry two ranks share is counted twice), as MatMPIAIJ preallocates.
+  void count_rows(const SparseMatrix& part, const std::vector<int>& owner,
+                  const std::vector<int>& locals, std::vector<PetscInt>& d,
+                  std::vector<PetscInt>& o) const {
+    std::vector<PetscInt> d_all(static_cast<std::size_t>(n), 0), o_all(d_all.size(), 0);
     for (Index j = 0; j < part.outerSize(); ++j) {
+      const int oc = owner[static_cast<std::size_t>(row[static_cast<std::size_t>(j)])];
       for (SparseMatrix::InnerIterator it(part, j); it; ++it) {
-        I.push_back(static_cast<PetscInt>(row[static_cast<std::size_t>(it.row())]));
-        J.push_back(static_cast<PetscInt>(row[static_cast<std::size_t>(j)]));
-        v.push_back(it.value());
+        const auto pr = static_cast<std::size_t>(row[static_cast<std::size_t>(it.row())]);
+        ++(owner[pr] == oc ? d_all : o_all)[pr];
       }
     }
+    const auto here = static_cast<std::size_t>(locals[static_cast<std::size_t>(rank)]);
+    d.assign(std::max<std::size_t>(here, 1), 0);
+    o.assign(d.size(), 0);
+    MPI_Reduce_scatter(d_all.data(), d.data(), locals.data(), MPIU_INT, MPI_SUM, world());
+    MPI_Reduce_scatter(o_all.data(), o.data(), locals.data(), MPIU_INT, MPI_SUM, world());
+    for (std::size_t i = 0; i < here; ++i) {
+      d[i] = std::min<PetscInt>(d[i], static_cast<PetscInt>(here));
+      o[i] = std::min<PetscInt>(o[i], static_cast<PetscInt>(n - static_cast<Index>(here)));
+    }
+  }
+
+  /// The PETSc matrix of every rank's part (summed where partitions share a node), inserted
+  /// column by column with MatSetValues into the preallocation of count_rows. The COO route it
+  /// replaces held 16 B per triplet and as much again in PETSc's COO maps (measured, FV16
+  /// 408 × 408 on 1 rank: 13 s and +2.9 GB for K and M; now 4 s and +1.3 GB).
+  void build(OwnedMat& A, const SparseMatrix& part, Index n_local) {
+    int size = 1;
+    MPI_Comm_size(world(), &size);
+    std::vector<int> locals(static_cast<std::size_t>(size));
+    const int mine = static_cast<int>(n_local);
+    MPI_Allgather(&mine, 1, MPI_INT, locals.data(), 1, MPI_INT, world());
+    std::vector<int> owner(static_cast<std::size_t>(n));
+    for (std::size_t r = 0, at = 0; r < locals.size(); ++r) {
+      for (int k = 0; k < locals[r]; ++k) owner[at++] = static_cast<int>(r);
+    }
+    std::vector<PetscInt> d, o;
+    count_rows(part, owner, locals, d, o);
     TMDFE_PETSC(MatCreate(world(), &A));
     TMDFE_PETSC(MatSetSizes(A, static_cast<PetscInt>(n_local), static_cast<PetscInt>(n_local),
                             static_cast<PetscInt>(n), static_cast<PetscInt>(n)));
     TMDFE_PETSC(MatSetType(A, MATAIJ));
-    TMDFE_PETSC(MatSetPreallocationCOO(A, static_cast<PetscCount>(I.size()), I.data(), J.data()));
-    TMDFE_PETSC(MatSetValuesCOO(A, v.data(), INSERT_VALUES));
-    // The triplets freed, then a copy without PETSc's COO maps (16 B per triplet, kept for a
-    // MatSetValuesCOO that never comes): measured, FV16 128 × 128 on 1 rank, the rank's peak
-    // 0.90 → 0.70 GB.
-    std::vector<PetscInt>().swap(I);
-    std::vector<PetscInt>().swap(J);
-    std::vector<PetscScalar>().swap(v);
-    {
-      Mat B = nullptr;
-      TMDFE_PETSC(MatDuplicate(A, MAT_COPY_VALUES, &B));
-      TMDFE_PETSC(MatDestroy(&A.h));
-      A.h = B;
+    TMDFE_PETSC(MatSeqAIJSetPreallocation(A, 0, d.data()));  // the one of the two that applies
+    TMDFE_PETSC(MatMPIAIJSetPreallocation(A, 0, d.data(), 0, o.data()));
+    std::vector<PetscInt> rows;
+    std::vector<PetscScalar> values;
+    for (Index j = 0; j < part.outerSize(); ++j) {
+      rows.clear();
+      values.clear();
+      for (SparseMatrix::InnerIterator it(part, j); it; ++it) {
+        rows.push_back(static_cast<PetscInt>(row[static_cast<std::size_t>(it.row())]));
+        values.push_back(it.value());
+      }
+      if (rows.empty()) continue;
+      const auto col = static_cast<PetscInt>(row[static_cast<std::size_t>(j)]);
+      TMDFE_PETSC(MatSetValues(A, static_cast<PetscInt>(rows.size()), rows.data(), 1, &col,
+                               values.data(), ADD_VALUES));
     }
+    TMDFE_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    TMDFE_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
     TMDFE_PETSC(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
     TMDFE_PETSC(MatSetOption(A, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
   }
