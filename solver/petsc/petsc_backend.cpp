@@ -206,8 +206,9 @@ struct Problem::Impl {
 
   /// The PETSc matrix of every rank's part (summed where partitions share a node), inserted
   /// column by column with MatSetValues into the preallocation of count_rows. The COO route it
-  /// replaces held 16 B per triplet and as much again in PETSc's COO maps (measured, FV16
-  /// 408 × 408 on 1 rank: 13 s and +2.9 GB for K and M; now 4 s and +1.3 GB).
+  /// replaces held 16 B per triplet and as much again in PETSc's COO maps (measured on 1 rank,
+  /// FV16 408 × 408: the rank's assembly 17.7 → 9.3 s; 128 × 128: resident after K and M
+  /// 540 → 302 MiB; the peak, in the solve, about the same).
   void build(OwnedMat& A, const SparseMatrix& part, Index n_local) {
     int size = 1;
     MPI_Comm_size(world(), &size);
