@@ -13,9 +13,10 @@ mpirun, ranks), not the driver), every rank's peak memory and factor entries (tm
 and the largest relative frequency difference to it (modes.csv's eigenvalue column, 10
 significant digits); exit 1 above 1e-8. (Before the backend took the Rayleigh quotient as each
 eigenvalue, its sigma + 1/theta carried a shift-dependent absolute error, 2e-8 of lambda_1 at
-128 x 128: this check found it.) Then a paper extrapolation to N ranks of 24 GiB from the fill law of 2D nested
-dissection, with its assumptions printed. Each size's figures are kept in
-WORK/nN/summary.json; the extrapolation prints the fill constant of every size found there.
+128 x 128: this check found it.) Then a paper extrapolation to N ranks of 24 GiB from the
+measured factor entries and peaks, with its assumptions printed. Each size's figures are kept
+in WORK/nN/summary.json; the extrapolation prints the fill constant of every size found there
+and fits a power law through the two largest.
 `make petsc-bench N=128` runs it; above ~3 GiB (n >= 256) run it under
 `flock /tmp/tmdfe-bigmem.lock` on a shared machine. The case is bench/peer_bench.py's.
 """
