@@ -49,7 +49,9 @@ struct Args {
 std::string memory_now() {
   std::ifstream f("/proc/self/status");
   std::string line, rss = "?", hwm = "?";
-  const auto kb = [](const std::string& l) { return std::to_string(std::stol(l.substr(6)) / 1024); };
+  const auto kb = [](const std::string& l) {
+    return std::to_string(std::stol(l.substr(6)) / 1024);
+  };
   while (std::getline(f, line)) {
     if (line.rfind("VmRSS:", 0) == 0) rss = kb(line);
     if (line.rfind("VmHWM:", 0) == 0) hwm = kb(line);
