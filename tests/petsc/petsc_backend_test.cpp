@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "common/error.h"
@@ -157,6 +158,27 @@ TEST(PetscBackend, AShiftedSearchFindsTheModesNearestTheShift) {
   ASSERT_EQ(dist.eigenvalues.size(), serial.eigenvalues.size());
   for (Index i = 0; i < serial.eigenvalues.size(); ++i) {
     EXPECT_LT(std::abs(dist.eigenvalues(i) / serial.eigenvalues(i) - 1), 1e-9) << i;
+  }
+}
+
+TEST(PetscBackend, FineFv16FrequenciesAreRayleighQuotientsEqualToTheSerialOnes) {
+  // 128 × 128 MITC4 (99 072 DOF): SLEPc's σ + 1/θ is off by an absolute 1e-7 rad²/s² here
+  // that moves with σ (2e-8..8e-8 of λ₁ at three shifts, bench/petsc_bench.py); the Rayleigh
+  // quotients the backend returns agree with the serial ones to 1e-9 at any shift.
+  const Built b(fv16_case(128));
+  for (const double shift_hz : {std::nan(""), 0.3}) {
+    solver::ModalOptions opt;
+    opt.n_modes = 6;
+    if (std::isfinite(shift_hz)) opt.shift = std::pow(2 * std::numbers::pi * shift_hz, 2);
+    const solver::ModalResult serial = solver::solve_modes(b.s.K, b.s.M, opt);
+    const solver::ModalResult dist = backend(b, 2)->solve_modes(opt);
+    ASSERT_EQ(dist.status, solver::ModalStatus::success) << dist.message;
+    ASSERT_EQ(dist.eigenvalues.size(), serial.eigenvalues.size());
+    for (Index i = 0; i < serial.eigenvalues.size(); ++i) {
+      EXPECT_LT(std::abs(dist.eigenvalues(i) / serial.eigenvalues(i) - 1), 1e-9)
+          << "mode " << i + 1 << " at shift " << shift_hz << " Hz";
+    }
+    EXPECT_EQ(dist.sturm_count, serial.sturm_count);
   }
 }
 
