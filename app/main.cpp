@@ -263,13 +263,23 @@ int main(int argc, char** argv) {
                   "where the modal and static analyses are solved: serial (default; CHOLMOD, "
                   "Spectra, MUMPS) or petsc (PETSc/SLEPc over MPI: docs/petsc-backend.md)")
       ->check(CLI::IsMember({"serial", "petsc"}));
-  run->add_option("--ranks", ranks, "MPI ranks of --backend petsc (default: the cores)")
-      ->check(CLI::Range(1, 1 << 20));
-  run->add_option("--static-solver", static_solver,
+  auto* ranks_opt =
+      run->add_option("--ranks", ranks, "MPI ranks of --backend petsc (default: the cores)")
+          ->check(CLI::Range(1, 1 << 20));
+  auto* static_opt = run->add_option("--static-solver", static_solver,
                   "linear solver of --backend petsc's static analyses: direct (MUMPS) or "
                   "cg-gamg (CG with algebraic multigrid, for large shells)")
       ->check(CLI::IsMember({"direct", "cg-gamg"}));
   verbosity.add_to(run);
+  // --ranks and --static-solver mean something only to the PETSc backend: an error, not a
+  // silently serial run.
+  run->callback([&] {
+    for (const CLI::Option* o : {ranks_opt, static_opt}) {
+      if (o->count() > 0 && backend != "petsc") {
+        throw CLI::ValidationError(o->get_name(), "needs --backend petsc");
+      }
+    }
+  });
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "Validate a case file and its model, solve nothing");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -164,7 +165,7 @@ TEST(PetscBackend, AShiftedSearchFindsTheModesNearestTheShift) {
 TEST(PetscBackend, FineFv16FrequenciesAreRayleighQuotientsEqualToTheSerialOnes) {
   // 128 × 128 MITC4 (99 072 DOF): SLEPc's σ + 1/θ is off by an absolute 1e-7 rad²/s² here
   // that moves with σ (2e-8..8e-8 of λ₁ at three shifts, bench/petsc_bench.py); the Rayleigh
-  // quotients the backend returns agree with the serial ones to 1e-9 at any shift.
+  // quotients the backend returns agree with the serial ones to their round-off.
   const Built b(fv16_case(128));
   for (const double shift_hz : {std::nan(""), 0.3}) {
     solver::ModalOptions opt;
@@ -175,7 +176,16 @@ TEST(PetscBackend, FineFv16FrequenciesAreRayleighQuotientsEqualToTheSerialOnes) 
     ASSERT_EQ(dist.status, solver::ModalStatus::success) << dist.message;
     ASSERT_EQ(dist.eigenvalues.size(), serial.eigenvalues.size());
     for (Index i = 0; i < serial.eigenvalues.size(); ++i) {
-      EXPECT_LT(std::abs(dist.eigenvalues(i) / serial.eigenvalues(i) - 1), 1e-9)
+      // The round-off bound of φᵀKφ, ε·|φ|ᵀ|K||φ| / λ, is large for the smooth lowest plate
+      // modes (2.3e-7 for mode 1, 3.8e-8 for mode 2: they cancel K's large entries), and the
+      // two backends sum in different orders: measured over five runs, mode 1 differs by
+      // 2.6e-10..1.5e-9 (0.7 % of its bound), the others by < 2e-10. So 1e-9 plus 2 % of the
+      // bound: 5.5e-9 for mode 1, 1.8e-9 for mode 2, 1.1e-9 for mode 3, below what SLEPc's
+      // σ + 1/θ gave (2.1e-8 and 3.7e-9 for modes 1 and 2, 7.7e-8 at the 0.3 Hz shift).
+      const Vector a = serial.modes.col(i).cwiseAbs();
+      const double bound = std::numeric_limits<double>::epsilon() *
+                           a.dot(b.s.K.cwiseAbs() * a) / serial.eigenvalues(i);
+      EXPECT_LT(std::abs(dist.eigenvalues(i) / serial.eigenvalues(i) - 1), 1e-9 + 0.02 * bound)
           << "mode " << i + 1 << " at shift " << shift_hz << " Hz";
     }
     EXPECT_EQ(dist.sturm_count, serial.sturm_count);

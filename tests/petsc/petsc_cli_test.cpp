@@ -97,6 +97,14 @@ TEST(PetscCli, ABadRankCountIsAUsageError) {
                             dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--ranks"), std::string::npos) << r.err;
+  // without the backend, --ranks would be ignored: refused instead
+  const CmdResult serial = tmdfe("run " + std::string(TMDFE_SOURCE_DIR) +
+                                     "/cases/portal_frame.yaml --ranks 2 -o " +
+                                     (dir / "out").string(),
+                                 dir);
+  EXPECT_EQ(serial.code, 1);
+  EXPECT_NE(serial.err.find("needs --backend petsc"), std::string::npos) << serial.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 }  // namespace
