@@ -640,9 +640,10 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
     }
     q.nev = static_cast<Index>(pairs.lambda.size()) + need + std::max<Index>(2, need / 2);
   }
-  // The lowest n_req, and every mode found below the Sturm shift when a repeated λ_n is cut.
-  for (std::size_t j = 0; j < pairs.lambda.size(); ++j) {
-    if (static_cast<Index>(j) < n_req || pairs.lambda[j] < res.sturm_shift) keep.push_back(j);
+  // The lowest n_req, as the serial solver keeps (a repeated λ_n cut by n: the Sturm check
+  // counts the members found beyond it, the result holds n_req).
+  for (std::size_t j = 0; j < pairs.lambda.size() && static_cast<Index>(j) < n_req; ++j) {
+    keep.push_back(j);
   }
   p.finish(pairs, keep, lambda_ref, res);
   return res;

@@ -237,6 +237,41 @@ TEST(PetscBackend, CgWithGamgConvergesToTheDirectSolution) {
   EXPECT_GT(be->history().front().iterations, 1);  // it did iterate
 }
 
+TEST(PetscBackend, AFreePlateGivesItsSixRigidModesAndTheSerialElasticOnes) {
+  // FV16 without its clamp: six zero eigenvalues below the automatic shift, then a repeated
+  // pair at modes 12 and 13 that n = 12 cuts (the Sturm count sees 13; both keep 12).
+  fem::Model free = model("plate").m.model;
+  free.fixed.clear();
+  const fem::System s = fem::reduced_system(free, fem::Constraints(free), 0, 0,
+                                            fem::SystemParts::modal());
+  solver::ModalOptions opt;
+  opt.n_modes = 12;
+  opt.dense_limit = 0;
+  const solver::ModalResult serial = solver::solve_modes(s.K, s.M, opt);
+  solver::ProcessLaunch launch;
+  launch.ranks = 2;
+  launch.worker = TMDFE_PETSC_WORKER;
+  launch.launcher = TMDFE_MPIRUN;
+  launch.workdir = fs::path(::testing::TempDir()) / ("tmdfe_petsc_free_" + std::to_string(::getpid()));
+  solver::PetscProcessSolver be(fem::serialize_model(free), s.K.rows(),
+                                solver::StaticMethod::direct, launch);
+  const solver::ModalResult dist = be.solve_modes(opt);
+  ASSERT_EQ(serial.status, solver::ModalStatus::success) << serial.message;
+  ASSERT_EQ(dist.status, solver::ModalStatus::success) << dist.message;
+  ASSERT_EQ(dist.eigenvalues.size(), 12);
+  ASSERT_EQ(serial.eigenvalues.size(), 12);
+  EXPECT_EQ(dist.sturm_count, serial.sturm_count);
+  EXPECT_EQ(dist.sturm_count, 13);
+  const double elastic = serial.eigenvalues(6);
+  for (Index i = 0; i < 6; ++i) {
+    EXPECT_LT(std::abs(dist.eigenvalues(i)), 1e-9 * elastic) << "rigid mode " << i + 1;
+  }
+  for (Index i = 6; i < 12; ++i) {
+    EXPECT_LT(std::abs(dist.eigenvalues(i) / serial.eigenvalues(i) - 1), 1e-9) << "mode " << i + 1;
+    EXPECT_LT(dist.relative_residuals(i), 1e-8) << "mode " << i + 1;
+  }
+}
+
 TEST(PetscBackend, AMechanismIsANumericalErrorNotANumber) {
   // The plate without its clamp: K is singular (six rigid-body motions).
   fem::Model free = model("plate").m.model;
