@@ -66,6 +66,79 @@ void say(const petsc::Session& s, bool verbose, const std::string& what) {
   }
 }
 
+/// The PETSc numbering of the reduced DOFs: each follows its node's rank, and PETSc's rows are
+/// the DOFs of rank 0's nodes, then rank 1's, each in the reduced order.
+struct Numbering {
+  std::vector<Index> petsc_row;  ///< of each reduced DOF
+  Index n_local = 0;             ///< rows of this rank
+};
+
+Numbering number_dofs(const fem::Constraints& con, const std::vector<int>& node_rank, int size,
+                      int rank) {
+  const Index n = con.n_reduced();
+  std::vector<Index> per_rank(static_cast<std::size_t>(size) + 1, 0);
+  std::vector<int> dof_rank(static_cast<std::size_t>(n));
+  for (Index r = 0; r < n; ++r) {
+    const int owner = node_rank[static_cast<std::size_t>(con.full_dof(r) / fem::kDofsPerNode)];
+    dof_rank[static_cast<std::size_t>(r)] = owner;
+    ++per_rank[static_cast<std::size_t>(owner) + 1];
+  }
+  for (std::size_t p = 1; p < per_rank.size(); ++p) per_rank[p] += per_rank[p - 1];
+  Numbering out;
+  out.petsc_row.resize(static_cast<std::size_t>(n));
+  std::vector<Index> next(per_rank.begin(), per_rank.end() - 1);
+  for (Index r = 0; r < n; ++r) {
+    out.petsc_row[static_cast<std::size_t>(r)] =
+        next[static_cast<std::size_t>(dof_rank[static_cast<std::size_t>(r)])]++;
+  }
+  out.n_local = per_rank[static_cast<std::size_t>(rank) + 1] - per_rank[static_cast<std::size_t>(rank)];
+  return out;
+}
+
+/// Node-graph edges whose ends lie on different ranks.
+Index edge_cut(const fem::NodeGraph& graph, const std::vector<int>& node_rank) {
+  Index cut = 0;
+  for (std::size_t i = 0; i + 1 < graph.offsets.size(); ++i) {
+    for (Index k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(graph.adjacency[static_cast<std::size_t>(k)]);
+      if (j > i && node_rank[i] != node_rank[j]) ++cut;
+    }
+  }
+  return cut;
+}
+
+/// Every rank's figures, on rank 0.
+std::vector<solver::RankFigures> gather_figures(const solver::RankFigures& mine) {
+  const std::string bytes(reinterpret_cast<const char*>(&mine), sizeof mine);
+  std::vector<solver::RankFigures> out;
+  for (const std::string& b : petsc::gather(bytes)) {
+    solver::RankFigures f;
+    std::memcpy(&f, b.data(), sizeof f);
+    out.push_back(f);
+  }
+  return out;
+}
+
+/// The job's solve on the distributed problem, into `out`. A failed static solve is a status
+/// of the result (the driver reports it), not an abort.
+void solve(const solver::DistributedJob& job, const fem::Model& model, const fem::Constraints& con,
+           petsc::Problem& problem, solver::DistributedResult& out) {
+  if (job.kind == solver::JobKind::modal) {
+    out.modal = problem.solve_modes(job.modal);
+    return;
+  }
+  const Matrix near_null = job.static_method == solver::StaticMethod::cg_gamg
+                               ? con.restrict(fem::rigid_body_modes(model.mesh, Vec3::Zero()))
+                               : Matrix();
+  try {
+    out.solution = problem.solve_static(job.rhs, job.static_method, job.cg_tolerance, near_null,
+                                        out.iterations);
+  } catch (const std::runtime_error& e) {
+    out.status = 1;
+    out.message = e.what();
+  }
+}
+
 /// The solve of one job on every rank; the result on rank 0.
 solver::DistributedResult work(const petsc::Session& session, const Args& a) {
   solver::DistributedResult out;
@@ -90,35 +163,11 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
   read_watch.add_to(out.read);
   say(session, a.verbose, "model read: " + std::to_string(con.n_reduced()) + " DOF");
 
-  // Partition the nodes, then the reduced DOFs follow their nodes: PETSc's rows are the DOFs
-  // of rank 0's nodes, then rank 1's, each in the reduced order.
   solver::Stopwatch part_watch;
   const fem::NodeGraph graph = fem::node_graph(model);
   const std::vector<int> node_rank = petsc::partition_graph(graph.offsets, graph.adjacency);
-  for (std::size_t i = 0; i + 1 < graph.offsets.size(); ++i) {
-    for (Index k = graph.offsets[i]; k < graph.offsets[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(graph.adjacency[static_cast<std::size_t>(k)]);
-      if (j > i && node_rank[i] != node_rank[j]) ++out.edge_cut;
-    }
-  }
-  const Index n = con.n_reduced();
-  std::vector<Index> per_rank(static_cast<std::size_t>(session.size()) + 1, 0);
-  std::vector<int> dof_rank(static_cast<std::size_t>(n));
-  for (Index r = 0; r < n; ++r) {
-    const int owner = node_rank[static_cast<std::size_t>(con.full_dof(r) / fem::kDofsPerNode)];
-    dof_rank[static_cast<std::size_t>(r)] = owner;
-    ++per_rank[static_cast<std::size_t>(owner) + 1];
-  }
-  for (std::size_t p = 1; p < per_rank.size(); ++p) per_rank[p] += per_rank[p - 1];
-  std::vector<Index> petsc_row(static_cast<std::size_t>(n));
-  {
-    std::vector<Index> next(per_rank.begin(), per_rank.end() - 1);
-    for (Index r = 0; r < n; ++r) {
-      petsc_row[static_cast<std::size_t>(r)] = next[static_cast<std::size_t>(dof_rank[static_cast<std::size_t>(r)])]++;
-    }
-  }
-  const Index n_local = per_rank[static_cast<std::size_t>(session.rank()) + 1] -
-                        per_rank[static_cast<std::size_t>(session.rank())];
+  out.edge_cut = edge_cut(graph, node_rank);
+  Numbering num = number_dofs(con, node_rank, session.size(), session.rank());
   const fem::Model part = fem::model_part(model, node_rank, session.rank());
   part_watch.add_to(out.partition);
   say(session, a.verbose, "partitioned");
@@ -129,43 +178,24 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
   ao.threads = 1;  // one process per core
   fem::GlobalMatrices A = fem::assemble_reduced(part, con, ao);
   say(session, a.verbose, "this rank's K and M assembled");
-  petsc::Problem problem(A.K, A.M, std::move(petsc_row), n_local);
+  petsc::Problem problem(A.K, A.M, std::move(num.petsc_row), num.n_local);
   A = {};
   asm_watch.add_to(out.assembly);
   say(session, a.verbose, "PETSc K and M on " + std::to_string(session.size()) + " ranks");
 
   solver::Stopwatch solve_watch;
-  if (job.kind == solver::JobKind::modal) {
-    out.modal = problem.solve_modes(job.modal);
-  } else {
-    const Matrix near_null =
-        job.static_method == solver::StaticMethod::cg_gamg
-            ? con.restrict(fem::rigid_body_modes(model.mesh, Vec3::Zero()))
-            : Matrix();
-    try {
-      out.solution = problem.solve_static(job.rhs, job.static_method, job.cg_tolerance,
-                                          near_null, out.iterations);
-    } catch (const std::runtime_error& e) {
-      out.status = 1;
-      out.message = e.what();
-    }
-  }
+  solve(job, model, con, problem, out);
   solve_watch.add_to(out.solve);
   say(session, a.verbose, "solved");
 
   solver::RankFigures mine;
-  mine.rows = n_local;
+  mine.rows = num.n_local;
   mine.nonzeros = problem.local_nonzeros();
   mine.elements = static_cast<Index>(part.beams.size() + part.shells.size() +
                                      part.springs.size() + part.masses.size());
   mine.peak_rss = peak_rss_bytes();
   mine.factor_entries = problem.factor_entries();
-  const std::string bytes(reinterpret_cast<const char*>(&mine), sizeof mine);
-  for (const std::string& b : petsc::gather(bytes)) {
-    solver::RankFigures f;
-    std::memcpy(&f, b.data(), sizeof f);
-    out.ranks.push_back(f);
-  }
+  out.ranks = gather_figures(mine);
   out.backend = petsc::Session::versions() + " on " + std::to_string(session.size()) +
                 " MPI rank" + (session.size() == 1 ? "" : "s");
   return out;

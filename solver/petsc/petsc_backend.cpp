@@ -410,6 +410,9 @@ struct Problem::Impl {
   }
 
   bool eigen_solve(const EpsRequest& q, ModalResult& res, Pairs& out);
+  ModalResult solve_band(const ModalOptions& opts, double lambda_ref, ModalResult res);
+  void set_near_null_space(const Matrix& near_null, std::vector<Vec>& basis,
+                           OwnedNullSpace& nsp);
   void finish(Pairs& pairs, const std::vector<std::size_t>& keep, double lambda_ref,
               ModalResult& res);
 
@@ -550,15 +553,61 @@ void Problem::Impl::finish(Pairs& pairs, const std::vector<std::size_t>& keep,
   w.add_to(res.timings.residuals);
 }
 
+/// All modes in [λ_lo, λ_hi) of the band in `opts`: the Sturm counts at the edges first
+/// (N(λ_hi) − N(λ_lo) modes), then SLEPc's spectrum slicing, compared with them.
+ModalResult Problem::Impl::solve_band(const ModalOptions& opts, double lambda_ref,
+                                      ModalResult res) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  EpsRequest q;
+  q.band = true;
+  q.tolerance = opts.tolerance;
+  q.max_iterations = opts.max_iterations;
+  q.lo = -kScale * lambda_ref;
+  q.hi = std::pow(two_pi * opts.band_hz_max, 2);
+  const bool has_lo = opts.band_hz_min > 0;
+  if (has_lo) q.lo = std::pow(two_pi * opts.band_hz_min, 2);
+  int n_fact = 0;
+  Stopwatch w;
+  const Index n_hi = count_nudged(q.hi, kSturmRel * q.hi + kScale * lambda_ref, n_fact);
+  const Index n_lo = has_lo ? count_nudged(q.lo, -kSturmRel * q.lo, n_fact) : 0;
+  w.add_to(res.timings.sturm);
+  res.n_factorizations = n_fact;
+  if (n_hi < 0 || n_lo < 0) {
+    res.status = ModalStatus::factorization_failed;
+    res.message = "K - sigma*M is singular at a band edge at four shifts";
+    return res;
+  }
+  res.sturm_count = n_hi - n_lo;
+  res.sturm_shift = q.hi;
+  res.shift_used = q.sigma = q.lo;
+  if (res.sturm_count == 0) {
+    res.sturm_expected = 0;
+    return res;
+  }
+  Pairs pairs;
+  if (!eigen_solve(q, res, pairs)) return res;
+  std::vector<std::size_t> keep;
+  for (std::size_t j = 0; j < pairs.lambda.size(); ++j) {
+    if (pairs.lambda[j] >= q.lo && pairs.lambda[j] < q.hi) keep.push_back(j);
+  }
+  res.sturm_expected = static_cast<Index>(keep.size());
+  if (res.sturm_expected != res.sturm_count) {
+    res.status = ModalStatus::missed_modes;
+    res.message = "computed " + std::to_string(res.sturm_expected) +
+                  " modes in the band but the Sturm count is " + std::to_string(res.sturm_count);
+  }
+  finish(pairs, keep, lambda_ref, res);
+  return res;
+}
+
 ModalResult Problem::solve_modes(const ModalOptions& opts) {
   Impl& p = *impl_;
   ModalResult res;
   res.method =
       "SLEPc Krylov-Schur shift-and-invert on a MUMPS LDL^T of K - sigma*M (PETSc, MPI)";
   const double lambda_ref = p.lambda_ref();
-  const double two_pi = 2.0 * std::numbers::pi;
+  if (opts.band_hz_max > 0) return p.solve_band(opts, lambda_ref, std::move(res));
   EpsRequest q;
-  q.band = opts.band_hz_max > 0;
   q.tolerance = opts.tolerance;
   q.max_iterations = opts.max_iterations;
   const Index n_req = std::min<Index>(opts.n_modes, p.n - 1);
@@ -566,43 +615,6 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
   int n_fact = 0;
   Pairs pairs;
   std::vector<std::size_t> keep;
-  if (q.band) {
-    // The Sturm counts at the edges first: N(λ_hi) − N(λ_lo) modes in [λ_lo, λ_hi).
-    Stopwatch w;
-    q.lo = -kScale * lambda_ref;
-    q.hi = std::pow(two_pi * opts.band_hz_max, 2);
-    const bool has_lo = opts.band_hz_min > 0;
-    if (has_lo) q.lo = std::pow(two_pi * opts.band_hz_min, 2);
-    const Index n_hi = p.count_nudged(q.hi, kSturmRel * q.hi + kScale * lambda_ref, n_fact);
-    const Index n_lo = has_lo ? p.count_nudged(q.lo, -kSturmRel * q.lo, n_fact) : 0;
-    w.add_to(res.timings.sturm);
-    res.n_factorizations = n_fact;
-    if (n_hi < 0 || n_lo < 0) {
-      res.status = ModalStatus::factorization_failed;
-      res.message = "K - sigma*M is singular at a band edge at four shifts";
-      return res;
-    }
-    res.sturm_count = n_hi - n_lo;
-    res.sturm_shift = q.hi;
-    res.shift_used = q.sigma = q.lo;
-    if (res.sturm_count == 0) {
-      res.sturm_expected = 0;
-      return res;
-    }
-    if (!p.eigen_solve(q, res, pairs)) return res;
-    for (std::size_t j = 0; j < pairs.lambda.size(); ++j) {
-      if (pairs.lambda[j] >= q.lo && pairs.lambda[j] < q.hi) keep.push_back(j);
-    }
-    res.sturm_expected = static_cast<Index>(keep.size());
-    if (res.sturm_expected != res.sturm_count) {
-      res.status = ModalStatus::missed_modes;
-      res.message = "computed " + std::to_string(res.sturm_expected) +
-                    " modes in the band but the Sturm count is " + std::to_string(res.sturm_count);
-    }
-    p.finish(pairs, keep, lambda_ref, res);
-    return res;
-  }
-
   res.shift_used = q.sigma;
   q.nev = n_req;
   for (int round = 0; round < kMaxRounds; ++round) {
@@ -649,6 +661,34 @@ ModalResult Problem::solve_modes(const ModalOptions& opts) {
   return res;
 }
 
+/// GAMG's near-null space on K: the columns of `near_null` (reduced numbering), orthonormalised
+/// by modified Gram–Schmidt, a column the supports remove entirely dropped. `basis` and `nsp`
+/// own the vectors and the space.
+void Problem::Impl::set_near_null_space(const Matrix& near_null, std::vector<Vec>& basis,
+                                        OwnedNullSpace& nsp) {
+  for (Index c = 0; c < near_null.cols(); ++c) {
+    Vec v = nullptr;
+    TMDFE_PETSC(MatCreateVecs(K, &v, nullptr));
+    basis.push_back(v);
+    scatter(near_null.col(c).data(), v);
+    for (std::size_t k = 0; k + 1 < basis.size(); ++k) {
+      PetscScalar d = 0;
+      TMDFE_PETSC(VecDot(v, basis[k], &d));
+      TMDFE_PETSC(VecAXPY(v, -d, basis[k]));
+    }
+    PetscReal nrm = 0;
+    TMDFE_PETSC(VecNormalize(v, &nrm));
+    if (!(nrm > 1e-12)) {
+      VecDestroy(&basis.back());
+      basis.pop_back();
+    }
+  }
+  if (basis.empty()) return;
+  TMDFE_PETSC(MatNullSpaceCreate(world(), PETSC_FALSE, static_cast<PetscInt>(basis.size()),
+                                 basis.data(), &nsp));
+  TMDFE_PETSC(MatSetNearNullSpace(K, nsp));
+}
+
 Matrix Problem::solve_static(const Matrix& F, StaticMethod method, double tolerance,
                              const Matrix& near_null, int& iterations) {
   Impl& p = *impl_;
@@ -673,29 +713,7 @@ Matrix Problem::solve_static(const Matrix& F, StaticMethod method, double tolera
     TMDFE_PETSC(KSPSetType(ksp, KSPCG));
     TMDFE_PETSC(PCSetType(pc, PCGAMG));
     TMDFE_PETSC(KSPSetTolerances(ksp, tolerance, 0.0, PETSC_DEFAULT, 20000));
-    // GAMG's near-null space: the rigid-body motions, orthonormalised (modified Gram–Schmidt).
-    for (Index c = 0; c < near_null.cols(); ++c) {
-      Vec v = nullptr;
-      TMDFE_PETSC(MatCreateVecs(p.K, &v, nullptr));
-      basis.push_back(v);
-      p.scatter(near_null.col(c).data(), v);
-      for (std::size_t k = 0; k + 1 < basis.size(); ++k) {
-        PetscScalar d = 0;
-        TMDFE_PETSC(VecDot(v, basis[k], &d));
-        TMDFE_PETSC(VecAXPY(v, -d, basis[k]));
-      }
-      PetscReal nrm = 0;
-      TMDFE_PETSC(VecNormalize(v, &nrm));
-      if (!(nrm > 1e-12)) {  // a motion the supports remove entirely
-        VecDestroy(&basis.back());
-        basis.pop_back();
-      }
-    }
-    if (!basis.empty()) {
-      TMDFE_PETSC(MatNullSpaceCreate(world(), PETSC_FALSE, static_cast<PetscInt>(basis.size()),
-                                     basis.data(), &nsp));
-      TMDFE_PETSC(MatSetNearNullSpace(p.K, nsp));
-    }
+    p.set_near_null_space(near_null, basis, nsp);
   }
   TMDFE_PETSC(KSPSetFromOptions(ksp));
   if (KSPSetUp(ksp) != 0) throw std::runtime_error("K could not be factorised");
