@@ -354,8 +354,9 @@ int main(int argc, char** argv) {
                                                              : solver::StaticMethod::direct,
                                   verbosity.verbose);
     }
-    const study::RunResults r =
+    study::RunResults r =
         study::run_analyses(p->c, p->records, p->m, p->s, log, distributed.get());
+    if (distributed) r.backend_solves = distributed->history();
     const auto files = step("writing the results", [&] {
       return study::write_results(p->c, p->m, p->s, r, out_dir, result_options);
     });

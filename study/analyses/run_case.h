@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/distributed_job.h"
 #include "study/analyses/run_campbell.h"
 #include "study/analyses/run_harmonic.h"
 #include "study/analyses/run_measure.h"
@@ -17,6 +18,10 @@
 namespace tmdfe::study {
 
 struct RunResults {
+  /// The solves of a distributed backend (tmdfe run --backend petsc), in order: each rank's
+  /// rows, factor and peak memory, the phase times (timings.json, not results.json: memory
+  /// and times differ run to run).
+  std::vector<solver::DistributedResult> backend_solves;
   std::vector<ModalRun> modal;
   std::vector<HarmonicRun> harmonic;
   std::vector<StaticRun> statics;

@@ -330,6 +330,30 @@ void write_json(const std::filesystem::path& path, const json& j) {
   if (!f) throw std::runtime_error("error writing " + path.filename().string());
 }
 
+/// The distributed backend's solves for timings.json: per solve its backend, phase times and
+/// edge cut, and per rank its rows, nonzeros, elements, factor entries and peak memory.
+json backend_json(const std::vector<solver::DistributedResult>& solves) {
+  json list = json::array();
+  for (const solver::DistributedResult& r : solves) {
+    json ranks = json::array();
+    for (const solver::RankFigures& f : r.ranks) {
+      ranks.push_back({{"rows", f.rows},
+                       {"nonzeros", f.nonzeros},
+                       {"elements", f.elements},
+                       {"factor_entries", f.factor_entries},
+                       {"peak_memory_bytes", f.peak_rss}});
+    }
+    list.push_back({{"backend", r.backend},
+                    {"read_seconds", r.read.wall},
+                    {"partition_seconds", r.partition.wall},
+                    {"assembly_seconds", r.assembly.wall},
+                    {"solve_seconds", r.solve.wall},
+                    {"edge_cut", r.edge_cut},
+                    {"ranks", ranks}});
+  }
+  return list;
+}
+
 /// Every file into the staging folder of `out`; returns the names written.
 std::vector<std::string> write_all(const Case& c, const BuiltModel& m, const System& s,
                                    const RunResults& r, AtomicOutput& out,
@@ -350,7 +374,8 @@ std::vector<std::string> write_all(const Case& c, const BuiltModel& m, const Sys
   j["analyses"] = list;
   detail::check_finite(j);
   detail::write_report(c, m, s, r, out, names);
-  const json timings = detail::split_timings(j);
+  json timings = detail::split_timings(j);
+  if (!r.backend_solves.empty()) timings["backend"] = backend_json(r.backend_solves);
   write_json(out.path("results.json"), j);
   write_json(out.path("timings.json"), timings);
   names.push_back("results.json");

@@ -69,6 +69,21 @@ TEST(PetscCli, TwoRanksWriteWhatTheSerialRunWrites) {
   EXPECT_EQ(jp["modal"]["sturm_check"]["eigenvalues_below_shift"],
             js["modal"]["sturm_check"]["eigenvalues_below_shift"]);
   EXPECT_NE(jp["modal"]["solver"]["method"].get<std::string>().find("SLEPc"), std::string::npos);
+  // the ranks' figures in timings.json (they differ run to run), none in results.json
+  EXPECT_FALSE(jp.contains("backend"));
+  const auto tp = nlohmann::json::parse(slurp(dir / "petsc/timings.json"));
+  ASSERT_TRUE(tp.contains("backend")) << tp.dump();
+  ASSERT_EQ(tp["backend"].size(), 2u);  // the modal and the static solve
+  for (const auto& solve : tp["backend"]) {
+    ASSERT_EQ(solve["ranks"].size(), 2u);
+    long long rows = 0;
+    for (const auto& rank : solve["ranks"]) {
+      EXPECT_GT(rank["peak_memory_bytes"].get<double>(), 1e6);
+      rows += rank["rows"].get<long long>();
+    }
+    EXPECT_EQ(rows, js["model"]["free_dofs"].get<long long>()) << js["model"].dump();
+  }
+  EXPECT_FALSE(nlohmann::json::parse(slurp(dir / "serial/timings.json")).contains("backend"));
   const auto& os = js["dead_weight"]["outputs"];
   const auto& op = jp["dead_weight"]["outputs"];
   ASSERT_EQ(os.size(), 2u);
