@@ -13,13 +13,6 @@ namespace tmdfe::cli {
 
 namespace {
 
-/// The type names of the case format, in the order of study::AnalysisType.
-const char* type_name(study::AnalysisType t) {
-  static const char* kNames[] = {"modal",    "harmonic", "static",      "identify", "evaluate",
-                                 "simulate", "optimise", "sensitivity", "update",   "campbell"};
-  return kNames[static_cast<int>(t)];
-}
-
 const study::SizeEstimate* estimate_of(const std::vector<study::SizeEstimate>& estimates,
                                        const std::string& what) {
   for (const auto& e : estimates) {
@@ -50,7 +43,7 @@ void print_dry_run(const study::Case& c, const study::BuiltModel& m, const study
   std::printf("  analyses that would run: %zu\n", c.analyses.size());
   for (std::size_t i = 0; i < c.analyses.size(); ++i) {
     const study::AnalysisDef& a = c.analyses[i];
-    std::printf("    %zu. %s (%s)", i + 1, a.name.c_str(), type_name(a.type()));
+    std::printf("    %zu. %s (%s)", i + 1, a.name.c_str(), study::analysis_type_name(a.type()));
     if (const auto* e = estimate_of(estimates, "analysis " + a.name)) {
       std::printf(": %s, estimated %s with the model", e->basis.c_str(),
                   study::format_bytes(e->bytes).c_str());

@@ -164,8 +164,8 @@ std::string parse_memory(const std::string& text, double& bytes) {
   return "";
 }
 
-/// --backend petsc: the driver of the PETSc ranks for the prepared case, after checking that
-/// every analysis is one it solves and that tmdfe-petsc was built.
+/// --backend petsc: the driver of the PETSc ranks for the prepared case (whose analyses
+/// check_backend_analyses has accepted), after checking that tmdfe-petsc was built.
 std::unique_ptr<solver::PetscProcessSolver> petsc_backend(const Prepared& p, int ranks,
                                                           solver::StaticMethod method,
                                                           bool verbose) {
@@ -175,7 +175,6 @@ std::unique_ptr<solver::PetscProcessSolver> petsc_backend(const Prepared& p, int
       "--backend petsc: this tmdfe was built without PETSc; install libpetsc-real3.18-dev, "
       "libslepc-real3.18-dev and openmpi-bin (scripts/install-deps.sh does) and rebuild");
 #else
-  study::check_backend_analyses(p.c, "petsc");
   solver::ProcessLaunch launch;
   launch.ranks = ranks;
   if (const char* l = std::getenv("TMDFE_MPIRUN"); l && *l) launch.launcher = l;
@@ -190,25 +189,6 @@ std::unique_ptr<solver::PetscProcessSolver> petsc_backend(const Prepared& p, int
   return std::make_unique<solver::PetscProcessSolver>(
       fem::serialize_model(p.m.model), p.s.K.rows(), method, std::move(launch));
 #endif
-}
-
-/// Each distributed solve's figures: ranks, rows and peak memory per rank, phase times.
-void print_backend(const solver::PetscProcessSolver& b) {
-  int i = 0;
-  for (const solver::DistributedResult& r : b.history()) {
-    std::printf("  backend solve %d: %s; partition %.2f s, assembly %.2f s, solve %.2f s "
-                "(rank 0, wall); %lld node-graph edges cut\n",
-                ++i, r.backend.c_str(), r.partition.wall, r.assembly.wall, r.solve.wall,
-                static_cast<long long>(r.edge_cut));
-    for (std::size_t k = 0; k < r.ranks.size(); ++k) {
-      const solver::RankFigures& f = r.ranks[k];
-      std::printf("    rank %zu: %lld rows, %lld nonzeros of K, %lld elements, factor %.3g "
-                  "entries, peak memory %s\n",
-                  k, static_cast<long long>(f.rows), static_cast<long long>(f.nonzeros),
-                  static_cast<long long>(f.elements), f.factor_entries,
-                  study::format_bytes(f.peak_rss).c_str());
-    }
-  }
 }
 
 void print_estimates(const Prepared& p, const study::Limits& limits) {
@@ -361,7 +341,6 @@ int main(int argc, char** argv) {
       return study::write_results(p->c, p->m, p->s, r, out_dir, result_options);
     });
     study::print_summary(p->c, p->m, p->s, r);
-    if (distributed) print_backend(*distributed);
     study::print_files_written(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_dir,
         files);

@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <string>
 
 #include "fem/assembly.h"
@@ -27,12 +26,6 @@ namespace {
 
 using namespace tmdfe;
 namespace petsc = solver::petsc;
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
 
 double peak_rss_bytes() {
   rusage u{};
@@ -145,8 +138,8 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
   solver::Stopwatch read_watch;
   std::string model_bytes, job_bytes;
   if (session.rank() == 0) {
-    model_bytes = read_file(a.model);
-    job_bytes = read_file(a.job);
+    model_bytes = solver::read_exchange_file(a.model);
+    job_bytes = solver::read_exchange_file(a.job);
   }
   petsc::broadcast(model_bytes);
   petsc::broadcast(job_bytes);
@@ -184,6 +177,7 @@ solver::DistributedResult work(const petsc::Session& session, const Args& a) {
   say(session, a.verbose, "PETSc K and M on " + std::to_string(session.size()) + " ranks");
 
   solver::Stopwatch solve_watch;
+  out.kind = job.kind;
   solve(job, model, con, problem, out);
   solve_watch.add_to(out.solve);
   say(session, a.verbose, "solved");
@@ -240,14 +234,12 @@ int main(int argc, char** argv) {
       petsc::abort_all(2);
     }
     if (session.rank() == 0) {
-      const std::string tmp = a.result + ".part";
-      {
-        std::ofstream f(tmp, std::ios::binary);
-        const std::string bytes = solver::encode_result(r);
-        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!f) code = 2;
+      try {
+        solver::write_exchange_file(a.result, solver::encode_result(r));
+      } catch (const std::exception& e) {
+        std::cerr << "tmdfe-petsc: " << e.what() << std::endl;
+        code = 2;
       }
-      if (code == 0) std::filesystem::rename(tmp, a.result);
     }
   }
   return code;

@@ -1,6 +1,8 @@
 #include "solver/distributed_job.h"
 
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "common/byte_stream.h"
@@ -96,6 +98,23 @@ ModalResult get_modal(ByteReader& r) {
 
 }  // namespace
 
+void write_exchange_file(const std::filesystem::path& path, const std::string& bytes) {
+  std::filesystem::path tmp = path;
+  tmp += ".part";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string read_exchange_file(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path.string());
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
 std::string encode_job(const DistributedJob& job) {
   ByteWriter w;
   w.pod(kJobMagic);
@@ -126,6 +145,7 @@ std::string encode_result(const DistributedResult& res) {
   ByteWriter w;
   w.pod(kResultMagic);
   w.pod(res.status);
+  w.pod(static_cast<int>(res.kind));
   w.text(res.message);
   w.text(res.backend);
   put(w, res.modal);
@@ -143,6 +163,7 @@ DistributedResult decode_result(std::string_view bytes) {
   if (r.pod<std::uint64_t>() != kResultMagic) throw std::runtime_error("not a tmdfe result file");
   DistributedResult res;
   res.status = r.pod<int>();
+  res.kind = static_cast<JobKind>(r.pod<int>());
   res.message = r.text();
   res.backend = r.text();
   res.modal = get_modal(r);

@@ -2,6 +2,7 @@
 /// \file What the driver (tmdfe run --backend petsc) and the ranks of tmdfe-petsc exchange
 /// through files: the request of one solve and its result, with each rank's figures.
 /// Native binary (one build writes and reads it); hand-written, a few plain fields.
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,7 @@ struct DistributedResult {
   /// static solve (message) reported as a NumericalError by the driver.
   int status = 0;
   std::string message;
+  JobKind kind = JobKind::modal;  ///< the job's
   std::string backend;  ///< "PETSc 3.18.5 / SLEPc 3.18.2 on 2 MPI ranks"
   ModalResult modal;
   Matrix solution;      ///< static: n_reduced × k
@@ -49,6 +51,12 @@ struct DistributedResult {
   PhaseTime read, partition, assembly, solve;  ///< rank 0's wall and CPU times
   Index edge_cut = 0;   ///< node-graph edges between ranks
 };
+
+/// The files of the exchange (model, job, result): written whole under a temporary name and
+/// renamed, so that a reader never sees part of one; read whole. Both throw
+/// std::runtime_error naming the file.
+void write_exchange_file(const std::filesystem::path& path, const std::string& bytes);
+std::string read_exchange_file(const std::filesystem::path& path);
 
 std::string encode_job(const DistributedJob& job);
 DistributedJob decode_job(std::string_view bytes);

@@ -6,8 +6,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "common/error.h"
@@ -19,18 +17,6 @@ namespace tmdfe::solver {
 namespace fs = std::filesystem;
 
 namespace {
-
-void write_file(const fs::path& p, const std::string& bytes) {
-  std::ofstream f(p, std::ios::binary);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) return {};
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
 
 /// Runs argv with the environment plus OpenMPI's settings for running as root and for more
 /// ranks than cores (both harmless to other MPIs); the exit status.
@@ -73,7 +59,7 @@ PetscProcessSolver::PetscProcessSolver(std::string model, Index n_reduced,
     : n_reduced_(n_reduced), static_method_(static_method), launch_(std::move(launch)) {
   fs::create_directories(launch_.workdir);
   model_path_ = launch_.workdir / "model.bin";
-  write_file(model_path_, model);
+  write_exchange_file(model_path_, model);
   backend_ = "PETSc/SLEPc on " + std::to_string(launch_.ranks) + " MPI rank" +
              (launch_.ranks == 1 ? "" : "s");
 }
@@ -88,7 +74,7 @@ std::string PetscProcessSolver::describe() const { return backend_; }
 DistributedResult PetscProcessSolver::run(const DistributedJob& job) {
   const fs::path job_path = launch_.workdir / "job.bin";
   const fs::path result_path = launch_.workdir / "result.bin";
-  write_file(job_path, encode_job(job));
+  write_exchange_file(job_path, encode_job(job));
   fs::remove(result_path);
   std::vector<std::string> args;
   std::istringstream words(launch_.launcher);
@@ -98,17 +84,18 @@ DistributedResult PetscProcessSolver::run(const DistributedJob& job) {
                            model_path_.string(), job_path.string(), result_path.string()});
   if (launch_.verbose) args.emplace_back("--verbose");
   const int rc = spawn(args);
-  const std::string bytes = read_file(result_path);
-  if (rc != 0 || bytes.empty()) {
+  if (rc != 0 || !fs::exists(result_path)) {
     throw NumericalError("the PETSc backend failed (" + launch_.launcher + " -np " +
                          std::to_string(launch_.ranks) + " tmdfe-petsc exited with " +
                          std::to_string(rc) + "; its messages are above)");
   }
-  DistributedResult r = decode_result(bytes);
+  DistributedResult r = decode_result(read_exchange_file(result_path));
   backend_ = r.backend;
+  // The history keeps the figures only: the modes and the solution are moved out and back.
+  Matrix modes = std::move(r.modal.modes), solution = std::move(r.solution);
   history_.push_back(r);
-  history_.back().modal.modes.resize(0, 0);  // the figures only
-  history_.back().solution.resize(0, 0);
+  r.modal.modes = std::move(modes);
+  r.solution = std::move(solution);
   return r;
 }
 

@@ -239,9 +239,17 @@ struct Problem::Impl {
   /// The rows each rank's part puts into each PETSc row, diagonal block (columns of the row's
   /// owner) and off-diagonal block apart, summed on the row's owner: an upper bound of the
   /// row's nonzeros (an entry two ranks share is counted twice), as MatMPIAIJ preallocates.
-  void count_rows(const SparseMatrix& part, const std::vector<int>& owner,
-                  const std::vector<int>& locals, std::vector<PetscInt>& d,
+  void count_rows(const SparseMatrix& part, Index n_local, std::vector<PetscInt>& d,
                   std::vector<PetscInt>& o) const {
+    int size = 1;
+    MPI_Comm_size(world(), &size);
+    std::vector<int> locals(static_cast<std::size_t>(size));
+    const int mine = static_cast<int>(n_local);
+    MPI_Allgather(&mine, 1, MPI_INT, locals.data(), 1, MPI_INT, world());
+    std::vector<int> owner(static_cast<std::size_t>(n));
+    for (std::size_t r = 0, at = 0; r < locals.size(); ++r) {
+      for (int k = 0; k < locals[r]; ++k) owner[at++] = static_cast<int>(r);
+    }
     std::vector<PetscInt> d_all(static_cast<std::size_t>(n), 0), o_all(d_all.size(), 0);
     for (Index j = 0; j < part.outerSize(); ++j) {
       const int oc = owner[static_cast<std::size_t>(row[static_cast<std::size_t>(j)])];
@@ -266,18 +274,8 @@ struct Problem::Impl {
   /// replaces held 16 B per triplet and as much again in PETSc's COO maps (measured on 1 rank,
   /// FV16 408 × 408: the rank's assembly 17.7 → 9.3 s; 128 × 128: resident after K and M
   /// 540 → 302 MiB; the peak, in the solve, about the same).
-  void build(OwnedMat& A, const SparseMatrix& part, Index n_local) {
-    int size = 1;
-    MPI_Comm_size(world(), &size);
-    std::vector<int> locals(static_cast<std::size_t>(size));
-    const int mine = static_cast<int>(n_local);
-    MPI_Allgather(&mine, 1, MPI_INT, locals.data(), 1, MPI_INT, world());
-    std::vector<int> owner(static_cast<std::size_t>(n));
-    for (std::size_t r = 0, at = 0; r < locals.size(); ++r) {
-      for (int k = 0; k < locals[r]; ++k) owner[at++] = static_cast<int>(r);
-    }
-    std::vector<PetscInt> d, o;
-    count_rows(part, owner, locals, d, o);
+  void build(OwnedMat& A, const SparseMatrix& part, Index n_local, const std::vector<PetscInt>& d,
+             const std::vector<PetscInt>& o) {
     TMDFE_PETSC(MatCreate(world(), &A));
     TMDFE_PETSC(MatSetSizes(A, static_cast<PetscInt>(n_local), static_cast<PetscInt>(n_local),
                             static_cast<PetscInt>(n), static_cast<PetscInt>(n)));
@@ -433,8 +431,12 @@ Problem::Problem(const SparseMatrix& K_part, const SparseMatrix& M_part,
   MPI_Comm_rank(world(), &p.rank);
   p.row = std::move(petsc_row);
   p.n = K_part.rows();
-  p.build(p.K, K_part, n_local);
-  p.build(p.M, M_part, n_local);
+  // K and M share their pattern (fem::assemble_reduced builds both on one), so one count
+  // preallocates both; an entry beyond it would be PETSc's new-nonzero error, not a slow path.
+  std::vector<PetscInt> d, o;
+  p.count_rows(K_part, n_local, d, o);
+  p.build(p.K, K_part, n_local, d, o);
+  p.build(p.M, M_part, n_local, d, o);
   TMDFE_PETSC(MatGetOwnershipRange(p.K, &p.lo, &p.hi));
   OwnedVec x;
   TMDFE_PETSC(MatCreateVecs(p.K, &x, nullptr));

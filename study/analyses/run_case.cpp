@@ -69,13 +69,10 @@ RunResults run_analyses(const Case& c, const MeasurementRecords& records, const 
 }
 
 void check_backend_analyses(const Case& c, const std::string& backend) {
-  static constexpr const char* kNames[] = {"modal",    "harmonic",    "static", "identify",
-                                           "evaluate", "simulate",    "optimise",
-                                           "sensitivity", "update",   "campbell"};
   for (const AnalysisDef& a : c.analyses) {
     if (a.type() == AnalysisType::modal || a.type() == AnalysisType::static_) continue;
     throw input_error(a.where, "analyses." + a.name + ".type",
-                     "'" + std::string(kNames[static_cast<int>(a.type())]) + "' is not solved by " +
+                     "'" + std::string(analysis_type_name(a.type())) + "' is not solved by " +
                          "--backend " + backend + ", which runs modal and static analyses " +
                          "only; run this case without --backend, or split it");
   }

@@ -95,7 +95,11 @@ StaticRun run_static(const Case& c, const AnalysisDef& a, const BuiltModel& m, c
 
   Vector u_r;
   if (backend) {
-    u_r = backend->solve_static(s.constraints.reduce_rhs(f)).col(0);
+    try {
+      u_r = backend->solve_static(s.constraints.reduce_rhs(f)).col(0);
+    } catch (const NumericalError& e) {
+      throw NumericalError(a.name + ": " + e.what());
+    }
   } else {
     solver::CholmodSolver chol(solver::FactorKind::supernodal_llt);
     chol.analyze_pattern(s.K);

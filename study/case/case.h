@@ -544,6 +544,14 @@ struct CampbellAnalysisDef {
 enum class AnalysisType { modal, harmonic, static_, identify, evaluate, simulate, optimise,
                           sensitivity, update, campbell };
 
+/// The type's name in the case format ("modal", "static", ...).
+inline const char* analysis_type_name(AnalysisType t) {
+  static constexpr const char* kNames[] = {"modal",    "harmonic", "static",      "identify",
+                                           "evaluate", "simulate", "optimise",    "sensitivity",
+                                           "update",   "campbell"};
+  return kNames[static_cast<int>(t)];
+}
+
 /// One analysis's own definition; the alternative held is its type.
 using AnalysisSpec =
     std::variant<ModalAnalysisDef, HarmonicAnalysisDef, StaticAnalysisDef, IdentifyAnalysisDef,

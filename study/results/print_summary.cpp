@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "study/build/validate.h"
 #include "study/results/print_campbell.h"
 #include "study/results/print_measure.h"
 #include "study/results/print_optimise.h"
@@ -91,6 +92,26 @@ void print_static(const StaticRun& st) {
               st.reaction_total(1), st.reaction_total(2));
 }
 
+/// Each distributed solve's figures (tmdfe run --backend petsc): ranks, rows and peak memory
+/// per rank, phase times.
+void print_backend(const std::vector<solver::DistributedResult>& solves) {
+  int i = 0;
+  for (const solver::DistributedResult& r : solves) {
+    std::printf("  backend solve %d (%s): %s; partition %.2f s, assembly %.2f s, solve %.2f s "
+                "(rank 0, wall); %lld node-graph edges cut\n",
+                ++i, r.kind == solver::JobKind::modal ? "modal" : "static", r.backend.c_str(), r.partition.wall, r.assembly.wall, r.solve.wall,
+                static_cast<long long>(r.edge_cut));
+    for (std::size_t k = 0; k < r.ranks.size(); ++k) {
+      const solver::RankFigures& f = r.ranks[k];
+      std::printf("    rank %zu: %lld rows, %lld nonzeros of K, %lld elements, factor %.3g "
+                  "entries, peak memory %s\n",
+                  k, static_cast<long long>(f.rows), static_cast<long long>(f.nonzeros),
+                  static_cast<long long>(f.elements), f.factor_entries,
+                  format_bytes(f.peak_rss).c_str());
+    }
+  }
+}
+
 }  // namespace
 
 void print_summary(const Case& c, const BuiltModel& m, const System& s, const RunResults& r) {
@@ -107,6 +128,7 @@ void print_summary(const Case& c, const BuiltModel& m, const System& s, const Ru
   for (const auto& u : r.updates) detail::print_update(u);
   for (const auto& sr : r.sensitivity) detail::print_sensitivity(sr);
   for (const auto& cr : r.campbell) detail::print_campbell(cr);
+  print_backend(r.backend_solves);
 }
 
 void print_files_written(double seconds, const std::string& dir,

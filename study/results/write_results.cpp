@@ -343,7 +343,8 @@ json backend_json(const std::vector<solver::DistributedResult>& solves) {
                        {"factor_entries", f.factor_entries},
                        {"peak_memory_bytes", f.peak_rss}});
     }
-    list.push_back({{"backend", r.backend},
+    list.push_back({{"kind", r.kind == solver::JobKind::modal ? "modal" : "static"},
+                    {"backend", r.backend},
                     {"read_seconds", r.read.wall},
                     {"partition_seconds", r.partition.wall},
                     {"assembly_seconds", r.assembly.wall},
